@@ -1,0 +1,351 @@
+"""Rotations, homogeneous transforms and target coordinate systems.
+
+Conventions (used everywhere in dhlab):
+
+* A homogeneous transform is a (4, 4) float array ``[[R, p], [0, 0, 0, 1]]``.
+* RPY means roll-pitch-yaw about fixed axes X, Y, Z, i.e. the ZYX Euler product
+  :math:`R = R_z(\\text{yaw})\\, R_y(\\text{pitch})\\, R_x(\\text{roll})`
+  (Siciliano et al. 2009, sec. 2.4.2; Spong et al. 2020, sec. 2.5.2). Triples are
+  ordered ``(roll, pitch, yaw)``.
+* ZYZ Euler angles: :math:`R = R_z(\\varphi)\\, R_y(\\vartheta)\\, R_z(\\psi)`
+  (Siciliano sec. 2.4.1; Spong sec. 2.5.1). Triples are ``(phi, theta, psi)``.
+* Quaternions are scalar first, ``(w, x, y, z)``, unit length, returned with ``w >= 0``.
+* Cylindrical coordinates are ``(rho, phi, z)``; spherical coordinates are
+  ``(r, theta, phi)`` with ``theta`` the polar angle from +z and ``phi`` the azimuth
+  (ISO 80000-2).
+
+Every function takes array-likes, converts once and returns float64 arrays.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+__all__ = [
+    "rotx", "roty", "rotz", "transl", "pose", "inv_transform",
+    "matrix_from_rpy", "rpy_from_matrix",
+    "matrix_from_zyz", "zyz_from_matrix",
+    "matrix_from_quaternion", "quaternion_from_matrix",
+    "matrix_from_axis_angle", "axis_angle_from_matrix",
+    "cartesian_from_cylindrical", "cylindrical_from_cartesian",
+    "cartesian_from_spherical", "spherical_from_cartesian",
+    "check_rotation", "check_transform", "rotation_error", "wrap_angle",
+    "random_rotation",
+]
+
+# Below this, sin(pitch) or sin(theta) of an Euler triple counts as gimbal lock.
+_LOCK = 1e-12
+
+
+def rotx(angle):
+    """Elementary rotation about x, shape (3, 3).
+
+    >>> np.round(rotx(np.pi / 2), 12)[1:, 1:].tolist()
+    [[0.0, -1.0], [1.0, 0.0]]
+    """
+    c, s = math.cos(angle), math.sin(angle)
+    return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
+
+
+def roty(angle):
+    """Elementary rotation about y, shape (3, 3)."""
+    c, s = math.cos(angle), math.sin(angle)
+    return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+
+
+def rotz(angle):
+    """Elementary rotation about z, shape (3, 3)."""
+    c, s = math.cos(angle), math.sin(angle)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def transl(x, y=None, z=None):
+    """Pure translation, shape (4, 4). Accepts ``transl(x, y, z)`` or ``transl([x, y, z])``."""
+    p = np.asarray([x, y, z] if y is not None else x, dtype=float).reshape(3)
+    T = np.eye(4)
+    T[:3, 3] = p
+    return T
+
+
+def _as_vector(v, size, name):
+    arr = np.asarray(v, dtype=float)
+    if arr.shape != (size,):
+        raise ValueError(f"{name} must have {size} numbers, got shape {arr.shape}")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} contains NaN or inf: {arr.tolist()}")
+    return arr
+
+
+def pose(xyz=(0.0, 0.0, 0.0), rpy=None, zyz=None, quat=None, R=None):
+    """Build a homogeneous transform from a position and at most one orientation.
+
+    Parameters
+    ----------
+    xyz : array-like, shape (3,)
+    rpy, zyz : array-like, shape (3,), radians
+    quat : array-like, shape (4,), (w, x, y, z)
+    R : array-like, shape (3, 3)
+
+    >>> pose([1, 2, 3])[:3, 3].tolist()
+    [1.0, 2.0, 3.0]
+    """
+    given = [k for k, v in (("rpy", rpy), ("zyz", zyz), ("quat", quat), ("R", R)) if v is not None]
+    if len(given) > 1:
+        raise ValueError(f"give at most one orientation, got {', '.join(given)}")
+    T = np.eye(4)
+    T[:3, 3] = _as_vector(xyz, 3, "xyz")
+    if rpy is not None:
+        T[:3, :3] = matrix_from_rpy(_as_vector(rpy, 3, "rpy"))
+    elif zyz is not None:
+        T[:3, :3] = matrix_from_zyz(_as_vector(zyz, 3, "zyz"))
+    elif quat is not None:
+        T[:3, :3] = matrix_from_quaternion(_as_vector(quat, 4, "quat"))
+    elif R is not None:
+        T[:3, :3] = check_rotation(R)
+    return T
+
+
+def inv_transform(T):
+    """Inverse of a rigid transform, :math:`[R^T, -R^T p]`. Works on (..., 4, 4)."""
+    T = np.asarray(T, dtype=float)
+    Ti = np.zeros_like(T)
+    Rt = np.swapaxes(T[..., :3, :3], -1, -2)
+    Ti[..., :3, :3] = Rt
+    Ti[..., :3, 3] = -np.einsum("...ij,...j->...i", Rt, T[..., :3, 3])
+    Ti[..., 3, 3] = 1.0
+    return Ti
+
+
+def wrap_angle(angle):
+    """Wrap angles to (-pi, pi]."""
+    a = np.asarray(angle, dtype=float)
+    w = np.mod(a + np.pi, 2 * np.pi) - np.pi
+    w = np.where(w == -np.pi, np.pi, w)
+    return w if w.ndim else float(w)
+
+
+# --------------------------------------------------------------------------- RPY
+def matrix_from_rpy(rpy):
+    """:math:`R = R_z(y) R_y(p) R_x(r)` from ``rpy = (r, p, y)`` (Siciliano eq. 2.21).
+
+    >>> np.allclose(matrix_from_rpy([0, 0, np.pi / 2]), rotz(np.pi / 2))
+    True
+    """
+    r, p, y = (float(v) for v in np.asarray(rpy, dtype=float).reshape(3))
+    cr, sr, cp, sp, cy, sy = math.cos(r), math.sin(r), math.cos(p), math.sin(p), math.cos(y), math.sin(y)
+    return np.array([
+        [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+        [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+        [-sp, cp * sr, cp * cr],
+    ])
+
+
+def rpy_from_matrix(R):
+    """Inverse of :func:`matrix_from_rpy`, pitch in [-pi/2, pi/2] (Siciliano eq. 2.22).
+
+    At gimbal lock (pitch = ±pi/2) only roll ∓ yaw is defined; yaw is set to 0.
+    """
+    R = np.asarray(R, dtype=float)
+    cp = math.hypot(R[0, 0], R[1, 0])
+    pitch = math.atan2(-R[2, 0], cp)
+    if cp > _LOCK:
+        return np.array([math.atan2(R[2, 1], R[2, 2]), pitch, math.atan2(R[1, 0], R[0, 0])])
+    if R[2, 0] < 0:  # pitch = +pi/2: R depends on roll - yaw
+        return np.array([math.atan2(R[0, 1], R[1, 1]), math.pi / 2, 0.0])
+    return np.array([math.atan2(-R[0, 1], R[1, 1]), -math.pi / 2, 0.0])
+
+
+def rpy_from_matrices(R):
+    """Vectorised :func:`rpy_from_matrix` for R of shape (N, 3, 3); returns (N, 3)."""
+    R = np.asarray(R, dtype=float)
+    cp = np.hypot(R[:, 0, 0], R[:, 1, 0])
+    pitch = np.arctan2(-R[:, 2, 0], cp)
+    roll = np.arctan2(R[:, 2, 1], R[:, 2, 2])
+    yaw = np.arctan2(R[:, 1, 0], R[:, 0, 0])
+    lock = cp <= _LOCK
+    if np.any(lock):
+        up = lock & (R[:, 2, 0] < 0)
+        down = lock & ~up
+        roll = np.where(up, np.arctan2(R[:, 0, 1], R[:, 1, 1]), roll)
+        roll = np.where(down, np.arctan2(-R[:, 0, 1], R[:, 1, 1]), roll)
+        yaw = np.where(lock, 0.0, yaw)
+    return np.stack([roll, pitch, yaw], axis=1)
+
+
+# --------------------------------------------------------------------------- ZYZ
+def matrix_from_zyz(zyz):
+    """:math:`R = R_z(\\varphi) R_y(\\vartheta) R_z(\\psi)` (Siciliano eq. 2.18)."""
+    f, t, s = (float(v) for v in np.asarray(zyz, dtype=float).reshape(3))
+    cf, sf, ct, st, cs, ss = math.cos(f), math.sin(f), math.cos(t), math.sin(t), math.cos(s), math.sin(s)
+    return np.array([
+        [cf * ct * cs - sf * ss, -cf * ct * ss - sf * cs, cf * st],
+        [sf * ct * cs + cf * ss, -sf * ct * ss + cf * cs, sf * st],
+        [-st * cs, st * ss, ct],
+    ])
+
+
+def zyz_from_matrix(R):
+    """Inverse of :func:`matrix_from_zyz` with theta in [0, pi] (Siciliano eq. 2.19).
+
+    When sin(theta) = 0 only phi ± psi is defined; psi is set to 0.
+    """
+    R = np.asarray(R, dtype=float)
+    st = math.hypot(R[0, 2], R[1, 2])
+    theta = math.atan2(st, R[2, 2])
+    if st > _LOCK:
+        return np.array([math.atan2(R[1, 2], R[0, 2]), theta, math.atan2(R[2, 1], -R[2, 0])])
+    if R[2, 2] > 0:  # theta = 0: R = Rz(phi + psi)
+        return np.array([math.atan2(R[1, 0], R[0, 0]), 0.0, 0.0])
+    return np.array([math.atan2(-R[1, 0], R[1, 1]), math.pi, 0.0])  # theta = pi: phi - psi
+
+
+# -------------------------------------------------------------------- quaternion
+def matrix_from_quaternion(q):
+    """Rotation matrix of a unit quaternion ``(w, x, y, z)`` (Siciliano eq. 2.33).
+
+    The quaternion is normalised first; a zero quaternion is an error.
+    """
+    q = np.asarray(q, dtype=float).reshape(4)
+    n = float(np.linalg.norm(q))
+    if not math.isfinite(n) or n < 1e-12:
+        raise ValueError(f"quaternion must be finite and non-zero, got {q.tolist()}")
+    w, x, y, z = q / n
+    return np.array([
+        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+    ])
+
+
+def quaternion_from_matrix(R):
+    """Unit quaternion ``(w, x, y, z)`` with w >= 0, by Shepperd's method (1978).
+
+    The largest of w, x, y, z is computed from the diagonal, the rest from off-diagonal
+    sums, so the result is accurate at 180 degree rotations as well.
+    """
+    R = np.asarray(R, dtype=float)
+    tr = R[0, 0] + R[1, 1] + R[2, 2]
+    cands = (tr, R[0, 0], R[1, 1], R[2, 2])
+    k = int(np.argmax(cands))
+    if k == 0:
+        s = 2.0 * math.sqrt(max(1.0 + tr, 0.0))
+        q = [0.25 * s, (R[2, 1] - R[1, 2]) / s, (R[0, 2] - R[2, 0]) / s, (R[1, 0] - R[0, 1]) / s]
+    elif k == 1:
+        s = 2.0 * math.sqrt(max(1.0 + R[0, 0] - R[1, 1] - R[2, 2], 0.0))
+        q = [(R[2, 1] - R[1, 2]) / s, 0.25 * s, (R[0, 1] + R[1, 0]) / s, (R[0, 2] + R[2, 0]) / s]
+    elif k == 2:
+        s = 2.0 * math.sqrt(max(1.0 + R[1, 1] - R[0, 0] - R[2, 2], 0.0))
+        q = [(R[0, 2] - R[2, 0]) / s, (R[0, 1] + R[1, 0]) / s, 0.25 * s, (R[1, 2] + R[2, 1]) / s]
+    else:
+        s = 2.0 * math.sqrt(max(1.0 + R[2, 2] - R[0, 0] - R[1, 1], 0.0))
+        q = [(R[1, 0] - R[0, 1]) / s, (R[0, 2] + R[2, 0]) / s, (R[1, 2] + R[2, 1]) / s, 0.25 * s]
+    q = np.array(q)
+    q /= np.linalg.norm(q)
+    return -q if q[0] < 0 else q
+
+
+# -------------------------------------------------------------------- axis-angle
+def matrix_from_axis_angle(axis, angle):
+    """Rodrigues' formula :math:`R = I + \\sin\\theta K + (1 - \\cos\\theta) K^2`
+    (Siciliano eq. 2.25)."""
+    k = np.asarray(axis, dtype=float).reshape(3)
+    n = float(np.linalg.norm(k))
+    if not math.isfinite(n) or n < 1e-12:
+        raise ValueError(f"axis must be finite and non-zero, got {k.tolist()}")
+    k = k / n
+    K = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
+    return np.eye(3) + math.sin(angle) * K + (1.0 - math.cos(angle)) * (K @ K)
+
+
+def axis_angle_from_matrix(R):
+    """``(axis, angle)`` with angle in [0, pi], via the quaternion (exact at 180 degrees).
+
+    For the identity the axis is arbitrary and returned as (1, 0, 0).
+    """
+    w, x, y, z = quaternion_from_matrix(R)
+    v = math.sqrt(x * x + y * y + z * z)
+    if v < 1e-15:
+        return np.array([1.0, 0.0, 0.0]), 0.0
+    return np.array([x, y, z]) / v, 2.0 * math.atan2(v, w)
+
+
+def rotation_error(R1, R2):
+    """Angle in radians of the rotation :math:`R_1^T R_2`, accurate for tiny angles.
+
+    Works on (..., 3, 3) stacks. Uses :math:`2\\,\\mathrm{asin}(\\|R_2 - R_1\\|_F / \\sqrt{8})`,
+    which keeps full precision near zero where ``acos((tr - 1)/2)`` loses half the digits.
+    """
+    D = np.asarray(R2, dtype=float) - np.asarray(R1, dtype=float)
+    f = np.sqrt(np.sum(D * D, axis=(-1, -2))) / math.sqrt(8.0)
+    return 2.0 * np.arcsin(np.clip(f, 0.0, 1.0))
+
+
+def random_rotation(rng):
+    """A uniformly random rotation matrix (Shoemake's quaternion method)."""
+    u1, u2, u3 = rng.random(3)
+    q = [math.sqrt(u1) * math.cos(2 * math.pi * u3), math.sqrt(1 - u1) * math.sin(2 * math.pi * u2),
+         math.sqrt(1 - u1) * math.cos(2 * math.pi * u2), math.sqrt(u1) * math.sin(2 * math.pi * u3)]
+    return matrix_from_quaternion(q)
+
+
+# ----------------------------------------------------------------------- checks
+def check_rotation(R, tol=1e-6, name="rotation"):
+    """Return R as a float (3, 3) array, or raise ValueError if it is not a rotation."""
+    R = np.asarray(R, dtype=float)
+    if R.shape != (3, 3):
+        raise ValueError(f"{name} must be a 3x3 matrix, got shape {R.shape}")
+    if not np.all(np.isfinite(R)):
+        raise ValueError(f"{name} contains NaN or inf")
+    err = float(np.max(np.abs(R.T @ R - np.eye(3))))
+    if err > tol:
+        raise ValueError(f"{name} is not orthonormal (|R^T R - I| = {err:.2g} > {tol:g}); "
+                         "build it with dhlab.transforms.matrix_from_rpy or similar")
+    if np.linalg.det(R) < 0:
+        raise ValueError(f"{name} has determinant -1: it is a reflection, not a rotation")
+    return R
+
+
+def check_transform(T, tol=1e-6, name="target"):
+    """Return T as a float (4, 4) array, or raise ValueError if it is not a rigid transform."""
+    T = np.asarray(T, dtype=float)
+    if T.shape != (4, 4):
+        raise ValueError(f"{name} must be a 4x4 homogeneous transform, got shape {T.shape}")
+    if not np.all(np.isfinite(T)):
+        raise ValueError(f"{name} contains NaN or inf")
+    if np.max(np.abs(T[3] - [0.0, 0.0, 0.0, 1.0])) > tol:
+        raise ValueError(f"{name}: the last row must be [0, 0, 0, 1], got {T[3].tolist()}")
+    check_rotation(T[:3, :3], tol, name=f"{name} rotation part")
+    return T
+
+
+# ------------------------------------------------------------------ coordinates
+def cartesian_from_cylindrical(rho_phi_z):
+    """``(rho, phi, z) -> (rho cos phi, rho sin phi, z)``. Works on (..., 3)."""
+    c = np.asarray(rho_phi_z, dtype=float)
+    rho, phi, z = c[..., 0], c[..., 1], c[..., 2]
+    return np.stack([rho * np.cos(phi), rho * np.sin(phi), z], axis=-1)
+
+
+def cylindrical_from_cartesian(xyz):
+    """``(x, y, z) -> (rho, phi, z)`` with rho >= 0 and phi in (-pi, pi]."""
+    p = np.asarray(xyz, dtype=float)
+    return np.stack([np.hypot(p[..., 0], p[..., 1]), np.arctan2(p[..., 1], p[..., 0]), p[..., 2]], axis=-1)
+
+
+def cartesian_from_spherical(r_theta_phi):
+    """``(r, theta, phi) -> (r sin theta cos phi, r sin theta sin phi, r cos theta)``.
+
+    theta is the polar angle from +z, phi the azimuth (ISO 80000-2).
+    """
+    s = np.asarray(r_theta_phi, dtype=float)
+    r, t, f = s[..., 0], s[..., 1], s[..., 2]
+    return np.stack([r * np.sin(t) * np.cos(f), r * np.sin(t) * np.sin(f), r * np.cos(t)], axis=-1)
+
+
+def spherical_from_cartesian(xyz):
+    """``(x, y, z) -> (r, theta, phi)``, r >= 0, theta in [0, pi], phi in (-pi, pi]."""
+    p = np.asarray(xyz, dtype=float)
+    rho = np.hypot(p[..., 0], p[..., 1])
+    return np.stack([np.hypot(rho, p[..., 2]), np.arctan2(rho, p[..., 2]), np.arctan2(p[..., 1], p[..., 0])], axis=-1)
