@@ -12,7 +12,7 @@ dependencies:
   - pandas>=2.1
   - ipywidgets>=8.1
   - pybullet>=3.2.6
-  - meshcat>=0.3.2
+  - meshcat-python>=0.3.2
   - pyyaml>=6.0
   - jupyterlab>=4.0
   - pytest>=8.0

@@ -1,0 +1,72 @@
+"""``dhlab classify ROBOT`` and ``dhlab ik ROBOT --xyz X Y Z [--rpy R P Y] [--coords ...] [--all]``."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+
+def register(sub):
+    p = sub.add_parser("classify", help="print the closed-form class of a robot and the reasons")
+    p.add_argument("robot", help="robot name in robots/ or path to a YAML robot file")
+    p.set_defaults(func=cmd_classify)
+
+    p = sub.add_parser("ik", help="all closed-form IK solutions for a target")
+    p.add_argument("robot")
+    p.add_argument("--xyz", nargs=3, type=float, required=True, metavar=("X", "Y", "Z"),
+                   help="target position in metres; with --coords cylindrical: RHO PHI Z, spherical: R THETA PHI")
+    p.add_argument("--rpy", nargs=3, type=float, metavar=("ROLL", "PITCH", "YAW"), help="target orientation")
+    p.add_argument("--coords", choices=("cartesian", "cylindrical", "spherical"), default="cartesian")
+    p.add_argument("--rad", action="store_true", help="angles (RPY, PHI, THETA, printed q) in radians, not degrees")
+    p.add_argument("--all", action="store_true", help="ignore joint limits: every solution of the equations")
+    p.set_defaults(func=cmd_ik)
+
+
+def cmd_classify(args):
+    import dhlab
+
+    robot = dhlab.load_robot(args.robot)
+    g = robot.geometry
+    print(f"{robot.name}: {g.name}")
+    for r in g.reasons:
+        print(f"  - {r}")
+    if g.name != "none":
+        print(f"  controls: {g.controls}; generic number of solutions: {g.count}")
+    return 0
+
+
+def cmd_ik(args):
+    import dhlab
+
+    robot = dhlab.load_robot(args.robot)
+    to_rad = (lambda v: v) if args.rad else math.radians
+    pos = list(args.xyz)
+    if args.coords == "cylindrical":
+        pos[1] = to_rad(pos[1])
+    elif args.coords == "spherical":
+        pos[1], pos[2] = to_rad(pos[1]), to_rad(pos[2])
+    rpy = [to_rad(v) for v in args.rpy] if args.rpy else None
+    sols = robot.ik(position=pos, rpy=rpy, coords=args.coords, limits=not args.all)
+    print(f"{robot.name} ({robot.geometry.name}), controls {robot.geometry.controls}")
+    if not sols:
+        print(f"no solution: {sols.reason}")
+        return 0
+    unit = "rad" if args.rad else "deg"
+    heads = [f"q{i + 1} ({'m' if p else unit})" for i, p in enumerate(robot.is_prismatic)]
+    rows = []
+    for k, s in enumerate(sols, start=1):
+        vals = [f"{v:.6f}" if p or args.rad else f"{math.degrees(v):.4f}" for v, p in zip(s.q, robot.is_prismatic)]
+        branch = ", ".join(f"{a}={b}" for a, b in s.branch.items()) or "-"
+        if s.singular:
+            branch += " (singular)"
+        rows.append([str(k)] + vals + [branch, f"{s.error['position']:.1e}", f"{s.error['orientation']:.1e}"])
+    heads = ["#"] + heads + ["branch", "pos err (m)", "rot err (rad)"]
+    widths = [max(len(h), *(len(r[i]) for r in rows)) for i, h in enumerate(heads)]
+    print("  ".join(h.rjust(w) for h, w in zip(heads, widths)))
+    for r in rows:
+        print("  ".join(c.rjust(w) for c, w in zip(r, widths)))
+    notes = {s.singular for s in sols if s.singular}
+    for n in notes:
+        print(f"singular: {n}")
+    return 0

@@ -1,0 +1,20 @@
+"""Analytic inverse kinematics: recognise the geometry from the DH table, solve in closed form.
+
+>>> import dhlab
+>>> puma = dhlab.load_robot("puma560")
+>>> puma.geometry.name
+'elbow-wrist-6R'
+>>> len(puma.ik(puma.fk(puma.configurations["qn"])))
+8
+
+One module per geometry (``planar``, ``prismatic``, ``scara``, ``spherical_arm``,
+``elbow``, ``elbow_wrist``, ``stanford``, ``ur``, ``single``), registered in
+:mod:`dhlab.ik.classify`.
+"""
+
+from .classify import Geometry, classify
+from .solutions import IKBatch, IKSolution, IKSolutions, NoClosedForm
+from .solve import solve, solve_batch
+
+__all__ = ["classify", "Geometry", "solve", "solve_batch", "IKSolution", "IKSolutions", "IKBatch",
+           "NoClosedForm"]

@@ -1,0 +1,125 @@
+"""The normalised chain that the IK solvers and the recognition rules see.
+
+Before recognition and solving (ik-notes sec. 2, "first normalise"):
+
+1. a modified (Craig) table is converted to standard DH (:meth:`Robot.to_standard`);
+2. base and tool are folded out: the solvers see :math:`T_{chain} = B^{-1}\\, T\\, E^{-1}
+   = A_1 \\cdots A_n`;
+3. tolerances are relative to the arm's length scale.
+
+The axis relations below depend on the table only (joint i has axis :math:`z_{i-1}`; link
+i's :math:`a_i, \\alpha_i` describe the common normal of axes i and i+1). They test
+:math:`\\sin\\alpha` and :math:`\\cos\\alpha`, never raw angles, so any sign of alpha works.
+Indices are 1-based, as in the textbooks.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+__all__ = ["Chain", "normalise", "chain_from_robot", "fmt", "deg"]
+
+ANGLE_TOL = 1e-9
+
+
+@dataclass(frozen=True)
+class Chain:
+    """Standard-DH columns (metres, radians) of a robot with base and tool folded out.
+
+    For a revolute joint ``theta[i]`` is the offset and ``d[i]`` a constant; for a
+    prismatic joint ``d[i]`` is the offset and ``theta[i]`` a constant.
+    """
+
+    a: tuple
+    alpha: tuple
+    d: tuple
+    theta: tuple
+    types: str
+    scale: float  # length scale of the arm, for tolerances
+
+    @property
+    def n(self):
+        return len(self.types)
+
+    @property
+    def tol_length(self):
+        return 1e-9 * self.scale
+
+    # --- link twist (1-based index i: link i between axes i and i+1) ---
+    def sin_alpha(self, i):
+        return math.sin(self.alpha[i - 1])
+
+    def cos_alpha(self, i):
+        return math.cos(self.alpha[i - 1])
+
+    def zero_length(self, value):
+        return abs(value) < self.tol_length
+
+    def PAR(self, i):
+        """Axes i and i+1 are parallel: :math:`|\\sin\\alpha_i| < tol`."""
+        return abs(self.sin_alpha(i)) < ANGLE_TOL
+
+    def ORTHO(self, i):
+        """Axes i and i+1 are perpendicular: :math:`|\\cos\\alpha_i| < tol`."""
+        return abs(self.cos_alpha(i)) < ANGLE_TOL
+
+    def INT(self, i):
+        """Axes i and i+1 intersect: :math:`a_i = 0` and not parallel."""
+        return self.zero_length(self.a[i - 1]) and not self.PAR(i)
+
+    def SPH(self, i):
+        """Revolute axes i, i+1, i+2 meet in one point: INT(i), INT(i+1) and :math:`d_{i+1} = 0`."""
+        return (self.types[i - 1:i + 2] == "RRR" and self.INT(i) and self.INT(i + 1)
+                and self.zero_length(self.d[i]))
+
+    def PAR3(self, i):
+        """Axes i, i+1 and i+2 are parallel."""
+        return self.PAR(i) and self.PAR(i + 1)
+
+
+def normalise(robot):
+    r"""The normalised chain with the base and tool left to fold out: ``(chain, base, tool)``.
+
+    A modified table is converted to standard DH. When the last standard link has
+    :math:`a_n = \alpha_n = 0` (always so after converting a modified table) and the tool is
+    :math:`T_z(t_z) T_x(t_x) R_x(t_\alpha)` (a translation without y and a rotation about x),
+    the tool is absorbed into the last link: :math:`d_n \mathrel{+}= t_z`, :math:`a_n = t_x`,
+    :math:`\alpha_n = t_\alpha`. This is the flange row of ik-notes sec. 3 read backwards, and
+    it lets a Craig-style planar arm, whose last link length lives in the tool, be recognised.
+    """
+    import numpy as np
+
+    std = robot.to_standard()
+    a, alpha, d, theta = list(std._a), list(std._alpha), list(std._d), list(std._theta)
+    tool = std.tool
+    R, p = tool[:3, :3], tool[:3, 3]
+    last_is_bare = a[-1] == 0.0 and alpha[-1] == 0.0
+    about_x = abs(R[0, 0] - 1.0) < 1e-15 and abs(R[0, 1]) < 1e-15 and abs(R[0, 2]) < 1e-15 and abs(p[1]) < 1e-15
+    if last_is_bare and about_x and not np.array_equal(tool, np.eye(4)):
+        a[-1] = float(p[0])
+        alpha[-1] = math.atan2(R[2, 1], R[1, 1])
+        d[-1] += float(p[2])
+        tool = np.eye(4)
+    scale = sum(abs(v) for v in a) + sum(abs(v) for v in d)
+    scale += sum(abs(v) for v in std.limits[std.is_prismatic].ravel())
+    chain = Chain(tuple(a), tuple(alpha), tuple(d), tuple(theta), std.joint_types, max(scale, 1.0))
+    return chain, std.base, tool
+
+
+def chain_from_robot(robot) -> Chain:
+    """The normalised :class:`Chain` of a robot (see :func:`normalise`)."""
+    return normalise(robot)[0]
+
+
+def fmt(x, unit=""):
+    """Short number formatting for reasons shown to students: ``fmt(-0.0) == '0'``."""
+    if abs(x) < 5e-13:
+        x = 0.0
+    s = f"{x:.6g}"
+    return f"{s} {unit}".rstrip() if unit else s
+
+
+def deg(x):
+    """Angle in degrees, formatted for reasons, e.g. ``'90°'``."""
+    return fmt(math.degrees(x)) + "°"

@@ -1,0 +1,128 @@
+"""Recognise the closed-form geometry of a DH table.
+
+Each geometry is one solver module in :mod:`dhlab.ik` with the same small interface::
+
+    NAME      the class name, e.g. "planar-2R"
+    CONTROLS  which part of the target the class controls ("pose", "position", "xy", ...)
+    recognise(chain) -> (ok, reasons)    rules in words a student can check on the table
+    prepare(chain)   -> consts           computed once per robot
+    solve(consts, T) -> (candidates, reason)
+    solve_batch(consts, T) -> (values, valid, branches)
+
+:func:`classify` normalises the robot (modified -> standard DH, base and tool folded out,
+see :mod:`dhlab.ik.chain`) and asks the modules in :data:`SOLVERS` in turn; the first that
+recognises the table wins (ik-notes sec. 2, decision table). Adding a geometry means adding
+one module and one line here.
+"""
+
+from __future__ import annotations
+
+import importlib
+
+import numpy as np
+
+from ..transforms import inv_transform
+from .chain import normalise
+
+__all__ = ["classify", "Geometry", "SOLVERS"]
+
+# Order matters only where two rules could both match; n and joint types separate most.
+SOLVERS = (
+    "single",         # R, P
+    "planar",         # planar-2R, planar-3R
+    "prismatic",      # cartesian-PPP, cylindrical-RPP, PRP
+    "spherical_arm",  # spherical-RRP
+    "scara",          # scara-RRP, scara-RRPR
+    "elbow",          # elbow-3R
+    "elbow_wrist",    # elbow-wrist-6R
+    "stanford",       # stanford-6R
+    "ur",             # ur-6R
+)
+
+
+def _modules():
+    mods = []
+    for name in SOLVERS:
+        try:
+            mod = importlib.import_module(f"{__package__}.{name}")
+        except ModuleNotFoundError as exc:  # a solver still being written
+            if exc.name == f"{__package__}.{name}":
+                continue
+            raise
+        mods.extend(getattr(mod, "VARIANTS", (mod,)))
+    return mods
+
+
+class Geometry:
+    """The result of :func:`classify`.
+
+    Attributes
+    ----------
+    name : str
+        One of ``R, P, planar-2R, planar-3R, cartesian-PPP, cylindrical-RPP, PRP,
+        spherical-RRP, scara-RRP, scara-RRPR, elbow-3R, elbow-wrist-6R, stanford-6R, ur-6R``
+        or ``none``.
+    reasons : list of str
+        The rules that matched; for ``none``, the rules that failed, per candidate class.
+    failed : dict
+        For every class tried whose n and joint types fit: the rules that failed.
+    controls : str
+        Which part of the target the class controls.
+    """
+
+    def __init__(self, name, reasons, failed, module=None, chain=None, consts=None, base=None, tool=None):
+        self.name = name
+        self.reasons = reasons
+        self.failed = failed
+        self.module = module
+        self.chain = chain
+        self.consts = consts
+        self.controls = getattr(module, "CONTROLS", "nothing (no closed form)")
+        self.count = getattr(module, "COUNT", 0)
+        self.base = base
+        self.tool = tool
+        self.base_inv = None if np.array_equal(base, np.eye(4)) else inv_transform(base)
+        self.tool_inv = None if np.array_equal(tool, np.eye(4)) else inv_transform(tool)
+        self.offsets = [d if t == "P" else th for t, d, th in zip(chain.types, chain.d, chain.theta)]
+
+    def __repr__(self):
+        why = "\n".join(f"  - {r}" for r in self.reasons)
+        return f"Geometry {self.name!r}\n{why}"
+
+    def __str__(self):
+        return self.__repr__()
+
+    def _repr_markdown_(self):
+        return f"**{self.name}**\n\n" + "\n".join(f"- {r}" for r in self.reasons)
+
+    def residual(self, robot, q, target):
+        """FK residual of q against target, split into the controlled and the ignored part."""
+        from .residual import residual
+
+        return residual(self, robot, q, target)
+
+
+def classify(robot) -> Geometry:
+    """Recognise the closed-form class of a robot's DH table.
+
+    Works on standard and modified tables, any sign of alpha (rules test sin and cos),
+    with base and tool transforms and theta offsets.
+
+    >>> import dhlab
+    >>> g = dhlab.classify(dhlab.load_robot("planar_2r"))
+    >>> g.name
+    'planar-2R'
+    """
+    chain, base, tool = normalise(robot)
+    failed = {}
+    for mod in _modules():
+        ok, reasons = mod.recognise(chain)
+        if ok:
+            return Geometry(mod.NAME, reasons, failed, mod, chain, mod.prepare(chain), base, tool)
+        if reasons:
+            failed[mod.NAME] = reasons
+    if failed:
+        reasons = [f"not {name}: {'; '.join(why)}" for name, why in failed.items()]
+    else:
+        reasons = [f"no closed-form class in dhlab has {chain.n} joints of types {chain.types}"]
+    return Geometry("none", reasons, failed, None, chain, None, base, tool)

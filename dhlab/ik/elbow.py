@@ -1,0 +1,265 @@
+"""Elbow (anthropomorphic) arm: position of a point carried by link 3, in closed form.
+
+Class ``elbow-3R``: three revolute joints, axes 1 and 2 perpendicular (ORTHO(1)), axes 2 and
+3 parallel (PAR(2), :math:`\\alpha_2 \\in \\{0, \\pi\\}`), upper arm :math:`a_2 \\ne 0`; the
+offsets a1, d1, d2, d3, a3 may be anything. The target is the origin :math:`o_3` of frame
+3 (Siciliano et al. 2009 sec. 2.12.4, generalised to all the offsets, ik-notes sec. 1).
+
+The same arm problem positions the wrist centre :math:`o_4` of a 6R elbow robot
+(:mod:`dhlab.ik.elbow_wrist`), so :func:`arm_solve` is shared. In frame 2 the point is
+
+.. math::
+    p^2 = (a_3 c_3 - u s_3,\\; a_3 s_3 + u c_3,\\; h),
+
+with :math:`u = 0, h = d_3` for :math:`o_3`, and :math:`u = -\\sin\\alpha_3\\, d_4`,
+:math:`h = d_3 + d_4 \\cos\\alpha_3` for :math:`o_4`.
+
+**Shoulder** (theta1). The point's coordinate along :math:`z_1` is the constant
+:math:`D = d_2 + \\cos\\alpha_2\\, h`; in the base xy-plane
+:math:`(p_x, p_y) = R_z(\\theta_1)\\,(m, -\\sigma D)` with :math:`\\sigma = \\sin\\alpha_1`, so
+
+.. math::
+    m = \\pm\\sqrt{p_x^2 + p_y^2 - D^2}, \\qquad
+    \\theta_1 = \\operatorname{atan2}(p_y, p_x) - \\operatorname{atan2}(-\\sigma D, m).
+
+**Elbow** (theta3), law of cosines in frame 1 with :math:`x_1 = m - a_1`,
+:math:`y_1 = \\sigma (p_z - d_1)`, :math:`R_3 = \\sqrt{a_3^2 + u^2}`,
+:math:`\\gamma = \\operatorname{atan2}(u, a_3)`:
+
+.. math::
+    K = \\frac{x_1^2 + y_1^2 - a_2^2 - a_3^2 - u^2}{2 a_2} = R_3 \\cos(\\theta_3 + \\gamma),
+    \\qquad \\theta_3 = \\operatorname{atan2}(\\pm\\sqrt{R_3^2 - K^2},\\, K) - \\gamma.
+
+**Upper arm** (theta2): :math:`(x_1, y_1) = R_z(\\theta_2)(a_2 + K, \\cos\\alpha_2\\, S)` with
+:math:`S = R_3 \\sin(\\theta_3 + \\gamma)`, so
+:math:`\\theta_2 = \\operatorname{atan2}(A y_1 - B x_1, A x_1 + B y_1)`, :math:`A = a_2 + K`,
+:math:`B = \\cos\\alpha_2\\, S`.
+
+Branch labels (geometric):
+
+* ``shoulder``: ``"right"`` when :math:`m > 0`, i.e. the point lies on the :math:`+x_1`
+  side of axis 1 (in front of the shoulder); ``"left"`` when behind (over the back).
+* ``elbow``: the arm plane is spanned by :math:`x_1` and :math:`z_0`. ``"up"`` when the
+  elbow (axis 3) lies above the line from axis 2 to the point, seen from the side where
+  the point is in front (:math:`\\mathrm{sign}(m)\\,\\sigma\\,(W \\times E) > 0` with W the
+  point and E the elbow in frame-1 coordinates); ``"down"`` otherwise.
+
+Singular poses: the point on axis 1 (theta1 free, only ``right`` returned, flagged); the
+two shoulders coinciding (:math:`m = 0`, :math:`D \\ne 0`); the elbow stretched or folded
+(:math:`S = 0`, only ``up`` returned, flagged).
+
+>>> from dhlab import load_robot
+>>> from dhlab.ik.chain import chain_from_robot
+>>> arm = load_robot("elbow_3r")
+>>> T = arm.fk([0.2, 0.4, -0.6])
+>>> cands, reason = solve(prepare(chain_from_robot(arm)), T)
+>>> len(cands), reason
+(4, None)
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .chain import deg, fmt
+
+__all__ = ["NAME", "CONTROLS", "COUNT", "recognise", "prepare", "solve", "solve_batch",
+           "arm_prepare", "arm_solve", "arm_solve_batch", "arm_rules"]
+
+NAME = "elbow-3R"
+CONTROLS = "position"  # of the origin of frame 3; orientation ignored
+COUNT = 4
+
+NEAR = 1e-7  # relative size below which two branches are taken as coinciding (flagged)
+_SHOULDERS = ("right", "left")
+_ELBOWS = ("up", "down")
+
+
+# ----------------------------------------------------------------------- recognition
+def arm_rules(chain):
+    """(passed, failed) reasons for the arm part (joints 1-3) shared by elbow-3R and elbow-wrist-6R."""
+    good, bad = [], []
+    if chain.ORTHO(1):
+        good.append(f"axes 1 and 2 are perpendicular (alpha_1 = {deg(chain.alpha[0])})")
+    else:
+        bad.append(f"axes 1 and 2 are not perpendicular (alpha_1 = {deg(chain.alpha[0])}, need ±90°)")
+    if chain.PAR(2):
+        good.append(f"axes 2 and 3 are parallel (alpha_2 = {deg(chain.alpha[1])})")
+    else:
+        bad.append(f"axes 2 and 3 are not parallel (alpha_2 = {deg(chain.alpha[1])}, need 0° or 180°)")
+    if chain.zero_length(chain.a[1]):
+        bad.append("the upper arm has no length (a_2 = 0 m, need a_2 != 0)")
+    else:
+        good.append(f"the upper arm has length a_2 = {fmt(chain.a[1], 'm')}")
+    return good, bad
+
+
+def recognise(chain):
+    """Is this an elbow 3R arm? Rules: n = 3, RRR, ORTHO(1), PAR(2), a2 != 0, a3 != 0."""
+    if chain.n != 3 or chain.types != "RRR":
+        return False, [f"needs 3 revolute joints (RRR), got {chain.n} joints {chain.types}"]
+    good, bad = arm_rules(chain)
+    if chain.zero_length(chain.a[2]):
+        bad.append("the forearm has no length (a_3 = 0 m, so o3 does not move with joint 3)")
+    else:
+        good.append(f"the forearm has length a_3 = {fmt(chain.a[2], 'm')}")
+    return (False, bad) if bad else (True, good)
+
+
+# ----------------------------------------------------------------------- constants
+def arm_prepare(chain, h, u):
+    """Constants of the arm problem for the point :math:`(a_3 c_3 - u s_3, a_3 s_3 + u c_3, h)` in frame 2."""
+    a1, a2, a3 = chain.a[0], chain.a[1], chain.a[2]
+    sigma = 1.0 if math.sin(chain.alpha[0]) > 0 else -1.0
+    eps = 1.0 if math.cos(chain.alpha[1]) > 0 else -1.0
+    D = chain.d[1] + eps * h
+    R3 = math.hypot(a3, u)
+    gamma = math.atan2(u, a3)
+    kup = -sigma * eps * (1.0 if a2 > 0 else -1.0)  # up <=> sign(m) * kup * S > 0
+    tol = 1e-11 * chain.scale
+    return (a1, sigma, chain.d[0], a2, eps, D, a2 * a2 + R3 * R3, 2.0 * a2, R3, gamma, kup, tol,
+            abs(a2))
+
+
+def prepare(chain):
+    """Arm constants for the point o3 (u = 0, h = d3)."""
+    return arm_prepare(chain, chain.d[2], 0.0)
+
+
+# ----------------------------------------------------------------------- scalar solver
+def arm_solve(arm, px, py, pz):
+    """All (theta1, theta2, theta3) placing the point at (px, py, pz).
+
+    Returns ``(solutions, reason)``; each solution is
+    ``(theta1, theta2, theta3, shoulder, elbow, singular)`` with ``singular`` None or text.
+    """
+    a1, sigma, d1, a2, eps, D, sumsq, two_a2, R3, gamma, kup, tol, abs_a2 = arm
+    r2 = px * px + py * py
+    m2 = r2 - D * D
+    shoulder_note = None
+    if m2 < 0.0:
+        short = abs(D) - math.sqrt(r2)
+        if short > tol:
+            return [], (f"out of reach: the target point is {fmt(short, 'm')} too close to axis 1 "
+                        f"(the lateral offset D = d2 + cos(alpha2) d3 = {fmt(D, 'm')} keeps it at least "
+                        f"|D| from the axis)")
+        m2 = 0.0
+    m = math.sqrt(m2)
+    if m <= (tol if abs(D) <= tol else NEAR * abs(D)):
+        m = 0.0
+        if abs(D) <= tol:
+            shoulder_note = "the point is on axis 1: theta1 is free"
+        else:
+            shoulder_note = "shoulder singular: the point is at distance |D| from axis 1, left and right coincide"
+    phi = math.atan2(py, px)
+    y1 = sigma * (pz - d1)
+    out = []
+    miss = None
+    for sh in (1.0, -1.0):
+        if sh < 0.0 and m == 0.0:
+            break
+        mm = sh * m
+        t1 = phi - math.atan2(-sigma * D, mm)
+        x1 = mm - a1
+        rho2 = x1 * x1 + y1 * y1
+        K = (rho2 - sumsq) / two_a2
+        S2 = (R3 - K) * (R3 + K)
+        note = shoulder_note
+        if note is not None and shoulder_note.startswith("the point"):
+            note = f"{shoulder_note}; theta1 = {fmt(t1)} rad chosen"
+        if S2 < 0.0:
+            rho = math.sqrt(rho2)
+            over = rho - (abs_a2 + R3)
+            under = abs(abs_a2 - R3) - rho
+            if max(over, under) > tol:
+                if miss is None or max(over, under) < miss[1]:
+                    miss = ("beyond the outer" if over > under else "inside the inner", max(over, under))
+                continue
+            S2 = 0.0
+        S = math.sqrt(S2)
+        elbow_note = None
+        if S <= NEAR * R3:
+            S = 0.0
+            elbow_note = "elbow singular: the arm is fully stretched or folded, elbow up and down coincide"
+        A = a2 + K
+        for el in (1.0, -1.0):
+            if el < 0.0 and S == 0.0:
+                break
+            s = el * sh * kup * S  # sign chosen so that el = +1 is "up"
+            B = eps * s
+            t3 = math.atan2(s, K) - gamma
+            t2 = math.atan2(A * y1 - B * x1, A * x1 + B * y1)
+            notes = [n for n in (note, elbow_note) if n]
+            out.append((t1, t2, t3, _SHOULDERS[sh < 0.0], _ELBOWS[el < 0.0],
+                        "; ".join(notes) if notes else None))
+    if not out:
+        where, by = miss
+        return [], f"out of reach: the target point is {fmt(by, 'm')} {where} workspace boundary"
+    return out, None
+
+
+def solve(consts, T):
+    """Candidates (theta1, theta2, theta3) for the origin of frame 3 at T[:3, 3]; rotation ignored."""
+    sols, reason = arm_solve(consts, float(T[0, 3]), float(T[1, 3]), float(T[2, 3]))
+    return [([t1, t2, t3], {"shoulder": sh, "elbow": el}, sg) for t1, t2, t3, sh, el, sg in sols], reason
+
+
+# ----------------------------------------------------------------------- batch solver
+def arm_branches():
+    """Branch order of :func:`arm_solve_batch`: (shoulder, elbow) pairs."""
+    return [(sh, el) for sh in _SHOULDERS for el in _ELBOWS]
+
+
+def arm_solve_batch(arm, px, py, pz):
+    """Vectorised :func:`arm_solve`: px, py, pz of shape (N,).
+
+    Returns ``(theta, valid)`` with theta (N, 4, 3) and valid (N, 4), branches in the order
+    of :func:`arm_branches` (right-up, right-down, left-up, left-down).
+    """
+    a1, sigma, d1, a2, eps, D, sumsq, two_a2, R3, gamma, kup, tol, abs_a2 = arm
+    N = px.shape[0]
+    r2 = px * px + py * py
+    m2 = r2 - D * D
+    reach1 = (m2 >= 0.0) | (abs(D) - np.sqrt(r2) <= tol)
+    m = np.sqrt(np.maximum(m2, 0.0))
+    shoulder_one = m <= (tol if abs(D) <= tol else NEAR * abs(D))
+    m = np.where(shoulder_one, 0.0, m)
+    phi = np.arctan2(py, px)
+    y1 = sigma * (pz - d1)
+    theta = np.full((N, 4, 3), np.nan)
+    valid = np.zeros((N, 4), dtype=bool)
+    for i, sh in enumerate((1.0, -1.0)):
+        mm = sh * m
+        t1 = phi - np.arctan2(np.full(N, -sigma * D), mm)
+        x1 = mm - a1
+        rho2 = x1 * x1 + y1 * y1
+        K = (rho2 - sumsq) / two_a2
+        S2 = (R3 - K) * (R3 + K)
+        rho = np.sqrt(rho2)
+        miss = np.maximum(rho - (abs_a2 + R3), abs(abs_a2 - R3) - rho)
+        ok = reach1 & ((S2 >= 0.0) | (miss <= tol))
+        if sh < 0.0:
+            ok &= ~shoulder_one
+        S = np.sqrt(np.maximum(S2, 0.0))
+        elbow_one = S <= NEAR * R3
+        S = np.where(elbow_one, 0.0, S)
+        A = a2 + K
+        for j, el in enumerate((1.0, -1.0)):
+            s = (el * sh * kup) * S
+            B = eps * s
+            k = 2 * i + j
+            theta[:, k, 0] = t1
+            theta[:, k, 1] = np.arctan2(A * y1 - B * x1, A * x1 + B * y1)
+            theta[:, k, 2] = np.arctan2(s, K) - gamma
+            valid[:, k] = ok if el > 0 else ok & ~elbow_one
+    theta[~valid] = np.nan
+    return theta, valid
+
+
+def solve_batch(consts, T):
+    """Vectorised :func:`solve` for T of shape (N, 4, 4): (values (N, 4, 3), valid (N, 4), branches)."""
+    T = np.asarray(T, dtype=float)
+    theta, valid = arm_solve_batch(consts, T[:, 0, 3], T[:, 1, 3], T[:, 2, 3])
+    return theta, valid, [{"shoulder": sh, "elbow": el} for sh, el in arm_branches()]

@@ -1,0 +1,148 @@
+"""Elbow arm with a spherical wrist (Puma 560, ABB, KUKA, Fanuc, Motoman): up to 8 solutions.
+
+Kinematic decoupling (Spong et al. 2020 sec. 5.3; Siciliano et al. 2009 sec. 2.12): axes
+4, 5, 6 meet in the wrist centre, so
+
+1. the wrist centre :math:`p_c = p - R\\,[a_6, d_6 \\sin\\alpha_6, d_6 \\cos\\alpha_6]^T`
+   (:func:`dhlab.ik.wrist.wrist_center`) fixes theta1..theta3 through the elbow-arm closed
+   form of :mod:`dhlab.ik.elbow`, with the wrist centre in frame 2 at
+   :math:`(a_3 c_3 - u s_3,\\, a_3 s_3 + u c_3,\\, d_3)`, :math:`u = -\\sin\\alpha_3\\, d_4`
+   (2 shoulders x 2 elbows);
+2. :math:`R^3_6 = (R^0_3)^T R` fixes theta4..theta6 (:func:`dhlab.ik.wrist.solve_wrist`,
+   2 wrists). Because axes 2 and 3 are parallel,
+   :math:`R^0_3 = R_z(\\theta_1) R_x(\\alpha_1) R_z(\\theta_2 + \\cos\\alpha_2\\, \\theta_3) R_x(\\alpha_2 + \\alpha_3)`.
+
+Rules (ik-notes sec. 2): n = 6, all revolute, ORTHO(1), PAR(2), ORTHO(3), SPH(4) (a4 = a5
+= 0, d5 = 0), ORTHO(4), ORTHO(5), a2 != 0, and a forearm :math:`\\sqrt{a_3^2 + d_4^2} \\ne 0`.
+a1, a3, d1, d2, d3, d4, a6, d6, alpha6 may be anything; any signs of the twists.
+
+Branch labels: ``shoulder`` left/right and ``elbow`` up/down as defined in
+:mod:`dhlab.ik.elbow` (for the wrist centre), ``wrist`` noflip/flip as in
+:mod:`dhlab.ik.wrist` (``noflip`` when sin theta5 > 0).
+
+>>> from dhlab import load_robot
+>>> from dhlab.ik.chain import chain_from_robot
+>>> puma = load_robot("puma560")
+>>> cands, reason = solve(prepare(chain_from_robot(puma)), puma.fk(puma.configurations["qn"]))
+>>> len(cands)
+8
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .chain import deg, fmt
+from .elbow import arm_branches, arm_prepare, arm_rules, arm_solve, arm_solve_batch
+from .wrist import rotate_back, rotated_target, solve_wrist, solve_wrist_batch, tool_offset, wrist_constants
+
+__all__ = ["NAME", "CONTROLS", "COUNT", "recognise", "prepare", "solve", "solve_batch", "wrist_rules"]
+
+NAME = "elbow-wrist-6R"
+CONTROLS = "pose"  # position and orientation
+COUNT = 8
+
+
+def wrist_rules(chain, first=4):
+    """(passed, failed) reasons for a spherical, orthogonal wrist on joints first..first+2 (1-based)."""
+    i = first
+    good, bad = [], []
+    for name, ok, text in (
+            (f"a_{i}", chain.zero_length(chain.a[i - 1]), f"a_{i} = {fmt(chain.a[i - 1], 'm')}"),
+            (f"a_{i + 1}", chain.zero_length(chain.a[i]), f"a_{i + 1} = {fmt(chain.a[i], 'm')}"),
+            (f"d_{i + 1}", chain.zero_length(chain.d[i]), f"d_{i + 1} = {fmt(chain.d[i], 'm')}")):
+        (good if ok else bad).append(
+            f"axes {i}, {i + 1}, {i + 2} meet in a point ({text})" if ok else
+            f"axes {i}, {i + 1}, {i + 2} do not meet in a point ({text}, need 0)")
+    for k in (i, i + 1):
+        if chain.ORTHO(k):
+            good.append(f"axes {k} and {k + 1} are perpendicular (alpha_{k} = {deg(chain.alpha[k - 1])})")
+        else:
+            bad.append(f"axes {k} and {k + 1} are not perpendicular (alpha_{k} = {deg(chain.alpha[k - 1])}, need ±90°)")
+    return good, bad
+
+
+def recognise(chain):
+    """Elbow arm + spherical wrist? ORTHO(1), PAR(2), ORTHO(3), SPH(4), ORTHO(4), ORTHO(5), a2 != 0."""
+    if chain.n != 6 or chain.types != "RRRRRR":
+        return False, [f"needs 6 revolute joints (RRRRRR), got {chain.n} joints {chain.types}"]
+    good, bad = arm_rules(chain)
+    if chain.ORTHO(3):
+        good.append(f"axes 3 and 4 are perpendicular (alpha_3 = {deg(chain.alpha[2])})")
+    else:
+        bad.append(f"axes 3 and 4 are not perpendicular (alpha_3 = {deg(chain.alpha[2])}, need ±90°)")
+    if chain.zero_length(math.hypot(chain.a[2], chain.d[3])):
+        bad.append("the forearm has no length (a_3 = d_4 = 0 m)")
+    g, b = wrist_rules(chain)
+    good += g
+    bad += b
+    return (False, bad) if bad else (True, good)
+
+
+def prepare(chain):
+    """Arm constants (wrist centre), wrist constants, tool offset and the constant rotations of R03."""
+    a, alpha, d = chain.a, chain.alpha, chain.d
+    arm = arm_prepare(chain, d[2] + d[3] * math.cos(alpha[2]), -math.sin(alpha[2]) * d[3])
+    eps = arm[4]
+    a23 = alpha[1] + alpha[2]
+    rot = (math.cos(alpha[0]), math.sin(alpha[0]), math.cos(a23), math.sin(a23), eps)
+    return arm, wrist_constants(alpha[3], alpha[4], alpha[5]), tool_offset(a[5], d[5], alpha[5]), rot
+
+
+def solve(consts, T):
+    """All candidates (up to 8) for the pose T (4, 4) of frame 6; see the module docstring."""
+    arm, (s, e, cb, sb), (b1, b2, b3), (ca1, sa1, ca23, sa23, eps) = consts
+    (r11, r12, r13, px), (r21, r22, r23, py), (r31, r32, r33, pz), _ = T.tolist()
+    sols, reason = arm_solve(arm, px - (r11 * b1 + r12 * b2 + r13 * b3),
+                             py - (r21 * b1 + r22 * b2 + r23 * b3),
+                             pz - (r31 * b1 + r32 * b2 + r33 * b3))
+    if not sols:
+        return [], reason.replace("target point", "wrist centre")
+    Rb = rotated_target((r11, r12, r13, r21, r22, r23, r31, r32, r33), cb, sb)
+    out = []
+    last_t1, M1 = None, None
+    for t1, t2, t3, sh, el, sg in sols:
+        if t1 != last_t1:
+            M1 = rotate_back(Rb, math.cos(t1), math.sin(t1), ca1, sa1)
+            last_t1 = t1
+        t23 = t2 + eps * t3
+        M = rotate_back(M1, math.cos(t23), math.sin(t23), ca23, sa23)
+        for t4, t5, t6, wr, wsg in solve_wrist(M, s, e):
+            note = sg if wsg is None else (wsg if sg is None else f"{sg}; {wsg}")
+            out.append(([t1, t2, t3, t4, t5, t6], {"shoulder": sh, "elbow": el, "wrist": wr}, note))
+    return out, None
+
+
+def branches():
+    """Branch order of :func:`solve_batch`: arm branches of :func:`dhlab.ik.elbow.arm_branches` x (noflip, flip)."""
+    return [{"shoulder": sh, "elbow": el, "wrist": wr} for sh, el in arm_branches() for wr in ("noflip", "flip")]
+
+
+def solve_batch(consts, T):
+    """Vectorised :func:`solve`: T (N, 4, 4) -> (values (N, 8, 6), valid (N, 8), branches)."""
+    arm, (s, e, cb, sb), b, (ca1, sa1, ca23, sa23, eps) = consts
+    T = np.asarray(T, dtype=float)
+    N = T.shape[0]
+    R = T[:, :3, :3]
+    pc = T[:, :3, 3] - R @ np.array(b)
+    arm_q, arm_ok = arm_solve_batch(arm, pc[:, 0], pc[:, 1], pc[:, 2])
+    Rrows = tuple(R[:, i, j] for i in range(3) for j in range(3))
+    Rb = rotated_target(Rrows, cb, sb)
+    values = np.full((N, 8, 6), np.nan)
+    valid = np.zeros((N, 8), dtype=bool)
+    for k in range(4):
+        t1, t2, t3 = arm_q[:, k, 0], arm_q[:, k, 1], arm_q[:, k, 2]
+        M1 = rotate_back(Rb, np.cos(t1), np.sin(t1), ca1, sa1)
+        t23 = t2 + eps * t3
+        M = rotate_back(M1, np.cos(t23), np.sin(t23), ca23, sa23)
+        wa, wb, singular = solve_wrist_batch(M, s, e)
+        noflip = np.where(singular[:, None], wa, wa if s > 0 else wb)
+        flip = wb if s > 0 else wa
+        for j, w, ok in ((0, noflip, arm_ok[:, k]), (1, flip, arm_ok[:, k] & ~singular)):
+            values[:, 2 * k + j, :3] = arm_q[:, k]
+            values[:, 2 * k + j, 3:] = w
+            valid[:, 2 * k + j] = ok
+    values[~valid] = np.nan
+    return values, valid, branches()

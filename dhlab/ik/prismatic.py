@@ -1,0 +1,240 @@
+"""Arms with prismatic joints: Cartesian PPP, cylindrical RPP and PRP. They control position.
+
+**Cartesian PPP.** With all three joints prismatic the rotation is constant and the position
+is affine in the extensions, :math:`p = p_0 + [z_0\\; z_1\\; z_2]\\, d`, so
+:math:`d = [z_0\\; z_1\\; z_2]^{-1} (p - p_0)`: one solution when the three axes are
+independent (Spong et al. 2020, Cartesian manipulator).
+
+**Cylindrical RPP** (Spong Table 3.2, generalised). Axis 2 is parallel to axis 1
+(:math:`\\epsilon_1 = \\cos\\alpha_1 = \\pm 1`) and axis 3 perpendicular to axis 2
+(:math:`s = \\sin\\alpha_2 = \\pm 1`). In the frame turned by :math:`\\theta_1`,
+
+.. math::
+    v = \\begin{bmatrix} a_1 + W c_{\\theta_2} + s d_3 s_{\\theta_2} \\\\
+        \\epsilon_1 (W s_{\\theta_2} - s d_3 c_{\\theta_2}) \\\\
+        d_1 + \\epsilon_1 (d_2 + s a_3 s_{\\theta_3}) \\end{bmatrix},
+    \\quad W = a_2 + a_3 c_{\\theta_3},
+
+so :math:`d_2` follows from z, :math:`d_3` from :math:`|v_{xy}| = \\rho = \\sqrt{x^2 + y^2}`,
+:math:`d_3 = -s a_1 s_{\\theta_2} \\pm \\sqrt{a_1^2 s_{\\theta_2}^2 - |g|^2 + \\rho^2}` with
+:math:`g = (a_1 + W c_{\\theta_2}, W s_{\\theta_2})`, and
+:math:`\\theta_1 = \\operatorname{atan2}(y, x) - \\operatorname{atan2}(v_y, v_x)`.
+For Spong's table this is :math:`\\theta_1 = \\operatorname{atan2}(-x, y)`,
+:math:`d_3 = \\rho`, :math:`d_2 = z - d_1`.
+
+**PRP.** A vertical prismatic joint, then a revolute joint about a parallel axis, then a
+prismatic joint perpendicular to it: :math:`d_1` from z, :math:`d_3 = \\pm\\sqrt{X^2 + Y^2 - W^2}`
+and :math:`\\theta_2 = \\operatorname{atan2}(Y, X) - \\operatorname{atan2}(-s d_3, W)`.
+
+Branches: ``reach: forward`` for the larger root of :math:`d_3`, ``backward`` for the
+other (usually a negative extension, dropped by the joint limits).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .chain import deg, fmt
+
+__all__ = ["CartesianPPP", "CylindricalRPP", "PRP", "VARIANTS"]
+
+ON_AXIS = 1e-12
+
+
+class CartesianPPP:
+    """cartesian-PPP: three prismatic joints with independent axes."""
+
+    NAME = "cartesian-PPP"
+    CONTROLS = "position"
+    COUNT = 1
+
+    @staticmethod
+    def _affine(chain):
+        """p0 and the matrix [z0 z1 z2] of the affine map d -> p."""
+        from ..dh import fk_chain
+
+        args = ("standard", chain.a, chain.alpha, chain.d, chain.theta, [True] * 3, np.eye(4), np.eye(4))
+        F = fk_chain(*args, [0.0, 0.0, 0.0])
+        return F[-1][:3, 3], np.column_stack([F[i][:3, 2] for i in range(3)])
+
+    @staticmethod
+    def recognise(chain):
+        if chain.types != "PPP":
+            return False, []
+        _, M = CartesianPPP._affine(chain)
+        det = float(np.linalg.det(M))
+        reasons = ["n = 3 prismatic joints: the orientation is constant and p is affine in (d1, d2, d3)"]
+        if abs(det) > 1e-9:
+            return True, reasons + [f"the joint axes z0, z1, z2 are independent (det[z0 z1 z2] = {fmt(det)})"]
+        return False, reasons + [f"the joint axes z0, z1, z2 are not independent (det = {fmt(det)}): "
+                                 "some positions cannot be reached"]
+
+    @staticmethod
+    def prepare(chain):
+        p0, M = CartesianPPP._affine(chain)
+        return p0, np.linalg.inv(M), [chain.d[i] for i in range(3)]
+
+    @staticmethod
+    def solve(consts, T):
+        p0, Minv, d0 = consts
+        d = Minv @ (T[:3, 3] - p0)
+        return [([d0[i] + float(d[i]) for i in range(3)], {}, None)], None
+
+    @staticmethod
+    def solve_batch(consts, T):
+        p0, Minv, d0 = consts
+        d = (T[:, :3, 3] - p0) @ Minv.T + np.asarray(d0)
+        return d[:, None, :], np.ones((len(T), 1), bool), [{}]
+
+
+def _rp_reasons(chain, types, par_i, ortho_i):
+    if chain.types != types:
+        return False, []
+    reasons = [f"n = 3 joints of types {types}"]
+    ok = True
+    if chain.PAR(par_i):
+        reasons.append(f"axes {par_i} and {par_i + 1} are parallel (alpha_{par_i} = {deg(chain.alpha[par_i - 1])})")
+    else:
+        ok = False
+        reasons.append(f"axes {par_i} and {par_i + 1} are not parallel (alpha_{par_i} = "
+                       f"{deg(chain.alpha[par_i - 1])}, need 0° or 180°)")
+    if chain.ORTHO(ortho_i):
+        reasons.append(f"axis {ortho_i + 1} is perpendicular to axis {ortho_i} (alpha_{ortho_i} = "
+                       f"{deg(chain.alpha[ortho_i - 1])}): the last joint slides radially")
+    else:
+        ok = False
+        reasons.append(f"axis {ortho_i + 1} is not perpendicular to axis {ortho_i} (alpha_{ortho_i} = "
+                       f"{deg(chain.alpha[ortho_i - 1])}, need ±90°)")
+    return ok, reasons
+
+
+class CylindricalRPP:
+    """cylindrical-RPP: rotate about a vertical axis, slide vertically, slide radially."""
+
+    NAME = "cylindrical-RPP"
+    CONTROLS = "position"
+    COUNT = 1
+
+    @staticmethod
+    def recognise(chain):
+        return _rp_reasons(chain, "RPP", 1, 2)
+
+    @staticmethod
+    def prepare(chain):
+        a1, a2, a3 = chain.a
+        e1, s = math.cos(chain.alpha[0]), math.sin(chain.alpha[1])
+        t2, t3 = chain.theta[1], chain.theta[2]
+        W = a2 + a3 * math.cos(t3)
+        g2 = (a1 + W * math.cos(t2)) ** 2 + (W * math.sin(t2)) ** 2
+        return (a1, e1, s, W, math.cos(t2), math.sin(t2), g2, chain.d[0], s * a3 * math.sin(t3))
+
+    @staticmethod
+    def solve(consts, T):
+        a1, e1, s, W, c2, s2, g2, d1, za3 = consts
+        x, y, z = T[0, 3], T[1, 3], T[2, 3]
+        d2 = e1 * (z - d1) - za3
+        rho2 = x * x + y * y
+        b = -s * a1 * s2
+        disc = b * b - g2 + rho2
+        if disc < 0.0:
+            r_min = math.sqrt(max(g2 - b * b, 0.0))
+            return [], (f"out of reach: the point is {fmt(math.sqrt(rho2))} m from axis 1, inside the "
+                        f"cylinder of radius {fmt(r_min)} m that the arm cannot enter")
+        root = math.sqrt(disc)
+        out = []
+        for d3, label in ((b + root, "forward"), (b - root, "backward")):
+            vx = a1 + W * c2 + s * d3 * s2
+            vy = e1 * (W * s2 - s * d3 * c2)
+            singular = None
+            if abs(vx) + abs(vy) < ON_AXIS:
+                t1 = 0.0
+                singular = "the point is on axis 1: theta1 is free (0 chosen)"
+            else:
+                t1 = math.atan2(y, x) - math.atan2(vy, vx)
+            out.append(([t1, d2, d3], {"reach": label}, singular))
+            if root == 0.0:
+                break
+        return out, None
+
+    @staticmethod
+    def solve_batch(consts, T):
+        a1, e1, s, W, c2, s2, g2, d1, za3 = consts
+        x, y, z = T[:, 0, 3], T[:, 1, 3], T[:, 2, 3]
+        d2 = e1 * (z - d1) - za3
+        b = -s * a1 * s2
+        disc = b * b - g2 + x * x + y * y
+        ok = disc >= 0.0
+        root = np.sqrt(np.where(ok, disc, 0.0))
+        d3 = np.stack([b + root, b - root], axis=1)
+        vx = a1 + W * c2 + s * d3 * s2
+        vy = e1 * (W * s2 - s * d3 * c2)
+        t1 = np.arctan2(y, x)[:, None] - np.arctan2(vy, vx)
+        values = np.stack([t1, np.repeat(d2[:, None], 2, axis=1), d3], axis=2)
+        valid = np.stack([ok, ok & (root > 0.0)], axis=1)
+        return values, valid, [{"reach": "forward"}, {"reach": "backward"}]
+
+
+class PRP:
+    """PRP: slide along axis 1, rotate about a parallel axis 2, slide perpendicular to it."""
+
+    NAME = "PRP"
+    CONTROLS = "position"
+    COUNT = 1
+
+    @staticmethod
+    def recognise(chain):
+        return _rp_reasons(chain, "PRP", 1, 2)
+
+    @staticmethod
+    def prepare(chain):
+        a1, a2, a3 = chain.a
+        e1, s = math.cos(chain.alpha[0]), math.sin(chain.alpha[1])
+        t1, t3 = chain.theta[0], chain.theta[2]
+        W = a2 + a3 * math.cos(t3)
+        Zc = chain.d[1] + s * a3 * math.sin(t3)
+        return (a1, e1, s, W, Zc, math.cos(t1), math.sin(t1))
+
+    @staticmethod
+    def solve(consts, T):
+        a1, e1, s, W, Zc, c1, s1 = consts
+        x, y, z = T[0, 3], T[1, 3], T[2, 3]
+        d1 = z - e1 * Zc
+        X = c1 * x + s1 * y - a1
+        Y = e1 * (-s1 * x + c1 * y)
+        disc = X * X + Y * Y - W * W
+        if disc < 0.0:
+            return [], (f"out of reach: the point is {fmt(math.hypot(X, Y))} m from axis 2, inside the "
+                        f"cylinder of radius {fmt(abs(W))} m that the arm cannot enter")
+        root = math.sqrt(disc)
+        out = []
+        for d3, label in ((root, "forward"), (-root, "backward")):
+            singular = None
+            if abs(X) + abs(Y) < ON_AXIS:
+                t2, singular = 0.0, "the point is on axis 2: theta2 is free (0 chosen)"
+            else:
+                t2 = math.atan2(Y, X) - math.atan2(-s * d3, W)
+            out.append(([d1, t2, d3], {"reach": label}, singular))
+            if root == 0.0:
+                break
+        return out, None
+
+    @staticmethod
+    def solve_batch(consts, T):
+        a1, e1, s, W, Zc, c1, s1 = consts
+        x, y, z = T[:, 0, 3], T[:, 1, 3], T[:, 2, 3]
+        d1 = z - e1 * Zc
+        X = c1 * x + s1 * y - a1
+        Y = e1 * (-s1 * x + c1 * y)
+        disc = X * X + Y * Y - W * W
+        ok = disc >= 0.0
+        root = np.sqrt(np.where(ok, disc, 0.0))
+        d3 = np.stack([root, -root], axis=1)
+        t2 = np.arctan2(Y, X)[:, None] - np.arctan2(-s * d3, W)
+        values = np.stack([np.repeat(d1[:, None], 2, axis=1), t2, d3], axis=2)
+        valid = np.stack([ok, ok & (root > 0.0)], axis=1)
+        return values, valid, [{"reach": "forward"}, {"reach": "backward"}]
+
+
+VARIANTS = (CartesianPPP, CylindricalRPP, PRP)

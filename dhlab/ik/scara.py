@@ -1,0 +1,142 @@
+"""SCARA arms: RRP (position) and RRPR (position and yaw).
+
+All joint axes are vertical (alpha_i in {0, pi}), so with :math:`\\epsilon_i = \\cos\\alpha_i`
+the horizontal position of the quill is a planar 2R problem and its height is linear in the
+prismatic joint (Spong et al. 2020, SCARA example; Siciliano et al. 2009 sec. 2.9.2):
+
+.. math::
+    o_3^{xy} = \\text{2R}(a_1, a_2; \\theta_1, \\theta_2), \\qquad
+    o_3^{z} = d_1 + \\epsilon_1 d_2 + \\epsilon_1 \\epsilon_2 d_3 .
+
+The end rotation is a rotation about z only:
+:math:`R = R_z(\\theta_1 + \\epsilon_1 \\theta_2 + \\epsilon_1\\epsilon_2 \\theta_3 +
+\\epsilon_1\\epsilon_2\\epsilon_3 \\theta_4)\\, R_x(\\textstyle\\sum \\alpha_i)`, which is why a
+SCARA controls the yaw and nothing else of the orientation. For RRPR the wrist point is
+:math:`o_3 = p - a_4 (\\cos\\Theta, \\sin\\Theta, 0) - \\epsilon_1\\epsilon_2\\epsilon_3 d_4 \\hat z`.
+
+Branches: ``arm: lefty`` when the elbow is counter-clockwise of the line from axis 1 to the
+quill seen from above (+z_0), as a left arm would be; ``righty`` otherwise.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .chain import fmt
+from .planar import (_best_yaw, _best_yaw_batch, _constant_rotation, _planar_reasons, elbow_label, two_link,
+                     two_link_batch)
+
+__all__ = ["ScaraRRP", "ScaraRRPR", "VARIANTS"]
+
+ARM = {"up": "lefty", "down": "righty", "straight": "straight", "folded": "folded"}
+
+
+def _recognise(chain, types):
+    if chain.types != types:
+        return False, []
+    k = len(types)
+    ok, reasons = _planar_reasons(chain, 2)
+    for i in range(2, k):
+        if chain.PAR(i):
+            reasons.append(f"axes {i} and {i + 1} are parallel (alpha_{i} = {math.degrees(chain.alpha[i - 1]):.6g}°): "
+                           "all axes vertical")
+        else:
+            ok = False
+            reasons.append(f"axes {i} and {i + 1} are not parallel (alpha_{i} = "
+                           f"{math.degrees(chain.alpha[i - 1]):.6g}°, need 0° or 180°)")
+    if chain.zero_length(chain.a[2]):
+        reasons.append("a_3 = 0: the prismatic quill moves along axis 3 without a horizontal offset")
+    else:
+        ok = False
+        reasons.append(f"a_3 = {fmt(chain.a[2])} m: dhlab's SCARA form needs a_3 = 0")
+    return ok, [f"n = {k} joints of types {types}"] + reasons
+
+
+def _heights(chain):
+    e = [math.cos(v) for v in chain.alpha]
+    return e, chain.d[0] + e[0] * chain.d[1]
+
+
+class ScaraRRP:
+    """scara-RRP: two vertical revolute axes and a vertical prismatic quill; controls position."""
+
+    NAME = "scara-RRP"
+    CONTROLS = "position"
+    COUNT = 2
+
+    @staticmethod
+    def recognise(chain):
+        return _recognise(chain, "RRP")
+
+    @staticmethod
+    def prepare(chain):
+        e, h = _heights(chain)
+        return (chain.a[0], chain.a[1], e[0], e[0] * e[1], h)
+
+    @staticmethod
+    def solve(consts, T):
+        a1, a2, e1, e12, h = consts
+        sols, reason = two_link(a1, a2, e1, T[0, 3], T[1, 3])
+        d3 = e12 * (T[2, 3] - h)
+        return [([t1, t2, d3], {"arm": ARM[e]}, s) for t1, t2, e, s in sols], reason
+
+    @staticmethod
+    def solve_batch(consts, T):
+        a1, a2, e1, e12, h = consts
+        t1, t2, ok = two_link_batch(a1, a2, e1, T[:, 0, 3], T[:, 1, 3])
+        d3 = np.repeat((e12 * (T[:, 2, 3] - h))[:, None], 2, axis=1)
+        values = np.stack([t1, t2, d3], axis=2)
+        labels = [{"arm": ARM[elbow_label(a1, a2, s)]} for s in (1.0, -1.0)]
+        return values, np.repeat(ok[:, None], 2, axis=1), labels
+
+
+class ScaraRRPR:
+    """scara-RRPR: RRP plus a roll joint about the vertical; controls position and yaw."""
+
+    NAME = "scara-RRPR"
+    CONTROLS = "xyz-yaw"
+    COUNT = 2
+
+    @staticmethod
+    def recognise(chain):
+        ok, reasons = _recognise(chain, "RRPR")
+        if ok:
+            reasons.append("target: x, y, z and the yaw about z_0; a tilted tool axis is out of reach (4 DOF)")
+        return ok, reasons
+
+    @staticmethod
+    def prepare(chain):
+        e, h = _heights(chain)
+        return (chain.a[0], chain.a[1], e[0], e[0] * e[1], e[0] * e[1] * e[2], h, chain.a[3], chain.d[3],
+                chain.theta[2], _constant_rotation(chain.alpha))
+
+    @staticmethod
+    def solve(consts, T):
+        a1, a2, e1, e12, e123, h, a4, d4, th3, C = consts
+        yaw = _best_yaw(T[:3, :3].tolist(), C)
+        x = T[0, 3] - a4 * math.cos(yaw)
+        y = T[1, 3] - a4 * math.sin(yaw)
+        z = T[2, 3] - e123 * d4
+        sols, reason = two_link(a1, a2, e1, x, y)
+        d3 = e12 * (z - h)
+        out = [([t1, t2, d3, e123 * (yaw - t1 - e1 * t2 - e12 * th3)], {"arm": ARM[e]}, s)
+               for t1, t2, e, s in sols]
+        return out, reason
+
+    @staticmethod
+    def solve_batch(consts, T):
+        a1, a2, e1, e12, e123, h, a4, d4, th3, C = consts
+        yaw = _best_yaw_batch(T[:, :3, :3], np.array(C))
+        x = T[:, 0, 3] - a4 * np.cos(yaw)
+        y = T[:, 1, 3] - a4 * np.sin(yaw)
+        t1, t2, ok = two_link_batch(a1, a2, e1, x, y)
+        d3 = np.repeat((e12 * (T[:, 2, 3] - e123 * d4 - h))[:, None], 2, axis=1)
+        t4 = e123 * (yaw[:, None] - t1 - e1 * t2 - e12 * th3)
+        values = np.stack([t1, t2, d3, t4], axis=2)
+        labels = [{"arm": ARM[elbow_label(a1, a2, s)]} for s in (1.0, -1.0)]
+        return values, np.repeat(ok[:, None], 2, axis=1), labels
+
+
+VARIANTS = (ScaraRRP, ScaraRRPR)

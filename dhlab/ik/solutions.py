@@ -1,0 +1,161 @@
+"""Result objects of inverse kinematics: one solution, a set of them, a batch."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+__all__ = ["IKSolution", "IKSolutions", "IKBatch", "NoClosedForm"]
+
+
+class NoClosedForm(ValueError):
+    """The robot's DH table matches no closed-form class. ``.reasons`` lists the failed rules."""
+
+    def __init__(self, message, reasons=()):
+        super().__init__(message)
+        self.reasons = list(reasons)
+
+
+class IKSolution:
+    """One joint vector that reaches the target.
+
+    Attributes
+    ----------
+    q : ndarray, shape (n,)
+        Joint variables (radians, metres).
+    branch : dict
+        Branch labels, e.g. ``{"shoulder": "left", "elbow": "up", "wrist": "flip"}``.
+    singular : str or None
+        At a singular pose: which joints are free and which constraint holds.
+    error : dict
+        ``{"position": metres, "orientation": radians}``: the FK residual of the part of the
+        target the geometry controls, plus ``"ignored_position"``/``"ignored_orientation"`` for
+        the part it does not (reduced-DOF robots). Computed when first asked for.
+    """
+
+    __slots__ = ("_q", "_array", "branch", "singular", "_owner", "_error")
+
+    def __init__(self, q, branch, singular, owner):
+        self._q = q  # a list of floats on the hot path; the array is made when first asked for
+        self._array = None
+        self.branch = branch
+        self.singular = singular
+        self._owner = owner
+        self._error = None
+
+    @property
+    def q(self):
+        if self._array is None:
+            self._array = np.array(self._q, dtype=float)
+        return self._array
+
+    @property
+    def error(self):
+        if self._error is None:
+            self._error = self._owner._residual(self.q)
+        return self._error
+
+    def __repr__(self):
+        deg = ", ".join(f"{v:.4f}" for v in self.q)
+        tag = " singular" if self.singular else ""
+        return f"IKSolution(q=[{deg}], branch={self.branch}{tag})"
+
+
+class IKSolutions:
+    """All closed-form solutions for one target: a sequence of :class:`IKSolution`.
+
+    ``.q`` is a (k, n) array, ``.best`` the solution nearest to ``near`` (or the first),
+    ``.reason`` says why the set is empty (or, when not empty, ``None``).
+    """
+
+    def __init__(self, robot, target, solutions, reason=None, geometry=None, notes=()):
+        self.robot = robot
+        self.target = target
+        self._solutions = solutions
+        self.reason = reason
+        self.geometry = geometry
+        self.notes = list(notes)
+
+    def __len__(self):
+        return len(self._solutions)
+
+    def __iter__(self):
+        return iter(self._solutions)
+
+    def __getitem__(self, k):
+        return self._solutions[k]
+
+    def __bool__(self):
+        return bool(self._solutions)
+
+    @property
+    def q(self):
+        if not self._solutions:
+            return np.empty((0, self.robot.n))
+        return np.array([s._q for s in self._solutions], dtype=float)
+
+    @property
+    def best(self):
+        """The first solution (the nearest to ``near`` when that was given), or None."""
+        return self._solutions[0] if self._solutions else None
+
+    @property
+    def singular(self):
+        """True when any solution lies at a singular pose."""
+        return any(s.singular for s in self._solutions)
+
+    def _residual(self, q):
+        return self.geometry.residual(self.robot, q, self.target)
+
+    def to_dataframe(self):
+        """The solutions as a pandas DataFrame: q in degrees/metres, branches and residuals."""
+        import pandas as pd
+
+        rows = []
+        for k, s in enumerate(self._solutions, start=1):
+            row = {"#": k}
+            for i, v in enumerate(s.q):
+                row[f"q{i + 1}"] = v if self.robot.is_prismatic[i] else math.degrees(v)
+            row.update(s.branch)
+            row["singular"] = bool(s.singular)
+            row["pos err (m)"] = s.error["position"]
+            row["rot err (rad)"] = s.error["orientation"]
+            rows.append(row)
+        return pd.DataFrame(rows).set_index("#") if rows else pd.DataFrame()
+
+    def __repr__(self):
+        if not self._solutions:
+            return f"<IKSolutions: none ({self.reason})>"
+        lines = [f"<IKSolutions: {len(self)} for {self.robot.name} ({self.geometry.name})"]
+        lines += [f"  {s!r}" for s in self._solutions]
+        return "\n".join(lines) + ">"
+
+
+class IKBatch:
+    """Vectorised IK results for N targets.
+
+    Attributes
+    ----------
+    q : ndarray, shape (N, m, n)
+        Solutions; NaN where a branch does not exist or violates the limits.
+    valid : ndarray of bool, shape (N, m)
+    branches : list of m dicts
+        The branch labels of each of the m slots.
+    """
+
+    def __init__(self, q, valid, branches):
+        self.q = q
+        self.valid = valid
+        self.branches = branches
+
+    @property
+    def count(self):
+        """Number of valid solutions per target, shape (N,)."""
+        return self.valid.sum(axis=1)
+
+    def __len__(self):
+        return self.q.shape[0]
+
+    def __repr__(self):
+        return f"<IKBatch: {self.q.shape[0]} targets x {self.q.shape[1]} branches, {int(self.valid.sum())} valid>"

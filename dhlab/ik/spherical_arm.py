@@ -1,0 +1,179 @@
+"""Spherical arm RRP (Siciliano et al. 2009 Table 2.3, with a shoulder offset d2).
+
+Rules: n = 3, RRP, ORTHO(1), ORTHO(2), a1 = a2 = a3 = 0. The target is the origin of frame
+3. The point sits at distance :math:`t = d_3 + h` along :math:`z_2` from the origin of frame
+2 (h = 0 here; the Stanford arm uses the same solver for its wrist centre). With
+:math:`\\sigma_i = \\sin\\alpha_i = \\pm 1`, the point is, in frame 0,
+
+.. math::
+    p = R_z(\\theta_1)\\,(\\sigma_2 t \\sin\\theta_2,\\; -\\sigma_1 d_2,\\;
+        d_1 - \\sigma_1\\sigma_2\\, t \\cos\\theta_2),
+
+so (ik-notes sec. 1, "Spherical RRP")
+
+.. math::
+    m = \\pm\\sqrt{p_x^2 + p_y^2 - d_2^2}, \\quad
+    \\theta_1 = \\operatorname{atan2}(p_y, p_x) - \\operatorname{atan2}(-\\sigma_1 d_2, m),
+
+    t = \\pm\\sqrt{m^2 + (p_z - d_1)^2}, \\quad
+    \\theta_2 = \\operatorname{atan2}(\\sigma_2 m / t,\\; -\\sigma_1\\sigma_2 (p_z - d_1) / t).
+
+Branch labels:
+
+* ``shoulder``: ``"right"`` when :math:`m > 0` (the point on the :math:`+x_1` side of axis
+  1), ``"left"`` otherwise;
+* ``d3``: ``"positive"`` when :math:`t > 0` (the prism points at the target: the
+  physical solutions) and ``"negative"`` when :math:`t < 0` (dropped by joint limits).
+
+Singular poses: the point on axis 1 (d2 = 0; theta1 free), the shoulders coinciding
+(:math:`m = 0`), the point at the origin of frame 2 (t = 0: theta2 free). Each returns one
+flagged representative.
+
+>>> from dhlab import load_robot
+>>> from dhlab.ik.chain import chain_from_robot
+>>> arm = load_robot("spherical_rrp")
+>>> cands, _ = solve(prepare(chain_from_robot(arm)), arm.fk([0.3, 0.5, 0.6]))
+>>> sorted(c[1]["d3"] for c in cands)
+['negative', 'negative', 'positive', 'positive']
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .chain import deg, fmt
+
+__all__ = ["NAME", "CONTROLS", "COUNT", "recognise", "prepare", "solve", "solve_batch",
+           "rrp_rules", "rrp_prepare", "rrp_solve", "rrp_solve_batch", "rrp_branches"]
+
+NAME = "spherical-RRP"
+CONTROLS = "position"  # of the origin of frame 3; orientation ignored
+COUNT = 2  # with d3 > 0; 4 with the d3 < 0 ones
+
+NEAR = 1e-7
+
+
+def rrp_rules(chain):
+    """(passed, failed) reasons for a spherical RRP arm on joints 1-3."""
+    good, bad = [], []
+    for k in (1, 2):
+        if chain.ORTHO(k):
+            good.append(f"axes {k} and {k + 1} are perpendicular (alpha_{k} = {deg(chain.alpha[k - 1])})")
+        else:
+            bad.append(f"axes {k} and {k + 1} are not perpendicular (alpha_{k} = {deg(chain.alpha[k - 1])}, need ±90°)")
+    for k in (1, 2, 3):
+        if chain.zero_length(chain.a[k - 1]):
+            good.append(f"a_{k} = 0 m")
+        else:
+            bad.append(f"a_{k} = {fmt(chain.a[k - 1], 'm')}, need 0 for a spherical arm")
+    return good, bad
+
+
+def recognise(chain):
+    """Spherical RRP arm? n = 3, RRP, ORTHO(1), ORTHO(2), a1 = a2 = a3 = 0."""
+    if chain.n != 3 or chain.types != "RRP":
+        return False, [f"needs joints RRP, got {chain.n} joints {chain.types}"]
+    good, bad = rrp_rules(chain)
+    return (False, bad) if bad else (True, good)
+
+
+def rrp_prepare(chain, h):
+    """Constants for the point at :math:`t = d_3 + h` along :math:`z_2`."""
+    s1 = 1.0 if math.sin(chain.alpha[0]) > 0 else -1.0
+    s2 = 1.0 if math.sin(chain.alpha[1]) > 0 else -1.0
+    return s1, s2, chain.d[0], chain.d[1], h, 1e-11 * chain.scale
+
+
+def prepare(chain):
+    return rrp_prepare(chain, 0.0)
+
+
+def rrp_solve(c, px, py, pz):
+    """All (theta1, theta2, d3) placing the point; ``(solutions, reason)``, each solution
+    ``(theta1, theta2, d3, shoulder, sign, singular)``."""
+    s1, s2, d1, d2, h, tol = c
+    r2 = px * px + py * py
+    m2 = r2 - d2 * d2
+    if m2 < 0.0:
+        short = abs(d2) - math.sqrt(r2)
+        if short > tol:
+            return [], (f"out of reach: the target point is {fmt(short, 'm')} too close to axis 1 "
+                        f"(the shoulder offset d2 = {fmt(d2, 'm')} keeps it at least |d2| from the axis)")
+        m2 = 0.0
+    m = math.sqrt(m2)
+    note = None
+    if m <= (tol if abs(d2) <= tol else NEAR * abs(d2)):
+        m = 0.0
+        note = ("the point is on axis 1: theta1 is free" if abs(d2) <= tol else
+                "shoulder singular: the point is at distance |d2| from axis 1, left and right coincide")
+    phi = math.atan2(py, px)
+    z = -s1 * s2 * (pz - d1)
+    out = []
+    for sh in (1.0, -1.0):
+        if sh < 0.0 and m == 0.0:
+            break
+        mm = sh * m
+        t1 = phi - math.atan2(-s1 * d2, mm)
+        t = math.sqrt(mm * mm + z * z)
+        notes = [note] if note else []
+        if note and note.startswith("the point"):
+            notes[0] += f"; theta1 = {fmt(t1)} rad chosen"
+        if t <= tol:
+            notes.append("the point is at the origin of frame 2 (d3 + offset = 0): theta2 is free; theta2 = 0 chosen")
+            out.append((t1, 0.0, -h, ("right", "left")[sh < 0.0], "positive", "; ".join(notes)))
+            continue
+        t2 = math.atan2(s2 * mm, z)
+        text = "; ".join(notes) if notes else None
+        out.append((t1, t2, t - h, ("right", "left")[sh < 0.0], "positive", text))
+        out.append((t1, t2 + math.pi, -t - h, ("right", "left")[sh < 0.0], "negative", text))
+    return out, None
+
+
+def solve(consts, T):
+    """Candidates (theta1, theta2, d3) for the origin of frame 3 at T[:3, 3]; rotation ignored."""
+    sols, reason = rrp_solve(consts, float(T[0, 3]), float(T[1, 3]), float(T[2, 3]))
+    return [([t1, t2, d3], {"shoulder": sh, "d3": sg}, note) for t1, t2, d3, sh, sg, note in sols], reason
+
+
+def rrp_branches():
+    """Branch order of :func:`rrp_solve_batch`."""
+    return [(sh, sg) for sh in ("right", "left") for sg in ("positive", "negative")]
+
+
+def rrp_solve_batch(c, px, py, pz):
+    """Vectorised :func:`rrp_solve`: (values (N, 4, 3), valid (N, 4)) in the order of :func:`rrp_branches`."""
+    s1, s2, d1, d2, h, tol = c
+    N = px.shape[0]
+    r2 = px * px + py * py
+    m2 = r2 - d2 * d2
+    reach = (m2 >= 0.0) | (abs(d2) - np.sqrt(r2) <= tol)
+    m = np.sqrt(np.maximum(m2, 0.0))
+    one = m <= (tol if abs(d2) <= tol else NEAR * abs(d2))
+    m = np.where(one, 0.0, m)
+    phi = np.arctan2(py, px)
+    z = -s1 * s2 * (pz - d1)
+    values = np.full((N, 4, 3), np.nan)
+    valid = np.zeros((N, 4), dtype=bool)
+    for i, sh in enumerate((1.0, -1.0)):
+        mm = sh * m
+        t1 = phi - np.arctan2(np.full(N, -s1 * d2), mm)
+        t = np.sqrt(mm * mm + z * z)
+        origin = t <= tol
+        t2 = np.where(origin, 0.0, np.arctan2(s2 * mm, z))
+        ok = reach if sh > 0 else reach & ~one
+        for j, sg in enumerate((1.0, -1.0)):
+            k = 2 * i + j
+            values[:, k, 0] = t1
+            values[:, k, 1] = t2 if sg > 0 else t2 + math.pi
+            values[:, k, 2] = sg * t - h
+            valid[:, k] = ok if sg > 0 else ok & ~origin
+    values[~valid] = np.nan
+    return values, valid
+
+
+def solve_batch(consts, T):
+    T = np.asarray(T, dtype=float)
+    values, valid = rrp_solve_batch(consts, T[:, 0, 3], T[:, 1, 3], T[:, 2, 3])
+    return values, valid, [{"shoulder": sh, "d3": sg} for sh, sg in rrp_branches()]

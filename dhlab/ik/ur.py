@@ -1,0 +1,309 @@
+"""Universal Robots family (UR3 ... UR30): three parallel axes, no spherical wrist; up to 8 solutions.
+
+Geometry (Hawkins 2013, "Analytic inverse kinematics for the Universal Robots UR-5/UR-10
+arms", rewritten in standard-DH frames; ik-notes sec. 1): axes 2, 3, 4 are parallel to
+:math:`z_1`, so every point of links 2-4 has the same coordinate along :math:`z_1`,
+:math:`D = d_2 + \\cos\\alpha_2 d_3 + \\cos\\alpha_2 \\cos\\alpha_3 d_4`, and so does
+:math:`o_5` (axis 5 is perpendicular to :math:`z_1`).
+
+1. :math:`o_5 = p - R\\,[a_6, d_6 \\sin\\alpha_6, d_6 \\cos\\alpha_6]^T`; with
+   :math:`(o_{5x}, o_{5y}) = R_z(\\theta_1)(m, -\\sigma_1 D)`, :math:`\\sigma_1 = \\sin\\alpha_1`:
+   :math:`m = \\pm\\sqrt{o_{5x}^2 + o_{5y}^2 - D^2}`,
+   :math:`\\theta_1 = \\operatorname{atan2}(o_{5y}, o_{5x}) - \\operatorname{atan2}(-\\sigma_1 D, m)`.
+2. :math:`z_1` seen from frame 6 gives theta5 and theta6: with
+   :math:`w = R_x(\\alpha_6) R^T z_1` and :math:`\\tau = \\sin(\\alpha_2+\\alpha_3+\\alpha_4)`,
+   :math:`\\tau w = (c_6 s_5,\\, -s_6 s_5,\\, -\\sin\\alpha_5\\, c_5)`, so
+   :math:`\\theta_5 = \\operatorname{atan2}(\\pm\\sqrt{w_1^2 + w_2^2},\\, -\\tau \\sin\\alpha_5\\, w_3)`,
+   :math:`\\theta_6 = \\operatorname{atan2}(-\\tau w_2 / s_5,\\, \\tau w_1 / s_5)`.
+3. Frame 4 from frames 6 and 5: :math:`z_4 = R\\,\\sin\\alpha_5 (s_6,\\, c_6 \\cos\\alpha_6,\\, -\\sin\\alpha_6 c_6)`,
+   :math:`x_4 = R\\,(c_6 c_5,\\, -\\cos\\alpha_6 s_6 c_5 + \\sin\\alpha_6 \\sin\\alpha_5 s_5,\\,
+   \\sin\\alpha_6 s_6 c_5 + \\cos\\alpha_6 \\sin\\alpha_5 s_5)`, :math:`o_4 = o_5 - d_5 z_4`.
+4. Planar 2R in frame 1 for :math:`o_4`: theta2 and :math:`\\theta_3' = \\cos\\alpha_2\\,\\theta_3`
+   (law of cosines in atan2 form), and
+   :math:`\\theta_4 = \\cos\\alpha_2 \\cos\\alpha_3 (\\varphi - \\theta_2 - \\theta_3')` with
+   :math:`\\varphi` the angle of :math:`x_4` in the :math:`x_1 y_1` plane.
+
+Everything after theta6 is computed from the chosen theta5, theta6, so a poorly conditioned
+theta6 near :math:`s_5 = 0` does not spoil the round trip.
+
+Rules: n = 6, all revolute, a1 = 0, ORTHO(1), PAR(2), PAR(3), ORTHO(4), ORTHO(5),
+a4 = a5 = 0, d5 != 0, a2 != 0, a3 != 0; d2, d3, d4, d6, a6, alpha6 may be anything.
+
+Branch labels: ``shoulder`` ``"right"`` when :math:`m > 0` (:math:`o_5` on the :math:`+x_1`
+side of axis 1); ``wrist`` ``"noflip"`` when sin theta5 > 0; ``elbow`` ``"up"`` when the
+elbow (axis 3) is above the line from axis 2 to axis 4 in the arm plane (:math:`x_1, z_0`),
+seen with :math:`o_5` in front (:math:`-\\mathrm{sign}(m)\\,\\sigma_1 a_2 a_3 \\sin\\theta_3' > 0`).
+
+Singular: :math:`|\\sin\\theta_5| < 10^{-10}` (axes 2, 3, 4, 6 parallel, theta6 free): one
+representative per arm branch, theta6 chosen to put :math:`o_4` on the line from the
+shoulder through :math:`o_5`; elbow straight and shoulders coinciding are collapsed and flagged.
+
+>>> from dhlab import load_robot
+>>> from dhlab.ik.chain import chain_from_robot
+>>> ur5 = load_robot("ur5")
+>>> cands, _ = solve(prepare(chain_from_robot(ur5)), ur5.fk([1.0, -1.5, 1.5, -1.0, -1.0, 0.5]))
+>>> len(cands)
+8
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .chain import deg, fmt
+from .wrist import SINGULAR_SIN, tool_offset
+
+__all__ = ["NAME", "CONTROLS", "COUNT", "recognise", "prepare", "solve", "solve_batch"]
+
+NAME = "ur-6R"
+CONTROLS = "pose"  # position and orientation
+COUNT = 8
+
+NEAR = 1e-6  # |sin theta3'| below this: elbow straight (the rounding of o4 through theta5, theta6 is ~1e-7)
+
+
+def recognise(chain):
+    """UR family? a1 = 0, ORTHO(1), PAR3(2), ORTHO(4), ORTHO(5), a4 = a5 = 0, d5 != 0."""
+    if chain.n != 6 or chain.types != "RRRRRR":
+        return False, [f"needs 6 revolute joints (RRRRRR), got {chain.n} joints {chain.types}"]
+    good, bad = [], []
+
+    def rule(ok, yes, no):
+        (good if ok else bad).append(yes if ok else no)
+
+    a, al, d = chain.a, chain.alpha, chain.d
+    rule(chain.ORTHO(1), f"axes 1 and 2 are perpendicular (alpha_1 = {deg(al[0])})",
+         f"axes 1 and 2 are not perpendicular (alpha_1 = {deg(al[0])}, need ±90°)")
+    rule(chain.zero_length(a[0]), "axes 1 and 2 intersect (a_1 = 0 m)",
+         f"axes 1 and 2 do not intersect (a_1 = {fmt(a[0], 'm')}, need 0)")
+    for k in (2, 3):
+        rule(chain.PAR(k), f"axes {k} and {k + 1} are parallel (alpha_{k} = {deg(al[k - 1])})",
+             f"axes {k} and {k + 1} are not parallel (alpha_{k} = {deg(al[k - 1])}, need 0° or 180°)")
+        rule(not chain.zero_length(a[k - 1]), f"link {k} has length a_{k} = {fmt(a[k - 1], 'm')}",
+             f"link {k} has no length (a_{k} = 0 m, need a_{k} != 0)")
+    for k in (4, 5):
+        rule(chain.ORTHO(k), f"axes {k} and {k + 1} are perpendicular (alpha_{k} = {deg(al[k - 1])})",
+             f"axes {k} and {k + 1} are not perpendicular (alpha_{k} = {deg(al[k - 1])}, need ±90°)")
+        rule(chain.zero_length(a[k - 1]), f"a_{k} = 0 m",
+             f"a_{k} = {fmt(a[k - 1], 'm')}, need 0")
+    rule(not chain.zero_length(d[4]), f"the wrist has an offset d_5 = {fmt(d[4], 'm')} (not spherical)",
+         "d_5 = 0 m: the wrist is spherical, not a UR wrist")
+    return (False, bad) if bad else (True, good)
+
+
+def prepare(chain):
+    a, al, d = chain.a, chain.alpha, chain.d
+    s1 = 1.0 if math.sin(al[0]) > 0 else -1.0
+    e2 = 1.0 if math.cos(al[1]) > 0 else -1.0
+    e3 = 1.0 if math.cos(al[2]) > 0 else -1.0
+    D = d[1] + e2 * d[2] + e2 * e3 * d[3]
+    tau = 1.0 if math.sin(al[1] + al[2] + al[3]) > 0 else -1.0
+    s5 = 1.0 if math.sin(al[4]) > 0 else -1.0
+    a2, a3 = a[1], a[2]
+    kup = -s1 * (1.0 if a2 * a3 > 0 else -1.0)
+    return (s1, e2, e3, D, tau, s5, math.cos(al[5]), math.sin(al[5]), d[0], a2, a3, d[4], kup,
+            tool_offset(a[5], d[5], al[5]), 1e-11 * chain.scale, (abs(a2) + abs(a3)) / 2)
+
+
+def _singular_theta6(R, c1, s1, px, py, d5, mid, sa5, ca6, sa6, sig1):
+    """theta6 putting o4 on the line from the shoulder through o5 (frame-1 plane coords px, py)."""
+    n5 = math.hypot(px, py)
+    ux, uy = (px / n5, py / n5) if n5 > 0.0 else (1.0, 0.0)
+    if abs(abs(n5 + d5) - mid) < abs(abs(n5 - d5) - mid):
+        ux, uy = -ux, -uy
+    zw = (ux * c1, ux * s1, sig1 * uy)
+    r11, r12, r13, r21, r22, r23, r31, r32, r33 = R
+    z0 = r11 * zw[0] + r21 * zw[1] + r31 * zw[2]
+    z1 = r12 * zw[0] + r22 * zw[1] + r32 * zw[2]
+    z2 = r13 * zw[0] + r23 * zw[1] + r33 * zw[2]
+    return math.atan2(sa5 * z0, sa5 * (ca6 * z1 - sa6 * z2))
+
+
+def solve(consts, T):
+    """All candidates (up to 8) for the pose T (4, 4) of frame 6; see the module docstring."""
+    sig1, e2, e3, D, tau, sa5, ca6, sa6, d1, a2, a3, d5, kup, (b1, b2, b3), tol, mid = consts
+    (r11, r12, r13, px), (r21, r22, r23, py), (r31, r32, r33, pz), _ = T.tolist()
+    ox = px - (r11 * b1 + r12 * b2 + r13 * b3)
+    oy = py - (r21 * b1 + r22 * b2 + r23 * b3)
+    oz = pz - (r31 * b1 + r32 * b2 + r33 * b3)
+    r2 = ox * ox + oy * oy
+    m2 = r2 - D * D
+    if m2 < 0.0:
+        short = abs(D) - math.sqrt(r2)
+        if short > tol:
+            return [], (f"out of reach: the wrist point o5 is {fmt(short, 'm')} too close to axis 1 "
+                        f"(the offset D = d2 + d3 + d4 = {fmt(D, 'm')} keeps it at least |D| from the axis)")
+        m2 = 0.0
+    m = math.sqrt(m2)
+    sh_note = None
+    if m <= (tol if abs(D) <= tol else NEAR * abs(D)):
+        m = 0.0
+        sh_note = ("o5 is on axis 1: theta1 is free" if abs(D) <= tol else
+                   "shoulder singular: o5 is at distance |D| from axis 1, left and right coincide")
+    phi = math.atan2(oy, ox)
+    P = 2.0 * a2 * a3
+    absP = abs(P)
+    sumsq = a2 * a2 + a3 * a3
+    out = []
+    miss = None
+    for sh in (1.0, -1.0):
+        if sh < 0.0 and m == 0.0:
+            break
+        mm = sh * m
+        t1 = phi - math.atan2(-sig1 * D, mm)
+        c1, s1 = math.cos(t1), math.sin(t1)
+        v1 = sig1 * (r11 * s1 - r21 * c1)
+        v2 = sig1 * (r12 * s1 - r22 * c1)
+        v3 = sig1 * (r13 * s1 - r23 * c1)
+        w2 = ca6 * v2 - sa6 * v3
+        w3 = sa6 * v2 + ca6 * v3
+        c5 = -tau * sa5 * w3
+        S5 = math.sqrt(v1 * v1 + w2 * w2)
+        t5 = math.atan2(S5, c5)
+        notes = [sh_note] if sh_note else []
+        if sh_note and sh_note.startswith("o5 is on"):
+            notes[0] += f"; theta1 = {fmt(t1)} rad chosen"
+        if S5 < SINGULAR_SIN:
+            t6 = _singular_theta6((r11, r12, r13, r21, r22, r23, r31, r32, r33), c1, s1, mm,
+                                  sig1 * (oz - d1), d5, mid, sa5, ca6, sa6, sig1)
+            wrists = ((t5, t6, "noflip"),)
+            notes.append("wrist singular (sin theta5 = 0): axes 2, 3, 4 and 6 are parallel, theta6 is free "
+                         f"(theta2..theta4 follow it); theta6 = {fmt(t6)} rad chosen")
+        else:
+            wrists = ((t5, math.atan2(-tau * w2, tau * v1), "noflip"),
+                      (-t5, math.atan2(tau * w2, -tau * v1), "flip"))
+        for t5, t6, wr in wrists:
+            c5, s5 = math.cos(t5), math.sin(t5)
+            c6, s6 = math.cos(t6), math.sin(t6)
+            z4a, z4b, z4c = sa5 * s6, sa5 * c6 * ca6, -sa5 * sa6 * c6
+            x4a, x4b, x4c = c6 * c5, -ca6 * s6 * c5 + sa6 * sa5 * s5, sa6 * s6 * c5 + ca6 * sa5 * s5
+            qx = ox - d5 * (r11 * z4a + r12 * z4b + r13 * z4c)
+            qy = oy - d5 * (r21 * z4a + r22 * z4b + r23 * z4c)
+            qz = oz - d5 * (r31 * z4a + r32 * z4b + r33 * z4c)
+            xx = r11 * x4a + r12 * x4b + r13 * x4c
+            xy = r21 * x4a + r22 * x4b + r23 * x4c
+            xz = r31 * x4a + r32 * x4b + r33 * x4c
+            p1x = qx * c1 + qy * s1
+            p1y = sig1 * (qz - d1)
+            phi4 = math.atan2(sig1 * xz, xx * c1 + xy * s1)
+            N = p1x * p1x + p1y * p1y - sumsq
+            S2 = (P - N) * (P + N)
+            if S2 < 0.0:
+                rho = math.sqrt(p1x * p1x + p1y * p1y)
+                by = max(rho - (abs(a2) + abs(a3)), abs(abs(a2) - abs(a3)) - rho)
+                if by > tol:
+                    if miss is None or by < miss[1]:
+                        miss = ("beyond the outer" if rho > abs(a2) else "inside the inner", by)
+                    continue
+                S2 = 0.0
+            S3 = math.sqrt(S2)
+            el_note = None
+            if S3 <= NEAR * absP:
+                S3 = 0.0
+                el_note = "elbow singular: links 2 and 3 are aligned, elbow up and down coincide"
+            c3 = N / P
+            for el in (1.0, -1.0):
+                if el < 0.0 and S3 == 0.0:
+                    break
+                s3 = el * sh * kup * S3 / absP
+                A, B = a2 + a3 * c3, a3 * s3
+                t2 = math.atan2(A * p1y - B * p1x, A * p1x + B * p1y)
+                t3p = math.atan2(s3, c3)
+                allnotes = notes + [el_note] if el_note else notes
+                out.append(([t1, t2, e2 * t3p, e2 * e3 * (phi4 - t2 - t3p), t5, t6],
+                            {"shoulder": ("right", "left")[sh < 0.0], "elbow": ("up", "down")[el < 0.0],
+                             "wrist": wr}, "; ".join(allnotes) if allnotes else None))
+    if not out:
+        where, by = miss
+        return [], f"out of reach: joint 4's axis is {fmt(by, 'm')} {where} boundary of the planar arm (links 2, 3)"
+    return out, None
+
+
+def branches():
+    """Branch order of :func:`solve_batch`: shoulder x wrist x elbow."""
+    return [{"shoulder": sh, "elbow": el, "wrist": wr}
+            for sh in ("right", "left") for wr in ("noflip", "flip") for el in ("up", "down")]
+
+
+def solve_batch(consts, T):
+    """Vectorised :func:`solve`: T (N, 4, 4) -> (values (N, 8, 6), valid (N, 8), branches)."""
+    sig1, e2, e3, D, tau, sa5, ca6, sa6, d1, a2, a3, d5, kup, b, tol, mid = consts
+    T = np.asarray(T, dtype=float)
+    N = T.shape[0]
+    R = T[:, :3, :3]
+    r11, r12, r13, r21, r22, r23, r31, r32, r33 = (R[:, i, j] for i in range(3) for j in range(3))
+    o = T[:, :3, 3] - R @ np.array(b)
+    ox, oy, oz = o[:, 0], o[:, 1], o[:, 2]
+    r2 = ox * ox + oy * oy
+    m2 = r2 - D * D
+    reach = (m2 >= 0.0) | (abs(D) - np.sqrt(r2) <= tol)
+    m = np.sqrt(np.maximum(m2, 0.0))
+    one = m <= (tol if abs(D) <= tol else NEAR * abs(D))
+    m = np.where(one, 0.0, m)
+    phi = np.arctan2(oy, ox)
+    P = 2.0 * a2 * a3
+    absP = abs(P)
+    sumsq = a2 * a2 + a3 * a3
+    values = np.full((N, 8, 6), np.nan)
+    valid = np.zeros((N, 8), dtype=bool)
+    k = 0
+    for sh in (1.0, -1.0):
+        mm = sh * m
+        t1 = phi - np.arctan2(np.full(N, -sig1 * D), mm)
+        c1, s1 = np.cos(t1), np.sin(t1)
+        v1 = sig1 * (r11 * s1 - r21 * c1)
+        v2 = sig1 * (r12 * s1 - r22 * c1)
+        v3 = sig1 * (r13 * s1 - r23 * c1)
+        w2 = ca6 * v2 - sa6 * v3
+        w3 = sa6 * v2 + ca6 * v3
+        S5 = np.sqrt(v1 * v1 + w2 * w2)
+        t5 = np.arctan2(S5, -tau * sa5 * w3)
+        singular = S5 < SINGULAR_SIN
+        ok_sh = reach if sh > 0 else reach & ~one
+        t6s = None
+        if singular.any():  # the rare singular poses: same scalar choice of theta6
+            t6s = np.zeros(N)
+            for i in np.flatnonzero(singular):
+                Ri = (r11[i], r12[i], r13[i], r21[i], r22[i], r23[i], r31[i], r32[i], r33[i])
+                t6s[i] = _singular_theta6(Ri, c1[i], s1[i], mm[i], sig1 * (oz[i] - d1), d5, mid,
+                                          sa5, ca6, sa6, sig1)
+        for wr in (1.0, -1.0):
+            t5w = wr * t5
+            t6 = np.arctan2(-wr * tau * w2, wr * tau * v1)
+            if t6s is not None and wr > 0:
+                t6 = np.where(singular, t6s, t6)
+            ok_w = ok_sh if wr > 0 else ok_sh & ~singular
+            c5, s5 = np.cos(t5w), np.sin(t5w)
+            c6, s6 = np.cos(t6), np.sin(t6)
+            z4a, z4b, z4c = sa5 * s6, sa5 * ca6 * c6, -sa5 * sa6 * c6
+            x4a, x4b, x4c = c6 * c5, -ca6 * s6 * c5 + sa6 * sa5 * s5, sa6 * s6 * c5 + ca6 * sa5 * s5
+            qx = ox - d5 * (r11 * z4a + r12 * z4b + r13 * z4c)
+            qy = oy - d5 * (r21 * z4a + r22 * z4b + r23 * z4c)
+            qz = oz - d5 * (r31 * z4a + r32 * z4b + r33 * z4c)
+            xx = r11 * x4a + r12 * x4b + r13 * x4c
+            xy = r21 * x4a + r22 * x4b + r23 * x4c
+            xz = r31 * x4a + r32 * x4b + r33 * x4c
+            p1x = qx * c1 + qy * s1
+            p1y = sig1 * (qz - d1)
+            phi4 = np.arctan2(sig1 * xz, xx * c1 + xy * s1)
+            Nn = p1x * p1x + p1y * p1y - sumsq
+            S2 = (P - Nn) * (P + Nn)
+            rho = np.sqrt(p1x * p1x + p1y * p1y)
+            by = np.maximum(rho - (abs(a2) + abs(a3)), abs(abs(a2) - abs(a3)) - rho)
+            ok = ok_w & ((S2 >= 0.0) | (by <= tol))
+            S3 = np.sqrt(np.maximum(S2, 0.0))
+            el_one = S3 <= NEAR * absP
+            S3 = np.where(el_one, 0.0, S3)
+            c3 = Nn / P
+            for el in (1.0, -1.0):
+                s3 = (el * sh * kup / absP) * S3
+                A, B = a2 + a3 * c3, a3 * s3
+                t2 = np.arctan2(A * p1y - B * p1x, A * p1x + B * p1y)
+                t3p = np.arctan2(s3, c3)
+                values[:, k] = np.stack([t1, t2, e2 * t3p, e2 * e3 * (phi4 - t2 - t3p), t5w, t6], axis=-1)
+                valid[:, k] = ok if el > 0 else ok & ~el_one
+                k += 1
+    values[~valid] = np.nan
+    return values, valid, branches()
