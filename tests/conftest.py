@@ -29,3 +29,6 @@ def joint_distance(q1, q2, is_prismatic):
     d = np.abs(np.asarray(q1) - np.asarray(q2))
     wrapped = np.abs(np.remainder(d + np.pi, 2 * np.pi) - np.pi)
     return float(np.max(np.where(is_prismatic, d, wrapped)))
+
+# Notebooks under tests/ are fixtures (e.g. for the browser test), not nbval tests.
+collect_ignore_glob = ["**/*.ipynb", "*.ipynb"]
