@@ -3,6 +3,8 @@
 #   make test  - create/reuse .venv, run the whole test suite (tests, notebooks, exercises)
 # The environment is rebuilt only when pyproject.toml changes (a stamp file).
 
+SHELL := /bin/bash
+.SHELLFLAGS := -o pipefail -c
 PYTHON ?= python3.11
 VENV   := .venv
 BIN    := $(VENV)/bin
@@ -14,8 +16,8 @@ ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
 $(STAMP): pyproject.toml
 	@command -v $(PYTHON) >/dev/null || { echo "dhlab needs $(PYTHON) (PyBullet has wheels up to CPython 3.11). Install Python 3.11, or use conda: conda env create -f environment.yml"; exit 1; }
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[dev]'
+	$(BIN)/python -m pip install --quiet --upgrade pip 2>&1 | { grep -v 'is ignored: it is neither' || true; }
+	$(BIN)/python -m pip install --quiet -e '.[dev]' 2>&1 | { grep -v 'is ignored: it is neither' || true; }
 	@touch $(STAMP)
 
 lab: $(STAMP)
@@ -30,7 +32,7 @@ browser-deps:
 	  || echo "!!!!! WARNING: could not install chromium; the browser tests in tests/browser will be SKIPPED !!!!!"; }
 
 test: $(STAMP) browser-deps
-	MPLBACKEND=Agg $(BIN)/python -m pytest -q tests notebooks --nbval-lax -p no:randomly
+	MPLBACKEND=Agg $(BIN)/python -m pytest -q tests $(wildcard notebooks/*.ipynb) --nbval-lax
 
 bench: $(STAMP)
 	@for b in benchmarks/bench_*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done

@@ -13,4 +13,4 @@ configurations:
   qz: [0, 0, 0, 0, 0, 0]
   qr: [0, 90, -90, 0, 0, 0]
   qs: [0, 0, -90, 0, 0, 0]
-  qn: [0, 45, 180, 0, 45, 0]
+  qn: [0, 45, 180, 0, 45, 0]   # Corke's nominal pose; q3 = 180 deg lies outside his +-135 deg limit (robots-reference sec. 8)

@@ -1,0 +1,99 @@
+"""``dhlab traj`` and ``dhlab line``: joint and Cartesian trajectories to CSV and PNG."""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def register(subparsers):
+    p = subparsers.add_parser("traj", help="a joint trajectory from one q to another",
+                              description="A point-to-point joint trajectory, written as CSV "
+                                          "(and plotted). Angles in degrees unless --rad.")
+    p.add_argument("robot", metavar="ROBOT")
+    p.add_argument("--from", dest="q_from", nargs="+", type=float, required=True, metavar="Q")
+    p.add_argument("--to", dest="q_to", nargs="+", type=float, required=True, metavar="Q")
+    p.add_argument("--duration", type=float, default=2.0, help="seconds (default 2)")
+    p.add_argument("--profile", choices=["quintic", "cubic", "trapezoid"], default="quintic")
+    p.add_argument("--dt", type=float, default=0.01, help="sample spacing, s (default 0.01)")
+    _outputs(p)
+    p.set_defaults(func=traj)
+
+    p = subparsers.add_parser("line", help="a straight Cartesian line, solved by IK",
+                              description="A straight end-effector line (orientation kept, or "
+                                          "--rpy), solved by closed-form IK sample by sample.")
+    p.add_argument("robot", metavar="ROBOT")
+    p.add_argument("--from-xyz", nargs=3, type=float, required=True, metavar=("X", "Y", "Z"), help="m")
+    p.add_argument("--to-xyz", nargs=3, type=float, required=True, metavar=("X", "Y", "Z"), help="m")
+    p.add_argument("--rpy", nargs=3, type=float, metavar=("R", "P", "Y"),
+                   help="end-effector roll, pitch, yaw (degrees unless --rad); default: position only")
+    p.add_argument("--near", nargs="+", type=float, metavar="Q",
+                   help="start on the IK branch nearest this q (degrees unless --rad)")
+    p.add_argument("--duration", type=float, default=2.0)
+    p.add_argument("--profile", choices=["quintic", "cubic", "trapezoid"], default="quintic")
+    p.add_argument("--dt", type=float, default=0.01)
+    _outputs(p)
+    p.set_defaults(func=line)
+
+
+def _outputs(p):
+    p.add_argument("--rad", action="store_true", help="angles in radians (default degrees)")
+    p.add_argument("--csv", metavar="OUT.csv", help="write the trajectory (SI units: rad, m, s)")
+    p.add_argument("--plot", metavar="OUT.png", help="plot joint position, velocity, acceleration")
+    p.add_argument("--plot-path", metavar="OUT.png", help="plot the 3D end-effector path")
+
+
+def _joint_input(robot, values, rad, name):
+    q = np.asarray(values, dtype=float)
+    if q.shape != (robot.n,):
+        raise ValueError(f"{name} needs {robot.n} values for {robot.name} ({robot.joint_types}), got {len(q)}")
+    if not rad:  # degrees for revolute joints; prismatic joints are always metres
+        q = np.where(robot.is_prismatic, q, np.radians(q))
+    return q
+
+
+def _write(traj, args):
+    if args.csv:
+        traj.to_csv(args.csv)
+        print(f"wrote {args.csv} ({len(traj)} samples, {traj.duration:g} s)")
+    if args.plot:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        traj.plot(args.plot)
+        print(f"wrote {args.plot}")
+    if args.plot_path:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        traj.plot_path(args.plot_path)
+        print(f"wrote {args.plot_path}")
+    if not (args.csv or args.plot or args.plot_path):
+        print(traj.to_dataframe().to_string(max_rows=12))
+    return 0
+
+
+def traj(args):
+    from .. import load_robot
+    from ..trajectory import joint_trajectory
+
+    robot = load_robot(args.robot)
+    q0 = _joint_input(robot, args.q_from, args.rad, "--from")
+    q1 = _joint_input(robot, args.q_to, args.rad, "--to")
+    tr = joint_trajectory(q0, q1, args.duration, profile=args.profile, dt=args.dt, robot=robot)
+    return _write(tr, args)
+
+
+def line(args):
+    from .. import load_robot
+    from ..transforms import pose
+    from ..trajectory import line as cartesian_line
+
+    robot = load_robot(args.robot)
+    near = None if args.near is None else _joint_input(robot, args.near, args.rad, "--near")
+    if args.rpy is None:
+        start, end = np.array(args.from_xyz), np.array(args.to_xyz)
+    else:
+        rpy = np.array(args.rpy) if args.rad else np.radians(args.rpy)
+        start, end = pose(args.from_xyz, rpy=rpy), pose(args.to_xyz, rpy=rpy)
+    tr = cartesian_line(robot, start, end, args.duration, profile=args.profile, dt=args.dt, q0=near)
+    return _write(tr, args)
