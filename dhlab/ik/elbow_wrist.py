@@ -36,7 +36,7 @@ import numpy as np
 
 from .chain import deg, fmt
 from .elbow import arm_branches, arm_prepare, arm_rules, arm_solve, arm_solve_batch
-from .wrist import rotate_back, rotated_target, solve_wrist, solve_wrist_batch, tool_offset, wrist_constants
+from .wrist import in_blocks, rotate_back, rotation_rows, rotated_target, solve_wrist, solve_wrist_batch, tool_offset, wrist_constants
 
 __all__ = ["NAME", "CONTROLS", "COUNT", "recognise", "prepare", "solve", "solve_batch", "wrist_rules"]
 
@@ -121,15 +121,19 @@ def branches():
 
 
 def solve_batch(consts, T):
-    """Vectorised :func:`solve`: T (N, 4, 4) -> (values (N, 8, 6), valid (N, 8), branches)."""
+    """Vectorised :func:`solve` (run in blocks of 2048 poses)."""
+    return in_blocks(_solve_block, consts, T)
+
+
+def _solve_block(consts, T):
+    """One block of :func:`solve_batch`: T (N, 4, 4) -> (values (N, 8, 6), valid (N, 8), branches)."""
     arm, (s, e, cb, sb), b, (ca1, sa1, ca23, sa23, eps) = consts
     T = np.asarray(T, dtype=float)
     N = T.shape[0]
     R = T[:, :3, :3]
     pc = T[:, :3, 3] - R @ np.array(b)
     arm_q, arm_ok = arm_solve_batch(arm, pc[:, 0], pc[:, 1], pc[:, 2])
-    Rrows = tuple(R[:, i, j] for i in range(3) for j in range(3))
-    Rb = rotated_target(Rrows, cb, sb)
+    Rb = rotated_target(rotation_rows(T), cb, sb)
     values = np.full((N, 8, 6), np.nan)
     valid = np.zeros((N, 8), dtype=bool)
     for k in range(4):

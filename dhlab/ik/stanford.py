@@ -34,7 +34,7 @@ import numpy as np
 from .chain import fmt
 from .elbow_wrist import wrist_rules
 from .spherical_arm import rrp_branches, rrp_prepare, rrp_rules, rrp_solve, rrp_solve_batch
-from .wrist import rotate_back, rotated_target, solve_wrist, solve_wrist_batch, tool_offset, wrist_constants
+from .wrist import in_blocks, rotate_back, rotation_rows, rotated_target, solve_wrist, solve_wrist_batch, tool_offset, wrist_constants
 
 __all__ = ["NAME", "CONTROLS", "COUNT", "recognise", "prepare", "solve", "solve_batch"]
 
@@ -89,14 +89,19 @@ def solve(consts, T):
 
 
 def solve_batch(consts, T):
-    """Vectorised :func:`solve`: (values (N, 8, 6), valid (N, 8), branches)."""
+    """Vectorised :func:`solve` (run in blocks of 2048 poses)."""
+    return in_blocks(_solve_block, consts, T)
+
+
+def _solve_block(consts, T):
+    """One block of :func:`solve_batch`: (values (N, 8, 6), valid (N, 8), branches)."""
     arm, (s, e, cb, sb), b, (ca1, sa1, ca2, sa2, c3, s3, ca3, sa3) = consts
     T = np.asarray(T, dtype=float)
     N = T.shape[0]
     R = T[:, :3, :3]
     pc = T[:, :3, 3] - R @ np.array(b)
     arm_q, arm_ok = rrp_solve_batch(arm, pc[:, 0], pc[:, 1], pc[:, 2])
-    Rb = rotated_target(tuple(R[:, i, j] for i in range(3) for j in range(3)), cb, sb)
+    Rb = rotated_target(rotation_rows(T), cb, sb)
     values = np.full((N, 8, 6), np.nan)
     valid = np.zeros((N, 8), dtype=bool)
     for k in range(4):

@@ -53,7 +53,7 @@ import math
 import numpy as np
 
 from .chain import deg, fmt
-from .wrist import SINGULAR_SIN, tool_offset
+from .wrist import SINGULAR_SIN, in_blocks, rotation_rows, tool_offset
 
 __all__ = ["NAME", "CONTROLS", "COUNT", "recognise", "prepare", "solve", "solve_batch"]
 
@@ -228,12 +228,17 @@ def branches():
 
 
 def solve_batch(consts, T):
-    """Vectorised :func:`solve`: T (N, 4, 4) -> (values (N, 8, 6), valid (N, 8), branches)."""
+    """Vectorised :func:`solve` (run in blocks of 2048 poses)."""
+    return in_blocks(_solve_block, consts, T)
+
+
+def _solve_block(consts, T):
+    """One block of :func:`solve_batch`: T (N, 4, 4) -> (values (N, 8, 6), valid (N, 8), branches)."""
     sig1, e2, e3, D, tau, sa5, ca6, sa6, d1, a2, a3, d5, kup, b, tol, mid = consts
     T = np.asarray(T, dtype=float)
     N = T.shape[0]
     R = T[:, :3, :3]
-    r11, r12, r13, r21, r22, r23, r31, r32, r33 = (R[:, i, j] for i in range(3) for j in range(3))
+    r11, r12, r13, r21, r22, r23, r31, r32, r33 = rotation_rows(T)
     o = T[:, :3, 3] - R @ np.array(b)
     ox, oy, oz = o[:, 0], o[:, 1], o[:, 2]
     r2 = ox * ox + oy * oy

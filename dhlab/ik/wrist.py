@@ -54,7 +54,7 @@ import numpy as np
 
 from .chain import fmt
 
-__all__ = ["SINGULAR_SIN", "tool_offset", "wrist_center", "wrist_constants", "rotate_back",
+__all__ = ["SINGULAR_SIN", "in_blocks", "rotation_rows", "tool_offset", "wrist_center", "wrist_constants", "rotate_back",
            "solve_wrist", "solve_wrist_batch"]
 
 SINGULAR_SIN = 1e-10  # |sin theta5| below this: the wrist is treated as exactly singular
@@ -152,6 +152,20 @@ def solve_wrist(m, s, e):
     first, second = ("noflip", "flip") if s > 0 else ("flip", "noflip")
     return [(t4, s * beta, e * gamma, first, None),
             (t4 + _PI, -s * beta, e * (gamma + _PI), second, None)]
+
+
+def rotation_rows(T):
+    """The 9 rotation entries of T (N, 4, 4), row by row, as contiguous arrays of shape (N,)."""
+    return tuple(np.ascontiguousarray(T[:, :3, :3].reshape(-1, 9).T))
+
+
+def in_blocks(block_solver, consts, T, block=2048):
+    """Run a batch solver on blocks of poses so its working arrays stay in cache; same result."""
+    T = np.asarray(T, dtype=float)
+    if T.shape[0] <= block:
+        return block_solver(consts, T)
+    parts = [block_solver(consts, T[i:i + block]) for i in range(0, T.shape[0], block)]
+    return (np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts]), parts[0][2])
 
 
 def solve_wrist_batch(m, s, e):

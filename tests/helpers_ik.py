@@ -1,0 +1,59 @@
+"""Shared helpers for the closed-form IK solver tests: targets in chain frame and round-trip checks."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from dhlab.ik.chain import normalise
+from dhlab.transforms import inv_transform, rotation_error
+
+TOL = 1e-9
+
+
+def chain_and_fk(robot):
+    """(chain, fk) where fk(q) is the pose of the last DH frame with base and tool folded out."""
+    std = robot.to_standard()
+    chain, base, tool = normalise(robot)
+    Bi, Ei = inv_transform(base), inv_transform(tool)
+
+    def fk(q):
+        """Works for q of shape (n,) and (N, n)."""
+        return Bi @ std.fk(q) @ Ei
+
+    return chain, std, fk
+
+
+def joint_q(std, values):
+    """Joint variables q from the full DH values a solver returns (offsets subtracted)."""
+    v = np.asarray(values, dtype=float)
+    return np.where(std.is_prismatic, v - std.d, v - std.theta)
+
+
+def full_values(std, q):
+    """Full DH values (theta incl. offset, d incl. offset) of joint vector(s) q."""
+    q = np.asarray(q, dtype=float)
+    return np.where(std.is_prismatic, q + std.d, q + std.theta)
+
+
+def angle_diff(std, a, b):
+    """a - b with revolute entries wrapped to (-pi, pi]."""
+    d = np.asarray(a, dtype=float) - np.asarray(b, dtype=float)
+    return np.where(std.is_prismatic, d, (d + np.pi) % (2 * np.pi) - np.pi)
+
+
+def residual(std, fk, values, T, position_only=False):
+    """FK residual of one candidate: max(position error in m, rotation error in rad)."""
+    T2 = fk(joint_q(std, values))
+    err = float(np.abs(T2[:3, 3] - T[:3, 3]).max())
+    if not position_only:
+        err = max(err, float(rotation_error(T2[:3, :3], T[:3, :3])))
+    return err
+
+
+def random_q(std, rng, N):
+    """N joint vectors uniform in the limits (revolute limits clipped to +-pi)."""
+    lo, hi = std.limits[:, 0].copy(), std.limits[:, 1].copy()
+    rev = ~std.is_prismatic
+    lo[rev] = np.maximum(lo[rev], -np.pi)
+    hi[rev] = np.minimum(hi[rev], np.pi)
+    return rng.uniform(lo, hi, (N, std.n))
