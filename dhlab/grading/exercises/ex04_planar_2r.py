@@ -1,0 +1,108 @@
+"""Exercise 4: planar 2R inverse kinematics, both elbows (Spong et al. 2020 sec. 5.x; ik-notes sec. 1).
+
+The reference is the grader's own closed form below, independent of ``dhlab.ik`` (the tests
+check that the two agree when ``dhlab.ik`` provides the planar solver). The student's code
+runs with dhlab's solvers disabled.
+
+.. math::
+    c_2 = \\frac{x^2 + y^2 - a_1^2 - a_2^2}{2 a_1 a_2}, \\quad
+    q_2 = \\operatorname{atan2}(\\pm\\sqrt{1 - c_2^2}, c_2), \\quad
+    q_1 = \\operatorname{atan2}(y, x) - \\operatorname{atan2}(a_2 s_2, a_1 + a_2 c_2)
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .._exercise import (Case, Exercise, Task, compare_optional_solution, compare_scalar,
+                         compare_solution_set, unique_solutions)
+
+NAME = "ex04_planar_2r"
+A1, A2 = 1.0, 0.7
+REACH_TOL = 1e-9
+
+
+def cos_q2(x, y):
+    return (x * x + y * y - A1 * A1 - A2 * A2) / (2 * A1 * A2)
+
+
+def ik_2r(x, y):
+    """All solutions ``[[q1, q2], ...]``: 2, 1 at the boundary (deduplicated by the comparison), [] out of reach."""
+    c2 = cos_q2(x, y)
+    if abs(c2) > 1 + REACH_TOL:
+        return []
+    c2 = min(1.0, max(-1.0, c2))
+    out = []
+    for s2 in (math.sqrt(1 - c2 * c2), -math.sqrt(1 - c2 * c2)):
+        out.append([math.atan2(y, x) - math.atan2(A2 * s2, A1 + A2 * c2), math.atan2(s2, c2)])
+    return unique_solutions(out, [True, True])
+
+
+def elbow(q) -> str:
+    """``"down"`` when sin q2 >= 0, ``"up"`` otherwise (the notebook's convention)."""
+    return "down" if math.sin(q[1]) >= 0 else "up"
+
+
+def fk(q):
+    return np.array([A1 * math.cos(q[0]) + A2 * math.cos(q[0] + q[1]),
+                     A1 * math.sin(q[0]) + A2 * math.sin(q[0] + q[1])])
+
+
+def _targets(rng):
+    """(x, y, label) targets: random reachable ones and every edge case."""
+    out = []
+    for _ in range(24):
+        q = rng.uniform(-math.pi, math.pi, 2)
+        out.append((*fk(q), ""))
+    for r in rng.uniform(A1 + A2 + 0.01, 3.0, 3):
+        phi = rng.uniform(-math.pi, math.pi)
+        out.append((r * math.cos(phi), r * math.sin(phi), "unreachable: farther than a1 + a2"))
+    for r in [0.0, *rng.uniform(0.0, A1 - A2 - 0.01, 2)]:
+        phi = rng.uniform(-math.pi, math.pi)
+        out.append((r * math.cos(phi), r * math.sin(phi), "unreachable: closer than a1 - a2"))
+    for q2, what in ((0.0, "arm straight (singular): one solution"), (math.pi, "arm folded (singular): one solution")):
+        for _ in range(2):
+            out.append((*fk([rng.uniform(-math.pi, math.pi), q2]), what))
+    return out
+
+
+def _cos_cases(rng):
+    return [Case((float(x), float(y)), cos_q2(x, y), label=lab, show=f"x = {x:.6f}, y = {y:.6f}")
+            for x, y, lab in _targets(rng)]
+
+
+def _ik_cases(rng):
+    cases = []
+    for x, y, lab in _targets(rng):
+        hint = ("|c2| > 1 means out of reach: return []" if lab.startswith("unreachable")
+                else "clip c2 to [-1, 1] before the square root" if "singular" in lab
+                else "use atan2, never acos/asin alone, and return both signs of s2")
+        cases.append(Case((float(x), float(y)), ik_2r(x, y), label=lab, show=f"x = {x:.6f}, y = {y:.6f}", hint=hint))
+    return cases
+
+
+def _branch_cases(rng):
+    cases = []
+    for x, y, lab in _targets(rng)[::2]:
+        side = str(rng.choice(["up", "down"]))
+        sols = [q for q in ik_2r(x, y) if elbow(q) == side or lab.startswith("arm")]
+        cases.append(Case((float(x), float(y), side), sols[0] if sols else None, label=lab,
+                          show=f"x = {x:.6f}, y = {y:.6f}, elbow = {side!r}",
+                          hint="clip c2 to [-1, 1]; here sin q2 = 0 and both elbows are the same solution: 'up' "
+                          "is sin q2 <= 0 and 'down' is sin q2 >= 0, both include 0" if "singular" in lab
+                          else "elbow 'down' has sin q2 >= 0, 'up' has sin q2 <= 0; None when out of reach"))
+    return cases
+
+
+EXERCISE = Exercise(
+    id="ex04", title="Planar 2R inverse kinematics, both elbows", notebook=NAME, disable=("ik",),
+    tasks=[
+        Task("cos_q2", 2, "the law of cosines for c2", _cos_cases, compare_scalar(1e-9),
+             hint="c2 = (x^2 + y^2 - a1^2 - a2^2) / (2 a1 a2), with a1 = 1.0, a2 = 0.7"),
+        Task("ik_2r", 6, "every solution, [] when out of reach", _ik_cases,
+             compare_solution_set([True, True], name=lambda q: f"elbow {elbow(q)}")),
+        Task("ik_2r_elbow", 2, "the solution of one elbow, None when out of reach", _branch_cases,
+             compare_optional_solution([True, True])),
+    ])

@@ -1,0 +1,93 @@
+"""Exercise 7: the spherical wrist: the wrist centre and ZYZ Euler angles
+(Siciliano et al. 2009 sec. 2.4.2 and 2.12.5; Spong et al. 2020 sec. 5.x, kinematic decoupling).
+
+.. math::
+    p_c = p - d_6 R \\hat z, \\qquad
+    \\varphi = \\operatorname{atan2}(r_{23}, r_{13}),\\;
+    \\vartheta = \\operatorname{atan2}(\\sqrt{r_{13}^2 + r_{23}^2}, r_{33}),\\;
+    \\psi = \\operatorname{atan2}(r_{32}, -r_{31})
+
+and the second solution with :math:`-\\sqrt{\\cdot}`. For the Puma 560 (alpha4 = +90 deg,
+alpha5 = -90 deg) :math:`R_6^3 = R_z(q_4) R_y(-q_5) R_z(q_6)` (ik-notes sec. 1), so
+:math:`(q_4, q_5, q_6) = (\\varphi, -\\vartheta, \\psi)`. The reference is the grader's closed form.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ... import transforms as tf
+from ...robot import load_robot
+from .._exercise import Case, Exercise, Task, compare_array, compare_solution_set, fmt
+
+NAME = "ex07_spherical_wrist"
+SINGULAR = 1e-9
+
+
+def zyz_angles(R):
+    """Both ZYZ solutions ``[[phi, theta, psi], ...]``; one (psi = 0) when sin theta = 0."""
+    R = np.asarray(R, dtype=float)
+    st = math.hypot(R[0, 2], R[1, 2])
+    if st < SINGULAR:
+        if R[2, 2] > 0:
+            return [[math.atan2(R[1, 0], R[0, 0]), 0.0, 0.0]]
+        return [[math.atan2(-R[0, 1], -R[0, 0]), math.pi, 0.0]]
+    return [[math.atan2(R[1, 2], R[0, 2]), math.atan2(st, R[2, 2]), math.atan2(R[2, 1], -R[2, 0])],
+            [math.atan2(-R[1, 2], -R[0, 2]), math.atan2(-st, R[2, 2]), math.atan2(-R[2, 1], R[2, 0])]]
+
+
+def puma_wrist(R, q123):
+    """Both wrist solutions ``[[q4, q5, q6], ...]`` of the Puma 560 for orientation R and arm joints q123."""
+    puma = load_robot("puma560")
+    R03 = puma.frames(np.r_[q123, 0.0, 0.0, 0.0])[3, :3, :3]
+    return [[phi, -theta, psi] for phi, theta, psi in zyz_angles(R03.T @ np.asarray(R, dtype=float))]
+
+
+def _wc_cases(rng):
+    out = []
+    for i in range(20):
+        T = tf.pose(xyz=rng.uniform(-1, 1, 3), R=tf.random_rotation(rng))
+        d6 = 0.0 if i == 0 else float(rng.uniform(0.05, 0.3))
+        out.append(Case((T, d6), T[:3, 3] - d6 * T[:3, 2], label="d6 = 0" if i == 0 else "",
+                        show=f"T = {fmt(T)}, d6 = {d6:.4f}"))
+    return out
+
+
+def _zyz_cases(rng):
+    Rs = [(tf.random_rotation(rng), "") for _ in range(25)]
+    Rs += [(tf.rotz(rng.uniform(-math.pi, math.pi)), "theta = 0 (singular): one solution, psi = 0")
+           for _ in range(2)]
+    Rs += [(tf.rotz(rng.uniform(-math.pi, math.pi)) @ tf.roty(math.pi), "theta = pi (singular): one solution, psi = 0")
+           for _ in range(2)]
+    Rs += [(tf.matrix_from_zyz([0.3, 1e-3, -0.5]), "theta small but not singular: two solutions")]
+    hints = {False: "two solutions: theta in (0, pi) and its mirror with -sqrt(r13^2 + r23^2); use atan2 everywhere",
+             True: "when sqrt(r13^2 + r23^2) < 1e-9 only phi +- psi is defined: set psi = 0 and return one solution"}
+    return [Case((R,), zyz_angles(R), label=lab, show=f"R = {fmt(R)}", hint=hints["(singular)" in lab])
+            for R, lab in Rs]
+
+
+def _wrist_cases(rng):
+    puma = load_robot("puma560")
+    out = []
+    for i in range(20):
+        q = rng.uniform(-math.pi, math.pi, 6)
+        if i < 2:
+            q[4] = 0.0
+        R = puma.fk(q)[:3, :3]
+        out.append(Case((R, q[:3]), puma_wrist(R, q[:3]), label="q5 = 0 (wrist singular)" if i < 2 else "",
+                        show=f"R = {fmt(R)}, q123 = {fmt(q[:3])}",
+                        hint="R36 = R03^T R with R03 from puma.frames; for the Puma (alpha4 = +90 deg) "
+                             "R36 = Rz(q4) Ry(-q5) Rz(q6), so q5 = -theta"))
+    return out
+
+
+EXERCISE = Exercise(
+    id="ex07", title="The spherical wrist: ZYZ angles and the wrist centre", notebook=NAME, disable=("ik", "zyz"),
+    tasks=[
+        Task("wrist_center", 3, "the wrist centre p_c = p - d6 R z", _wc_cases, compare_array((3,)),
+             hint="the approach vector z is the third column of R"),
+        Task("zyz_angles", 4, "both ZYZ Euler-angle solutions", _zyz_cases, compare_solution_set([True] * 3)),
+        Task("puma_wrist", 3, "the Puma 560 wrist joints q4, q5, q6", _wrist_cases, compare_solution_set([True] * 3)),
+    ])
