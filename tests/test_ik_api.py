@@ -207,3 +207,17 @@ def test_modified_and_standard_puma_give_the_same_end_effector_solutions(rng):
         assert len(a) == len(b)
         for s in a:
             assert min(joint_distance(s.q, t.q, mdh.is_prismatic) for t in b) < 1e-9
+
+
+def test_none_lists_only_classes_of_the_same_joint_types_and_pieper(rng):
+    r = dhlab.Robot.from_dh([0.3] * 6, [0.5] * 6, [0.2] * 6, [0] * 6)
+    text = " ".join(r.geometry.reasons)
+    assert "spherical-RRP" not in text and "stanford-6R" not in text  # other joint types are not listed
+    assert "not elbow-wrist-6R" in text and "not ur-6R" in text
+    assert "no closed form" in r.geometry.reasons[-1]
+    puma = dhlab.load_robot("puma560")
+    spec_alpha = puma.alpha.copy()
+    spec_alpha[1] = 0.4  # axes 2 and 3 no longer parallel: not an elbow arm, but the wrist is still spherical
+    odd = dhlab.Robot.from_dh(puma.a, spec_alpha, puma.d, puma.theta)
+    assert odd.geometry.name == "none"
+    assert "Pieper" in odd.geometry.reasons[-1] and "4, 5, 6" in odd.geometry.reasons[-1]

@@ -102,6 +102,11 @@ class Geometry:
         return residual(self, robot, q, target)
 
 
+def _only_wrong_types(reasons):
+    """A class whose joint count or types differ is not worth listing among the failed rules."""
+    return len(reasons) == 1 and reasons[0].startswith("needs ")
+
+
 def classify(robot) -> Geometry:
     """Recognise the closed-form class of a robot's DH table.
 
@@ -119,10 +124,29 @@ def classify(robot) -> Geometry:
         ok, reasons = mod.recognise(chain)
         if ok:
             return Geometry(mod.NAME, reasons, failed, mod, chain, mod.prepare(chain), base, tool)
-        if reasons:
+        if reasons and not _only_wrong_types(reasons):
             failed[mod.NAME] = reasons
     if failed:
         reasons = [f"not {name}: {'; '.join(why)}" for name, why in failed.items()]
     else:
         reasons = [f"no closed-form class in dhlab has {chain.n} joints of types {chain.types}"]
+    reasons += _pieper_note(chain)
     return Geometry("none", reasons, failed, None, chain, None, base, tool)
+
+
+def _pieper_note(chain):
+    """For a 6-joint arm dhlab cannot solve: say whether Pieper's condition still promises a closed form."""
+    if chain.n != 6:
+        return []
+    notes = []
+    for i in range(1, 5):
+        if chain.SPH(i):
+            notes.append(f"axes {i}, {i + 1}, {i + 2} meet in a point (Pieper's condition): a closed form exists "
+                         "(e.g. IK-Geo's subproblems), but it is not one of dhlab's textbook classes")
+        elif chain.types[i - 1:i + 2] == "RRR" and chain.PAR3(i):
+            notes.append(f"axes {i}, {i + 1}, {i + 2} are parallel (Pieper's condition): a closed form exists, "
+                         "but it is not one of dhlab's textbook classes")
+    if not notes:
+        notes.append("no three consecutive axes meet in a point or are parallel: a general 6R has up to 16 "
+                     "solutions and no closed form (Raghavan-Roth, Manocha-Canny)")
+    return notes
