@@ -5,7 +5,7 @@ Load a robot, compute forward kinematics, solve inverse kinematics in closed for
 >>> import dhlab
 >>> puma = dhlab.load_robot("puma560")
 >>> T = puma.fk(puma.configurations["qn"])
->>> len(puma.ik(T))
+>>> len(puma.ik(T, limits=False))  # all 8 closed-form solutions; q3 = 180° of qn is outside the limits
 8
 
 ``import dhlab`` stays light: numpy and the standard library only. pandas, sympy,

@@ -8,7 +8,7 @@ import pytest
 import dhlab
 from dhlab import transforms as tf
 
-from conftest import ROBOT_NAMES, joint_distance, random_q
+from support import ROBOT_NAMES, joint_distance, random_q
 
 PI = math.pi
 

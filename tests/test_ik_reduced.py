@@ -15,7 +15,7 @@ from hypothesis import strategies as st
 import dhlab
 from dhlab import transforms as tf
 
-from conftest import joint_distance, random_q
+from support import joint_distance, random_q
 
 PI = math.pi
 REDUCED = ["planar_2r", "planar_3r", "cartesian_ppp", "cylindrical_rpp", "scara", "scara_rrp"]
@@ -255,3 +255,14 @@ def test_hypothesis_random_cartesian_tables(a, al, d, th, modified):
         assert robot.geometry.name in ("cartesian-PPP", "none")
         return
     _check_class(robot, "cartesian-PPP", np.random.default_rng(4))
+
+
+def test_planar_and_scara_need_two_link_lengths():
+    no_a2 = dhlab.Robot.from_dh([1.0, 0.0], [0, 0], [0, 0], [0, 0])
+    assert no_a2.geometry.name == "none"
+    assert any("a_2 = 0" in r for r in no_a2.geometry.reasons)
+    cobra = dhlab.load_robot("scara")
+    spec = cobra.to_spec()
+    spec["joints"][1]["a"] = 0
+    assert dhlab.Robot(spec).geometry.name == "none"
+    assert any("link 2 has length" in r for r in cobra.geometry.reasons)

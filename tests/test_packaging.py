@@ -5,7 +5,7 @@ import tomllib
 
 import yaml
 
-from conftest import ROOT
+from support import ROOT
 
 # conda-forge package names that differ from PyPI's
 CONDA_NAMES = {"meshcat": "meshcat-python"}

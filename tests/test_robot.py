@@ -11,7 +11,7 @@ import pytest
 import dhlab
 from dhlab import transforms as tf
 
-from conftest import ROBOT_NAMES, ROOT, random_q
+from support import ROBOT_NAMES, ROOT, random_q
 
 PI = math.pi
 

@@ -4,7 +4,7 @@
 >>> puma = dhlab.load_robot("puma560")
 >>> puma.geometry.name
 'elbow-wrist-6R'
->>> len(puma.ik(puma.fk(puma.configurations["qn"])))
+>>> len(puma.ik(puma.fk(puma.configurations["qn"]), limits=False))
 8
 
 One module per geometry (``planar``, ``prismatic``, ``scara``, ``spherical_arm``,

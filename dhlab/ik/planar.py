@@ -31,7 +31,7 @@ import numpy as np
 
 from .chain import deg, fmt
 
-__all__ = ["two_link", "two_link_batch", "elbow_label", "Planar2R", "Planar3R", "VARIANTS"]
+__all__ = ["Rules", "two_link", "two_link_batch", "elbow_label", "Planar2R", "Planar3R", "VARIANTS"]
 
 STRETCH_TOL = 1e-12  # |c2| within this of 1 counts as the stretched / folded elbow
 
@@ -110,22 +110,33 @@ def two_link_batch(a1, a2, eps, x, y):
     return t1, t2, ok
 
 
-def _planar_reasons(chain, k):
-    ok, reasons = True, []
+class Rules:
+    """Collects the rules a table passes and fails; ``result()`` gives the reasons to show:
+    every rule when all pass, only the failed ones otherwise."""
+
+    def __init__(self, *facts):
+        self.passed, self.failed = list(facts), []
+
+    def check(self, ok, yes, no):
+        (self.passed if ok else self.failed).append(yes if ok else no)
+        return ok
+
+    def note(self, text):
+        self.passed.append(text)
+
+    def result(self):
+        return (not self.failed), (self.failed or self.passed)
+
+
+def _planar_rules(rules, chain, k):
     for i in range(1, k):
-        if chain.PAR(i):
-            reasons.append(f"axes {i} and {i + 1} are parallel (alpha_{i} = {deg(chain.alpha[i - 1])}, sin = 0)")
-        else:
-            ok = False
-            reasons.append(f"axes {i} and {i + 1} are not parallel (alpha_{i} = {deg(chain.alpha[i - 1])}, "
-                           "need 0° or 180°)")
-    for i in range(1, k):
-        if chain.zero_length(chain.a[i - 1]):
-            ok = False
-            reasons.append(f"link {i} has no length (a_{i} = 0): the arm needs a_{i} != 0 in its plane")
-        else:
-            reasons.append(f"link {i} has length a_{i} = {fmt(chain.a[i - 1])} m in the plane")
-    return ok, reasons
+        rules.check(chain.PAR(i), f"axes {i} and {i + 1} are parallel (alpha_{i} = {deg(chain.alpha[i - 1])})",
+                    f"axes {i} and {i + 1} are not parallel (alpha_{i} = {deg(chain.alpha[i - 1])}, need 0° or 180°)")
+    for i in (1, 2):  # the two links of the 2R core need a length
+        rules.check(not chain.zero_length(chain.a[i - 1]),
+                    f"link {i} has length a_{i} = {fmt(chain.a[i - 1])} m in the plane",
+                    f"link {i} has no length (a_{i} = 0): the arm needs a_{i} != 0 in its plane")
+    return rules
 
 
 def _best_yaw(R, C):
@@ -160,9 +171,9 @@ class Planar2R:
     def recognise(chain):
         if chain.types != "RR":
             return False, []
-        ok, reasons = _planar_reasons(chain, 2)
-        return ok, ["n = 2 revolute joints"] + reasons + (["target: x, y of the end point (z and orientation "
-                                                            "follow from them)"] if ok else [])
+        rules = _planar_rules(Rules("n = 2 revolute joints"), chain, 2)
+        rules.note("target: x, y of the end point (z and orientation follow from them)")
+        return rules.result()
 
     @staticmethod
     def prepare(chain):
@@ -194,11 +205,11 @@ class Planar3R:
     def recognise(chain):
         if chain.types != "RRR":
             return False, []
-        ok, reasons = _planar_reasons(chain, 3)
-        if ok and chain.zero_length(chain.a[2]):
-            reasons.append("a_3 = 0: the end point sits on axis 3 (phi is still controlled)")
-        return ok, ["n = 3 revolute joints"] + reasons + (["target: x, y and the angle phi of x_3 in the "
-                                                           "plane"] if ok else [])
+        rules = _planar_rules(Rules("n = 3 revolute joints"), chain, 3)
+        if chain.zero_length(chain.a[2]):
+            rules.note("a_3 = 0: the end point sits on axis 3 (phi is still controlled)")
+        rules.note("target: x, y and the angle phi of x_3 in the plane")
+        return rules.result()
 
     @staticmethod
     def prepare(chain):

@@ -37,6 +37,7 @@ import math
 import numpy as np
 
 from .chain import deg, fmt
+from .planar import Rules
 
 __all__ = ["CartesianPPP", "CylindricalRPP", "PRP", "VARIANTS"]
 
@@ -92,22 +93,17 @@ class CartesianPPP:
 def _rp_reasons(chain, types, par_i, ortho_i):
     if chain.types != types:
         return False, []
-    reasons = [f"n = 3 joints of types {types}"]
-    ok = True
-    if chain.PAR(par_i):
-        reasons.append(f"axes {par_i} and {par_i + 1} are parallel (alpha_{par_i} = {deg(chain.alpha[par_i - 1])})")
-    else:
-        ok = False
-        reasons.append(f"axes {par_i} and {par_i + 1} are not parallel (alpha_{par_i} = "
-                       f"{deg(chain.alpha[par_i - 1])}, need 0° or 180°)")
-    if chain.ORTHO(ortho_i):
-        reasons.append(f"axis {ortho_i + 1} is perpendicular to axis {ortho_i} (alpha_{ortho_i} = "
-                       f"{deg(chain.alpha[ortho_i - 1])}): the last joint slides radially")
-    else:
-        ok = False
-        reasons.append(f"axis {ortho_i + 1} is not perpendicular to axis {ortho_i} (alpha_{ortho_i} = "
-                       f"{deg(chain.alpha[ortho_i - 1])}, need ±90°)")
-    return ok, reasons
+    rules = Rules(f"n = 3 joints of types {types}")
+    rules.check(chain.PAR(par_i),
+                f"axes {par_i} and {par_i + 1} are parallel (alpha_{par_i} = {deg(chain.alpha[par_i - 1])})",
+                f"axes {par_i} and {par_i + 1} are not parallel (alpha_{par_i} = {deg(chain.alpha[par_i - 1])}, "
+                "need 0° or 180°)")
+    rules.check(chain.ORTHO(ortho_i),
+                f"axis {ortho_i + 1} is perpendicular to axis {ortho_i} (alpha_{ortho_i} = "
+                f"{deg(chain.alpha[ortho_i - 1])}): the last joint slides radially",
+                f"axis {ortho_i + 1} is not perpendicular to axis {ortho_i} (alpha_{ortho_i} = "
+                f"{deg(chain.alpha[ortho_i - 1])}, need ±90°)")
+    return rules.result()
 
 
 class CylindricalRPP:

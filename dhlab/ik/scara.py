@@ -24,8 +24,8 @@ import math
 
 import numpy as np
 
-from .chain import fmt
-from .planar import (_best_yaw, _best_yaw_batch, _constant_rotation, _planar_reasons, elbow_label, two_link,
+from .chain import deg, fmt
+from .planar import (Rules, _best_yaw, _best_yaw_batch, _constant_rotation, _planar_rules, elbow_label, two_link,
                      two_link_batch)
 
 __all__ = ["ScaraRRP", "ScaraRRPR", "VARIANTS"]
@@ -35,23 +35,17 @@ ARM = {"up": "lefty", "down": "righty", "straight": "straight", "folded": "folde
 
 def _recognise(chain, types):
     if chain.types != types:
-        return False, []
+        return None
     k = len(types)
-    ok, reasons = _planar_reasons(chain, 2)
+    rules = _planar_rules(Rules(f"n = {k} joints of types {types}"), chain, 2)
     for i in range(2, k):
-        if chain.PAR(i):
-            reasons.append(f"axes {i} and {i + 1} are parallel (alpha_{i} = {math.degrees(chain.alpha[i - 1]):.6g}°): "
-                           "all axes vertical")
-        else:
-            ok = False
-            reasons.append(f"axes {i} and {i + 1} are not parallel (alpha_{i} = "
-                           f"{math.degrees(chain.alpha[i - 1]):.6g}°, need 0° or 180°)")
-    if chain.zero_length(chain.a[2]):
-        reasons.append("a_3 = 0: the prismatic quill moves along axis 3 without a horizontal offset")
-    else:
-        ok = False
-        reasons.append(f"a_3 = {fmt(chain.a[2])} m: dhlab's SCARA form needs a_3 = 0")
-    return ok, [f"n = {k} joints of types {types}"] + reasons
+        rules.check(chain.PAR(i), f"axes {i} and {i + 1} are parallel (alpha_{i} = {deg(chain.alpha[i - 1])}): "
+                    "all axes vertical",
+                    f"axes {i} and {i + 1} are not parallel (alpha_{i} = {deg(chain.alpha[i - 1])}, need 0° or 180°)")
+    rules.check(chain.zero_length(chain.a[2]),
+                "a_3 = 0: the prismatic quill moves along axis 3 without a horizontal offset",
+                f"a_3 = {fmt(chain.a[2])} m: dhlab's SCARA form needs a_3 = 0")
+    return rules
 
 
 def _heights(chain):
@@ -68,7 +62,8 @@ class ScaraRRP:
 
     @staticmethod
     def recognise(chain):
-        return _recognise(chain, "RRP")
+        rules = _recognise(chain, "RRP")
+        return rules.result() if rules else (False, [])
 
     @staticmethod
     def prepare(chain):
@@ -101,10 +96,11 @@ class ScaraRRPR:
 
     @staticmethod
     def recognise(chain):
-        ok, reasons = _recognise(chain, "RRPR")
-        if ok:
-            reasons.append("target: x, y, z and the yaw about z_0; a tilted tool axis is out of reach (4 DOF)")
-        return ok, reasons
+        rules = _recognise(chain, "RRPR")
+        if not rules:
+            return False, []
+        rules.note("target: x, y, z and the yaw about z_0; a tilted tool axis is out of reach (4 DOF)")
+        return rules.result()
 
     @staticmethod
     def prepare(chain):
