@@ -37,9 +37,36 @@ TIME_STEP = 1.0 / 240.0  # PyBullet's default step, s
 
 
 def _pybullet():
-    import pybullet
+    """Import pybullet once, without the "pybullet build time" banner it prints on stdout.
 
+    The banner comes from C code, so Python's sys.stdout cannot catch it: file descriptor 1
+    is pointed at /dev/null for the duration of the first import.
+    """
+    import sys
+
+    if "pybullet" in sys.modules:
+        return sys.modules["pybullet"]
+    sys.stdout.flush()
+    saved = os.dup(1)
+    try:
+        with open(os.devnull, "w") as devnull:
+            os.dup2(devnull.fileno(), 1)
+            import pybullet
+
+            _flush_c_stdout()  # the banner sits in C's stdio buffer until flushed
+    finally:
+        os.dup2(saved, 1)
+        os.close(saved)
     return pybullet
+
+
+def _flush_c_stdout():
+    try:
+        import ctypes
+
+        ctypes.CDLL(None).fflush(None)
+    except (OSError, AttributeError):
+        pass
 
 
 class Simulation:
