@@ -1,0 +1,37 @@
+"""Seeing the robot: matplotlib pictures, a live meshcat view, a self-contained HTML page.
+
+- :func:`plot_robot`, :func:`plot_workspace`, :func:`plot_path` draw static matplotlib
+  pictures (they always work, and are stored in notebooks);
+- :class:`View` draws the robot from its DH table in meshcat and follows ``view.show(q)``;
+- :func:`configure` picks how a View is displayed in a notebook (live IFrame or static page).
+
+Nothing heavy is imported until it is used: ``import dhlab.viz`` imports neither matplotlib
+nor meshcat (PEP 562 module ``__getattr__``).
+"""
+
+from __future__ import annotations
+
+import importlib
+
+__all__ = ["plot_robot", "plot_workspace", "plot_path", "View", "configure", "display_mode"]
+
+_WHERE = {
+    "plot_robot": "matplotlib_plots",
+    "plot_workspace": "matplotlib_plots",
+    "plot_path": "matplotlib_plots",
+    "View": "meshcat_view",
+    "configure": "_display",
+    "display_mode": "_display",
+}
+
+
+def __getattr__(name):
+    if name in _WHERE:
+        value = getattr(importlib.import_module(f"{__name__}.{_WHERE[name]}"), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(list(globals()) + __all__)

@@ -1,0 +1,415 @@
+"""ipywidgets panels: joint sliders, an IK panel and a DH-row explorer.
+
+Every callback is a plain module-level function of arrays and numbers (``q_from_sliders``,
+``end_effector_readout``, ``ik_request``, ``ik_choices``, ``dh_row_transform``...), so the
+tests exercise them without a browser; the panels only wire them to widgets.
+
+``running_as_notebook`` is True in a live Jupyter kernel and False under pytest/nbval (or
+when ``DHLAB_TESTING`` is set): interactive loops such as :func:`play` end by themselves
+under test.
+
+>>> import dhlab
+>>> robot = dhlab.load_robot("planar_2r")
+>>> q_from_sliders(robot, [90.0, -90.0]).round(4).tolist()
+[1.5708, -1.5708]
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import os
+import time
+
+import numpy as np
+
+from .transforms import rpy_from_matrix
+
+__all__ = ["joint_sliders", "ik_panel", "dh_explorer", "play", "running_as_notebook",
+           "slider_specs", "q_from_sliders", "sliders_from_q", "end_effector_readout", "on_joints",
+           "ik_request", "ik_choices", "ik_status", "dh_row_transform", "dh_row_text"]
+
+log = logging.getLogger(__name__)
+
+
+def _running_as_notebook() -> bool:
+    if os.environ.get("DHLAB_TESTING") or os.environ.get("PYTEST_CURRENT_TEST"):
+        return False
+    try:
+        from IPython import get_ipython
+    except ImportError:
+        return False
+    ip = get_ipython()
+    return ip is not None and hasattr(ip, "kernel")
+
+
+running_as_notebook = _running_as_notebook()
+
+COORDS = {  # position sliders of the IK panel: (label, unit) per coordinate system
+    "cartesian": (("x", "m"), ("y", "m"), ("z", "m")),
+    "cylindrical": (("rho", "m"), ("phi", "deg"), ("z", "m")),
+    "spherical": (("r", "m"), ("theta", "deg"), ("phi", "deg")),
+}
+
+
+# ------------------------------------------------------------------ joint sliders
+def slider_specs(robot):
+    """One slider per joint: dicts with description, min, max, step, value and unit.
+
+    Revolute joints are in degrees, prismatic joints in metres, both within the joint limits.
+    """
+    specs = []
+    q0 = robot.configurations.get("qz")
+    if q0 is None or not robot.within_limits(q0):
+        q0 = robot.limits.mean(axis=1)
+    for i, (lo, hi) in enumerate(robot.limits):
+        prismatic = bool(robot.is_prismatic[i])
+        k = 1.0 if prismatic else 180.0 / math.pi
+        specs.append({"description": f"{'d' if prismatic else 'θ'}{i + 1} ({'m' if prismatic else 'deg'})",
+                      "min": lo * k, "max": hi * k, "value": q0[i] * k,
+                      "step": (hi - lo) / 200.0 if prismatic else 1.0,
+                      "unit": "m" if prismatic else "deg"})
+    return specs
+
+
+def q_from_sliders(robot, values):
+    """Joint vector q (radians, metres), shape (n,), from slider values (degrees, metres)."""
+    v = np.asarray(values, dtype=float)
+    if v.shape != (robot.n,):
+        raise ValueError(f"{robot.name} has {robot.n} joints; got {v.size} slider values")
+    return np.where(robot.is_prismatic, v, np.radians(v))
+
+
+def sliders_from_q(robot, q):
+    """Slider values (degrees, metres) from q (radians, metres), shape (n,)."""
+    q = robot.check_q(q)
+    return np.where(robot.is_prismatic, q, np.degrees(q))
+
+
+def end_effector_readout(robot, q):
+    """The end-effector position (m) and roll-pitch-yaw (deg) at q, as one line of text.
+
+    RPY is :math:`R = R_z(\\text{yaw}) R_y(\\text{pitch}) R_x(\\text{roll})` (dhlab.transforms).
+    """
+    T = robot.fk(q)
+    x, y, z = T[:3, 3]
+    r, p, w = np.degrees(rpy_from_matrix(T[:3, :3]))
+    return (f"end effector: x = {x:.3f} m, y = {y:.3f} m, z = {z:.3f} m | "
+            f"roll = {r:.1f}°, pitch = {p:.1f}°, yaw = {w:.1f}°")
+
+
+def on_joints(robot, values, view=None):
+    """Slider callback: move the view (if any) to the sliders' q; returns (q, readout)."""
+    q = q_from_sliders(robot, values)
+    if view is not None:
+        view.show(q)
+    return q, end_effector_readout(robot, q)
+
+
+def draw_matplotlib(robot, q, out):
+    """Redraw the matplotlib picture of the robot at q in an ipywidgets Output."""
+    import matplotlib.pyplot as plt
+    from IPython.display import display
+
+    from .viz import plot_robot
+
+    with out:
+        out.clear_output(wait=True)
+        ax = plot_robot(robot, q)
+        display(ax.figure)
+        plt.close(ax.figure)
+
+
+def joint_sliders(robot, view=None):
+    """One slider per joint, with a live end-effector readout.
+
+    The sliders drive a meshcat :class:`dhlab.viz.View` when given, else a matplotlib
+    picture. With a static view (remote hubs, see :func:`dhlab.viz.configure`) the picture
+    updates when the slider is released.
+
+    Returns
+    -------
+    ipywidgets.VBox with attributes ``sliders`` (list) and ``readout`` (HTML).
+    """
+    import ipywidgets as w
+
+    static = view is not None and view.mode == "static"
+    sliders = [w.FloatSlider(min=s["min"], max=s["max"], step=s["step"], value=s["value"],
+                             description=s["description"], continuous_update=not static,
+                             readout_format=".3f" if s["unit"] == "m" else ".1f",
+                             style={"description_width": "70px"}, layout=w.Layout(width="420px"))
+               for s in slider_specs(robot)]
+    readout = w.HTML()
+    out = w.Output() if view is None else None
+
+    def update(_change=None):
+        q, text = on_joints(robot, [s.value for s in sliders], view)
+        readout.value = f"<code>{text}</code>"
+        if out is not None:
+            draw_matplotlib(robot, q, out)
+
+    for s in sliders:
+        s.observe(update, names="value")
+    update()
+    picture = view.widget() if view is not None else out
+    panel = w.VBox([w.HTML(f"<b>{robot.name}</b>: joint sliders"), *sliders, readout, picture])
+    panel.sliders, panel.readout = sliders, readout
+    return panel
+
+
+# ----------------------------------------------------------------------- IK panel
+def ik_request(coords, p1, p2, p3, roll, pitch, yaw):
+    """Keyword arguments for ``robot.ik`` from the panel's sliders (angles in degrees).
+
+    >>> ik_request("cylindrical", 0.5, 90, 0.2, 0, 0, 0)["position"].round(4).tolist()
+    [0.5, 1.5708, 0.2]
+    """
+    if coords not in COORDS:
+        raise ValueError(f"coords must be one of {', '.join(COORDS)}; got {coords!r}")
+    pos = [p1, p2, p3]
+    for k, (_, unit) in enumerate(COORDS[coords]):
+        if unit == "deg":
+            pos[k] = math.radians(pos[k])
+    return {"position": np.array(pos, dtype=float), "rpy": np.radians([roll, pitch, yaw]), "coords": coords}
+
+
+def _branch_label(branch):
+    return ", ".join(f"{k} {v}" for k, v in (branch or {}).items()) or "unique"
+
+
+def ik_choices(solutions):
+    """Dropdown options [(label, index)]: one per solution, labelled by its branch."""
+    opts = []
+    for k, s in enumerate(solutions):
+        label = f"{k + 1}: {_branch_label(s.branch)}"
+        if getattr(s, "singular", None):
+            label += " (singular)"
+        opts.append((label, k))
+    return opts
+
+
+def ik_status(solutions):
+    """One line for the panel: how many solutions, or "unreachable" with the reason."""
+    if len(solutions) == 0:
+        return f"unreachable: {getattr(solutions, 'reason', None) or 'no solution'}"
+    return f"{len(solutions)} solution{'s' if len(solutions) != 1 else ''}"
+
+
+def ik_table(robot, solutions):
+    """The solutions as an HTML table: branch and joint values (deg, m)."""
+    if len(solutions) == 0:
+        return ""
+    head = "".join(f"<th>q{i + 1}</th>" for i in range(robot.n))
+    rows = []
+    for k, s in enumerate(solutions):
+        v = sliders_from_q(robot, s.q)
+        cells = "".join(f"<td>{x:.1f}</td>" if not p else f"<td>{x:.3f}</td>"
+                        for x, p in zip(v, robot.is_prismatic))
+        rows.append(f"<tr><td>{k + 1}</td><td>{_branch_label(s.branch)}</td>{cells}</tr>")
+    return (f"<table class='dhlab-ik'><tr><th>#</th><th>branch</th>{head}</tr>"
+            + "".join(rows) + "</table>")
+
+
+def on_target(robot, request, view=None):
+    """IK callback: solve for the target, mark it in the view; returns the solutions."""
+    solutions = robot.ik(**request)
+    if view is not None:
+        from .transforms import cartesian_from_cylindrical, cartesian_from_spherical, matrix_from_rpy
+
+        p = request["position"]
+        p = {"cartesian": p, "cylindrical": cartesian_from_cylindrical(p),
+             "spherical": cartesian_from_spherical(p)}[request["coords"]]
+        T = np.eye(4)
+        T[:3, :3], T[:3, 3] = matrix_from_rpy(request["rpy"]), p
+        view.set_target(T)
+    return solutions
+
+
+def on_branch(solutions, index, view=None):
+    """Branch callback: move the view to solution ``index``; returns its q (or None)."""
+    if index is None or len(solutions) == 0:
+        return None
+    q = solutions[int(index)].q
+    if view is not None:
+        view.show(q)
+    return q
+
+
+def _default_target(robot):
+    q = robot.configurations.get("qn")
+    if q is None or not robot.within_limits(q):
+        q = robot.limits.mean(axis=1)
+    T = robot.fk(q)
+    return T[:3, 3], np.degrees(rpy_from_matrix(T[:3, :3]))
+
+
+def ik_panel(robot, view=None, coords="cartesian"):
+    """Sliders for a target position (Cartesian, cylindrical or spherical) and orientation (RPY).
+
+    Lists every IK solution with its branch; a dropdown picks the branch and the robot moves
+    to it; an unreachable target is shown plainly, with the reason.
+
+    Returns
+    -------
+    ipywidgets.VBox with attributes ``position``, ``orientation`` (slider lists), ``coords``,
+    ``status``, ``table`` and ``branch`` widgets, and ``solutions`` (the last result).
+    """
+    import ipywidgets as w
+
+    from .transforms import cylindrical_from_cartesian, spherical_from_cartesian
+    from .viz._geometry import robot_scale
+
+    L = robot_scale(robot)
+    xyz, rpy = _default_target(robot)
+    coord_box = w.ToggleButtons(options=list(COORDS), value=coords, description="position")
+    pos = [w.FloatSlider(description="", step=0.005, continuous_update=False, readout_format=".3f",
+                         layout=w.Layout(width="420px")) for _ in range(3)]
+    rot = [w.FloatSlider(min=-180, max=180, step=1, value=float(v), description=f"{n} (deg)",
+                         continuous_update=False, layout=w.Layout(width="420px"))
+           for n, v in zip(("roll", "pitch", "yaw"), rpy)]
+    status, table = w.HTML(), w.HTML()
+    branch = w.Dropdown(description="branch", options=[], layout=w.Layout(width="420px"))
+    panel = w.VBox()
+
+    def set_coords(system, p):
+        values = {"cartesian": p, "cylindrical": cylindrical_from_cartesian(p),
+                  "spherical": spherical_from_cartesian(p)}[system]
+        for s, (name, unit), v in zip(pos, COORDS[system], values):
+            lo, hi = (-180.0, 180.0) if unit == "deg" else (-1.2 * L, 1.2 * L)
+            if name in ("rho", "r"):
+                lo = 0.0
+            with s.hold_trait_notifications():
+                s.min, s.max = -1e9, 1e9
+                s.value = float(np.degrees(v)) if unit == "deg" else float(v)
+                s.min, s.max = lo, hi
+            s.description = f"{name} ({unit})"
+
+    def solve(_change=None):
+        req = ik_request(coord_box.value, *[s.value for s in pos], *[s.value for s in rot])
+        sols = on_target(robot, req, view)
+        panel.solutions = sols
+        ok = len(sols) > 0
+        color = "#2ca02c" if ok else "#d62728"
+        status.value = f"<b style='color:{color}'>{ik_status(sols)}</b>"
+        table.value = ik_table(robot, sols)
+        branch.options = ik_choices(sols)
+        branch.value = 0 if ok else None
+        on_branch(sols, branch.value, view)
+
+    def change_coords(change):
+        from .transforms import cartesian_from_cylindrical, cartesian_from_spherical
+
+        old = ik_request(change["old"], *[s.value for s in pos], 0, 0, 0)["position"]
+        p = {"cartesian": old, "cylindrical": cartesian_from_cylindrical(old),
+             "spherical": cartesian_from_spherical(old)}[change["old"]]
+        set_coords(change["new"], p)
+        solve()
+
+    set_coords(coords, xyz)
+    for s in pos + rot:
+        s.observe(solve, names="value")
+    coord_box.observe(change_coords, names="value")
+    branch.observe(lambda ch: on_branch(panel.solutions, ch["new"], view), names="value")
+    panel.children = [w.HTML(f"<b>{robot.name}</b>: inverse kinematics"), coord_box, *pos, *rot,
+                      status, branch, table] + ([view.widget()] if view is not None else [])
+    panel.position, panel.orientation, panel.coords = pos, rot, coord_box
+    panel.status, panel.table, panel.branch = status, table, branch
+    solve()
+    return panel
+
+
+# -------------------------------------------------------------------- DH explorer
+def dh_row_transform(a, alpha, d, theta, convention="standard"):
+    """The link transform of one DH row, lengths in m and angles in degrees, shape (4, 4).
+
+    Standard: :math:`A = R_z(\\theta) T_z(d) T_x(a) R_x(\\alpha)` (Spong et al. 2020 eq. 3.10);
+    modified: :math:`A = R_x(\\alpha) T_x(a) R_z(\\theta) T_z(d)` (Craig 2005 eq. 3.6).
+
+    >>> dh_row_transform(1, 0, 0, 90)[:3, 3].round(6).tolist()
+    [0.0, 1.0, 0.0]
+    """
+    from .dh import modified_link, standard_link
+
+    link = {"standard": standard_link, "modified": modified_link}.get(convention)
+    if link is None:
+        raise ValueError(f"convention must be 'standard' or 'modified'; got {convention!r}")
+    return np.asarray(link(float(a), math.radians(alpha), float(d), math.radians(theta)), dtype=float)
+
+
+def dh_row_text(a, alpha, d, theta, convention="standard"):
+    """The transform of frame i+1 in frame i as an HTML table (4 decimals)."""
+    A = dh_row_transform(a, alpha, d, theta, convention)
+    rows = "".join("<tr>" + "".join(f"<td>{v: .4f}</td>" for v in row) + "</tr>" for row in A)
+    name = "A_{i+1}" if convention == "standard" else "{}^{i}T_{i+1}"
+    return f"<div><code>{name}</code> ({convention} DH)<table class='dhlab-dh'>{rows}</table></div>"
+
+
+def dh_explorer_figure(a, alpha, d, theta, convention="standard", ax=None):
+    """Draw frame i (at the origin) and frame i+1 (moved by one DH row), with the steps."""
+    from .viz.matplotlib_plots import _new_axes3d, _set_equal, draw_triad
+
+    ax = _new_axes3d(ax)
+    A = dh_row_transform(a, alpha, d, theta, convention)
+    L = max(1.0, abs(a) + abs(d))
+    tips = [draw_triad(ax, np.eye(4), 0.35 * L, "i"), draw_triad(ax, A, 0.35 * L, "i+1")]
+    # the intermediate point: after d along z_i (standard) or after a along x_i (modified)
+    mid = (dh_row_transform(0, 0, d, theta, "standard") if convention == "standard"
+           else dh_row_transform(a, alpha, 0, 0, "modified"))[:3, 3]
+    path = np.array([np.zeros(3), mid, A[:3, 3]])
+    ax.plot(*path.T, color="#555555", linestyle="--", linewidth=1.5)
+    _set_equal(ax, np.concatenate(tips + [path]))
+    ax.set_title(f"a = {a:.2f} m, α = {alpha:.0f}°, d = {d:.2f} m, θ = {theta:.0f}° ({convention})", fontsize=10)
+    return ax
+
+
+def dh_explorer(convention="standard"):
+    """Sliders for one DH row's a, alpha, d, theta: see how frame i moves to frame i+1."""
+    import ipywidgets as w
+    import matplotlib.pyplot as plt
+    from IPython.display import display
+
+    sl = {
+        "a": w.FloatSlider(min=-1, max=1, step=0.05, value=0.5, description="a (m)"),
+        "alpha": w.FloatSlider(min=-180, max=180, step=5, value=90, description="α (deg)"),
+        "d": w.FloatSlider(min=-1, max=1, step=0.05, value=0.3, description="d (m)"),
+        "theta": w.FloatSlider(min=-180, max=180, step=5, value=30, description="θ (deg)"),
+    }
+    conv = w.ToggleButtons(options=["standard", "modified"], value=convention, description="DH")
+    matrix, out = w.HTML(), w.Output()
+
+    def update(_change=None):
+        v = {k: s.value for k, s in sl.items()}
+        matrix.value = dh_row_text(**v, convention=conv.value)
+        with out:
+            out.clear_output(wait=True)
+            ax = dh_explorer_figure(**v, convention=conv.value)
+            display(ax.figure)
+            plt.close(ax.figure)
+
+    for s in [*sl.values(), conv]:
+        s.observe(update, names="value")
+    update()
+    panel = w.HBox([w.VBox([conv, *sl.values(), matrix]), out])
+    panel.sliders, panel.convention, panel.matrix = sl, conv, matrix
+    return panel
+
+
+# --------------------------------------------------------------------------- loops
+def play(view, Q, fps=30.0, repeat=1):
+    """Play joint vectors Q (N, n) in a view by calling ``view.show`` at ``fps``.
+
+    Under test (``running_as_notebook`` False) it shows the last configuration only, at once.
+    Returns the number of frames shown. (For a browser-side animation use ``view.animate``.)
+    """
+    Q = np.asarray(getattr(Q, "q", Q), dtype=float)
+    if not running_as_notebook:
+        view.show(Q[-1])
+        return 1
+    shown = 0
+    for _ in range(int(repeat)):
+        for q in Q:
+            t0 = time.perf_counter()
+            view.show(q)
+            shown += 1
+            time.sleep(max(0.0, 1.0 / fps - (time.perf_counter() - t0)))
+    return shown

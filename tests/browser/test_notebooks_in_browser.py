@@ -1,0 +1,139 @@
+"""Run notebooks in JupyterLab in a real (headless) Chromium and look at what a student sees.
+
+For every notebook: run all cells, then no cell shows an error. For the viz demo also: the
+sliders render, the meshcat canvas is not blank, moving a joint slider changes the canvas,
+and the IK panel lists solutions. Screenshots go to ``artifacts/browser/``.
+"""
+
+from __future__ import annotations
+
+import io
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+
+
+HERE = Path(__file__).resolve().parent
+REPO = HERE.parents[1]
+ARTIFACTS = REPO / "artifacts" / "browser"  # gitignored
+CANDIDATES = [HERE / "viz_demo.ipynb", REPO / "notebooks" / "02_dh_convention.ipynb",
+              REPO / "notebooks" / "04_planar_arms.ipynb"]
+NOTEBOOKS = [p for p in CANDIDATES if p.exists()]
+
+RUN_TIMEOUT_MS = 90_000
+
+
+def _pixels(png: bytes) -> np.ndarray:
+    from PIL import Image
+
+    return np.asarray(Image.open(io.BytesIO(png)).convert("RGB"), dtype=np.int16)
+
+
+def _open_and_run(page, url, token, root, notebook):
+    shutil.copy(notebook, root / notebook.name)
+    # a workspace of its own (reset), so no tab of an earlier notebook is restored
+    page.goto(f"{url}/lab/workspaces/{notebook.stem}/tree/{notebook.name}?reset&token={token}")
+    page.wait_for_selector(".jp-Notebook .jp-Cell", timeout=60_000)
+    page.wait_for_function("() => window.jupyterapp && window.jupyterapp.shell.currentWidget"
+                           " && window.jupyterapp.shell.currentWidget.sessionContext"
+                           " && window.jupyterapp.shell.currentWidget.sessionContext.session"
+                           " && window.jupyterapp.shell.currentWidget.sessionContext.session.kernel"
+                           " && window.jupyterapp.shell.currentWidget.sessionContext.session.kernel.status === 'idle'",
+                           timeout=60_000)
+    # clear the stored outputs and counts, so that what we check is what this run produced
+    page.evaluate("async () => { await window.jupyterapp.commands.execute('notebook:clear-all-cell-outputs');"
+                  " await window.jupyterapp.commands.execute('notebook:run-all-cells'); }")
+    # done: the kernel is idle, no cell is queued or running ("[*]"), and every code cell has
+    # run, or one failed (which stops the run; _errors then reports it)
+    page.wait_for_function("""() => {
+        const w = window.jupyterapp.shell.currentWidget;
+        const kernel = w.sessionContext.session && w.sessionContext.session.kernel;
+        const prompts = [...document.querySelectorAll('.jp-CodeCell .jp-InputPrompt')];
+        const failed = document.querySelector(".jp-OutputArea-output[data-mime-type='application/vnd.jupyter.stderr']");
+        return kernel && kernel.status === 'idle' && !prompts.some(p => p.textContent.includes('*'))
+            && (failed || prompts.every(p => /\\[\\d+\\]/.test(p.textContent)));
+    }""", timeout=RUN_TIMEOUT_MS, polling=500)
+    page.wait_for_timeout(1500)  # widgets render after the last reply
+
+
+def _errors(page):
+    errs = page.locator(".jp-OutputArea-output[data-mime-type='application/vnd.jupyter.stderr']")
+    texts = [errs.nth(k).inner_text() for k in range(errs.count())]
+    body = page.locator(".jp-Notebook").first.inner_text()
+    texts += [w for w in ("Error displaying widget", "Traceback (most recent call last)") if w in body]
+    return texts
+
+
+def _canvas_shot(page, frame_el, name):
+    frame_el.scroll_into_view_if_needed()  # Chromium stops painting an off-screen iframe
+    page.wait_for_timeout(1200)
+    canvas = frame_el.content_frame.locator("canvas").first
+    canvas.wait_for(state="visible", timeout=20_000)
+    png = canvas.screenshot()  # the canvas itself, not the frame's border
+    (ARTIFACTS / name).write_bytes(png)
+    return _pixels(png)
+
+
+@pytest.mark.parametrize("notebook", NOTEBOOKS, ids=[p.name for p in NOTEBOOKS])
+def test_notebook_runs_in_browser_without_errors(jupyter_lab, browser_context, notebook):
+    url, token, root = jupyter_lab
+    page = browser_context.new_page()
+    try:
+        try:
+            _open_and_run(page, url, token, root, notebook)
+        except Exception:
+            page.screenshot(path=str(ARTIFACTS / f"{notebook.stem}_failed.png"), full_page=True)
+            raise
+        page.screenshot(path=str(ARTIFACTS / f"{notebook.stem}_page.png"), full_page=True)
+        assert _errors(page) == [], f"{notebook.name}: cells show errors"
+        if notebook.name == "viz_demo.ipynb":
+            _check_viz_demo(page)
+    finally:
+        # shut the kernel down (its meshcat server goes with it) and close the tab, so the
+        # next notebook opens alone
+        page.evaluate("""async () => {
+            const app = window.jupyterapp;
+            if (!app) return;
+            const w = app.shell.currentWidget;
+            if (w && w.sessionContext) await w.sessionContext.shutdown();
+            await app.commands.execute('application:close-all');
+        }""")
+        page.close()
+
+
+def _check_viz_demo(page):
+    # the sliders render: 6 joint sliders + 6 IK target sliders (noUiSlider tracks)
+    sliders = page.locator(".widget-slider")
+    assert sliders.count() >= 12, f"expected >= 12 sliders, saw {sliders.count()}"
+
+    frame_el = page.locator("iframe[title='meshcat view']").first
+    before = _canvas_shot(page, frame_el, "viz_demo_before.png")
+    colours = len(np.unique(before.reshape(-1, 3), axis=0))
+    assert before.std() > 5 and colours > 50, f"meshcat canvas looks blank ({colours} colours)"
+
+    # move joint 1 to 60 degrees through the slider's editable readout
+    readout = page.locator(".widget-slider .widget-readout").first
+    readout.scroll_into_view_if_needed()
+    readout.click()
+    page.keyboard.press("Control+A")
+    page.keyboard.type("60")
+    page.keyboard.press("Enter")
+    page.wait_for_function("() => document.querySelector('.widget-slider .widget-readout').textContent.trim()"
+                           ".startsWith('60')", timeout=10_000)
+    after = _canvas_shot(page, frame_el, "viz_demo_after.png")
+    assert after.shape == before.shape
+    changed = np.mean(np.any(np.abs(after - before) > 30, axis=-1))
+    assert changed > 0.002, f"moving joint 1 changed only {changed:.4%} of the canvas"
+    assert "60" in page.locator(".widget-slider .widget-readout").first.inner_text()
+
+    # the IK panel lists solutions, each with its branch
+    table = page.locator("table.dhlab-ik")
+    table.first.wait_for(timeout=10_000)
+    rows = table.first.locator("tr")
+    assert rows.count() >= 2, "the IK panel lists no solution"
+    assert "solution" in page.locator(".jp-Notebook").first.inner_text()
+    table.first.scroll_into_view_if_needed()
+    page.screenshot(path=str(ARTIFACTS / "viz_demo_ik_panel.png"))

@@ -1,0 +1,433 @@
+"""dhlab.viz: matplotlib pictures, the meshcat View and its server (127.0.0.1, dies with its kernel)."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import dhlab
+from dhlab.viz import _display, _geometry, _meshcat_server
+
+ROBOTS = ["planar_2r", "planar_3r", "cartesian_ppp", "cylindrical_rpp", "spherical_rrp", "scara",
+          "scara_rrp", "elbow_3r", "stanford_arm", "puma560", "puma560_mdh", "irb140", "kr5", "ur5", "ur10"]
+REPO = Path(__file__).resolve().parents[1]
+
+
+def random_q(robot, rng):
+    lo, hi = robot.limits[:, 0], robot.limits[:, 1]
+    return lo + (hi - lo) * rng.random(robot.n)
+
+
+@pytest.fixture(autouse=True)
+def close_figures():
+    yield
+    import matplotlib.pyplot as plt
+
+    plt.close("all")
+
+
+# ------------------------------------------------------------------ import weight
+def test_import_dhlab_viz_does_not_import_matplotlib_or_meshcat():
+    code = "import sys, dhlab, dhlab.viz; print(sorted(m for m in ('matplotlib', 'meshcat', 'ipywidgets') if m in sys.modules))"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "[]"
+
+
+# --------------------------------------------------------------------- geometry
+@pytest.mark.parametrize("name", ROBOTS)
+def test_skeleton_ends_at_the_flange_and_elbows_are_dh_offsets(name):
+    robot = dhlab.load_robot(name)
+    rng = np.random.default_rng(1)
+    for _ in range(5):
+        q = random_q(robot, rng)
+        F = robot.frames(q)
+        pts = _geometry.skeleton(robot, F, q)
+        assert np.allclose(pts[0], F[0, :3, 3])
+        assert np.allclose(pts[-1], robot.fk(q)[:3, 3], atol=1e-12)
+        d = robot.d + np.where(robot.is_prismatic, q, 0.0)
+        for i in range(robot.n):
+            o0, e, o1 = pts[2 * i], pts[2 * i + 1], pts[2 * i + 2]
+            first, second = (abs(d[i]), abs(robot.a[i])) if robot.convention == "standard" else (abs(robot.a[i]), abs(d[i]))
+            assert np.linalg.norm(e - o0) == pytest.approx(first, abs=1e-12)
+            assert np.linalg.norm(o1 - e) == pytest.approx(second, abs=1e-12)
+
+
+def test_robot_scale_counts_prismatic_extension():
+    robot = dhlab.load_robot("cartesian_ppp")
+    assert _geometry.robot_scale(robot) >= np.max(np.abs(robot.limits[:, 1] + robot.d))
+
+
+# ------------------------------------------------------------------- matplotlib
+def _ranges(ax):
+    return [np.ptp(ax.get_xlim()), np.ptp(ax.get_ylim()), np.ptp(ax.get_zlim())]
+
+
+def test_plot_robot_draws_labelled_triads_and_equal_axes(tmp_path):
+    from dhlab.viz import plot_robot
+
+    robot = dhlab.load_robot("puma560")
+    png = tmp_path / "puma.png"
+    ax = plot_robot(robot, robot.configurations["qn"], path=png)
+    labels = {t.get_text() for t in ax.texts}
+    assert {f"${c}_{{{i}}}$" for c in "xyz" for i in range(robot.n + 1)} <= labels
+    assert np.allclose(_ranges(ax), _ranges(ax)[0])
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_plot_robot_triads_sit_on_the_dh_frames():
+    from dhlab.viz import plot_robot
+
+    robot = dhlab.load_robot("planar_2r")
+    q = robot.configurations["q2"]
+    ax = plot_robot(robot, q)
+    starts = {tuple(np.round([line.get_data_3d()[k][0] for k in range(3)], 9)) for line in ax.lines}
+    for T in robot.frames(q):
+        assert tuple(np.round(T[:3, 3], 9)) in starts
+
+
+def test_plot_robot_draws_a_box_per_prismatic_joint_and_a_cylinder_per_revolute():
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+    from dhlab.viz import plot_robot
+
+    robot = dhlab.load_robot("stanford_arm")  # RRPRRR
+    ax = plot_robot(robot, random_q(robot, np.random.default_rng(2)), labels=False)
+    from matplotlib.colors import to_hex
+
+    from dhlab.viz.matplotlib_plots import JOINT_COLORS
+
+    ax.figure.canvas.draw()
+    kinds = [to_hex(c.get_facecolor()[0][:3]) for c in ax.collections if isinstance(c, Poly3DCollection)]
+    assert kinds == [JOINT_COLORS[k] for k in robot.joint_types]
+    assert len(ax.texts) == 0
+
+
+def test_plot_robot_rejects_a_batch_of_q_with_a_clear_message():
+    from dhlab.viz import plot_robot
+
+    robot = dhlab.load_robot("planar_2r")
+    with pytest.raises(ValueError, match="one configuration"):
+        plot_robot(robot, np.zeros((3, 2)))
+    with pytest.raises(ValueError, match="2 values"):
+        plot_robot(robot, [0.0])
+
+
+def test_workspace_points_are_seeded_batch_fk_within_reach():
+    from dhlab.viz.matplotlib_plots import workspace_points
+
+    robot = dhlab.load_robot("elbow_3r")
+    P1, P2 = workspace_points(robot, 500, rng=3), workspace_points(robot, 500, rng=3)
+    assert np.array_equal(P1, P2)
+    rng = np.random.default_rng(3)
+    Q = robot.limits[:, 0] + (robot.limits[:, 1] - robot.limits[:, 0]) * rng.random((500, robot.n))
+    assert np.allclose(P1, robot.fk(Q)[:, :3, 3])
+    assert np.all(np.linalg.norm(P1 - robot.base[:3, 3], axis=1) <= _geometry.robot_scale(robot) + 1e-9)
+
+
+def test_plot_workspace_has_a_cloud_and_a_section(tmp_path):
+    from dhlab.viz import plot_workspace
+
+    fig = plot_workspace(dhlab.load_robot("puma560"), samples=4000, path=tmp_path / "ws.png")
+    cloud, section = fig.axes
+    assert cloud.name == "3d" and section.name != "3d"
+    assert len(section.collections[0].get_offsets()) > 20
+    assert (tmp_path / "ws.png").stat().st_size > 10_000
+    planar = plot_workspace(dhlab.load_robot("planar_2r"), samples=1000)
+    assert len(planar.axes[1].collections[0].get_offsets()) == 1000  # the whole plane
+
+
+def test_plot_workspace_refuses_zero_samples():
+    from dhlab.viz import plot_workspace
+
+    with pytest.raises(ValueError, match="positive"):
+        plot_workspace(dhlab.load_robot("planar_2r"), samples=0)
+
+
+def test_plot_path_marks_start_and_end_for_points_and_poses(tmp_path):
+    from dhlab.viz import plot_path
+
+    t = np.linspace(0, 1, 40)
+    P = np.c_[np.cos(3 * t), np.sin(3 * t), t]
+    ax = plot_path(P, path=tmp_path / "p.png")
+    labels = ax.get_legend_handles_labels()[1]
+    assert labels == ["path", "start", "end"]
+    start = [c for c in ax.collections if c.get_label() == "start"][0]
+    assert np.allclose(np.array(start._offsets3d).ravel(), P[0])
+    poses = np.repeat(np.eye(4)[None], len(P), axis=0)
+    poses[:, :3, 3] = P
+    robot = dhlab.load_robot("puma560")
+    ax2 = plot_path(poses, robot=robot, q=robot.configurations["qz"])
+    assert len(ax2.lines) > len(ax.lines)
+    assert (tmp_path / "p.png").exists()
+
+
+def test_plot_path_rejects_wrong_shapes():
+    from dhlab.viz import plot_path
+
+    with pytest.raises(ValueError, match=r"\(N, 3\).*\(N, 4, 4\)"):
+        plot_path(np.zeros((5, 2)))
+
+
+# ---------------------------------------------------------------- display modes
+@pytest.mark.parametrize("env, mode", [({}, "iframe"), ({"JUPYTERHUB_API_TOKEN": "x"}, "static"),
+                                       ({"BINDER_SERVICE_HOST": "x"}, "static"),
+                                       ({"JUPYTERHUB_USER": "a", "DHLAB_VIZ_MODE": "iframe"}, "iframe")])
+def test_display_mode_auto_detects_remote_hubs(env, mode):
+    assert _display.display_mode(env) == mode
+
+
+def test_configure_overrides_auto_and_rejects_unknown_modes():
+    try:
+        _display.configure("static")
+        assert _display.display_mode({}) == "static"
+        with pytest.raises(ValueError, match="'auto', 'iframe', 'static'"):
+            _display.configure("inline")
+    finally:
+        _display.configure("auto")
+
+
+def test_as_matrix_gives_float64_arrays():
+    M = _meshcat_server.as_matrix(np.eye(4, dtype=np.float32).tolist())
+    assert M.dtype == np.float64 and M.flags.c_contiguous
+    with pytest.raises(ValueError, match=r"\(4, 4\)"):
+        _meshcat_server.as_matrix(np.eye(3))
+
+
+# ------------------------------------------------------- View with a fake meshcat
+class FakeVis:
+    """Records what a View sends: object, transform, properties per path."""
+
+    def __init__(self, store=None, path=("meshcat",)):
+        self.store, self.entries = ({} if store is None else store), path
+
+    @property
+    def path(self):  # what meshcat's Animation reads
+        from meshcat.path import Path as MeshcatPath
+
+        return MeshcatPath(self.entries)
+
+    def __getitem__(self, p):
+        path = tuple(p.strip("/").split("/")) if p.startswith("/") else self.entries + tuple(p.split("/"))
+        return FakeVis(self.store, path)
+
+    def _node(self):
+        return self.store.setdefault("/".join(self.entries), {})
+
+    def set_object(self, geometry, material=None):
+        self._node()["object"] = geometry
+
+    def set_transform(self, matrix):
+        assert isinstance(matrix, np.ndarray) and matrix.dtype == np.float64
+        self._node()["transform"] = matrix
+
+    def set_property(self, key, value):
+        self._node()[key] = value
+
+    def delete(self):
+        prefix = "/".join(self.entries)
+        for k in [k for k in self.store if k.startswith(prefix)]:
+            del self.store[k]
+
+    def url(self):
+        return "http://127.0.0.1:7000/static/"
+
+
+@pytest.fixture
+def fake_vis(monkeypatch):
+    from dhlab.viz import meshcat_view
+
+    vis = FakeVis()
+    monkeypatch.setattr(meshcat_view, "visualizer", lambda: vis)
+    return vis
+
+
+def _world(store, path):
+    """World transform of a node: product of the transforms along its path."""
+    T, parts = np.eye(4), path.split("/")
+    for k in range(1, len(parts) + 1):
+        T = T @ store.get("/".join(parts[:k]), {}).get("transform", np.eye(4))
+    return T
+
+
+@pytest.mark.parametrize("name", ["puma560", "puma560_mdh", "stanford_arm", "cylindrical_rpp", "scara"])
+def test_view_links_span_the_skeleton_after_show(fake_vis, name):
+    from dhlab.viz import View
+
+    robot = dhlab.load_robot(name)
+    view = View(robot)
+    q = random_q(robot, np.random.default_rng(4))
+    view.show(q)
+    F = robot.frames(q)
+    for i in range(robot.n + 1):
+        assert np.allclose(fake_vis.store[f"meshcat/dhlab/frame_{i}"]["transform"], F[i])
+    skel = _geometry.skeleton(robot, F, q)
+    ends = []
+    for path, node in fake_vis.store.items():
+        leaf = path.split("/")[-1]
+        if "object" in node and (leaf.startswith(("a_", "d_")) or leaf == "segment"):
+            W = _world(fake_vis.store, path)
+            ends += [(W @ [0, s, 0, 1])[:3] for s in (-0.5, 0.5)]  # meshcat cylinders run along y
+    assert ends, "no link drawn"
+    for e in ends:
+        assert np.min(np.linalg.norm(skel - e, axis=1)) < 1e-9, f"link end {e} is not on the skeleton"
+
+
+def test_view_toggles_frames_and_marks_targets_and_paths(fake_vis):
+    from dhlab.viz import View
+
+    robot = dhlab.load_robot("planar_2r")
+    view = View(robot, frames=False)
+    assert fake_vis.store["meshcat/dhlab/frame_1/triad"]["visible"] is False
+    view.set_frames_visible(True)
+    assert fake_vis.store["meshcat/dhlab/frame_1/triad"]["visible"] is True
+    view.set_target([1.0, 0.5, 0.0])
+    assert np.allclose(fake_vis.store["meshcat/dhlab/target"]["transform"][:3, 3], [1.0, 0.5, 0.0])
+    view.set_path(np.zeros((5, 3)))
+    assert "object" in fake_vis.store["meshcat/dhlab/path"]
+    view.set_target(None)
+    assert "meshcat/dhlab/target" not in fake_vis.store
+    with pytest.raises(ValueError, match="position"):
+        view.set_target(np.eye(3))
+    with pytest.raises(ValueError, match="at least 2"):
+        view.set_path(np.zeros((1, 3)))
+
+
+def test_view_html_is_a_small_iframe_in_iframe_mode_and_srcdoc_in_static(fake_vis, monkeypatch):
+    from dhlab.viz import View
+
+    view = View(dhlab.load_robot("planar_2r"))
+    monkeypatch.setenv("DHLAB_VIZ_MODE", "iframe")
+    html = view._repr_html_()
+    assert 'src="http://127.0.0.1:7000/static/"' in html and len(html) < 1000
+    fake_vis.static_html = lambda: '<html>"a" & b</html>'
+    monkeypatch.setenv("DHLAB_VIZ_MODE", "static")
+    assert 'srcdoc="&lt;html&gt;&quot;a&quot; &amp; b&lt;/html&gt;"' in view._repr_html_()
+
+
+def test_view_animate_resamples_a_trajectory(fake_vis):
+    from dhlab.viz import View
+
+    robot = dhlab.load_robot("scara")  # has a prismatic joint: its slide is animated by scale
+    view = View(robot)
+
+    class Traj:
+        t = np.linspace(0.0, 1.0, 11)
+        q = np.linspace(robot.limits[:, 0], robot.limits[:, 1], 11) * 0.5
+
+    sent = []
+    fake_vis.set_animation = lambda anim, play, repetitions: sent.append(anim)
+    anim = view.animate(Traj, fps=20)
+    assert sent == [anim]
+    clips = {p.lower(): c for p, c in anim.clips.items()}
+    assert len(clips["/meshcat/dhlab/frame_4"].tracks["position"].frames) == 21
+    assert any("scale" in c.tracks for c in clips.values())
+    assert np.allclose(view.q, Traj.q[-1])
+
+
+# ------------------------------------------------------------- the real server
+def _listening_addresses(pid):
+    """Local (ip, port) of every listening TCP socket of process pid (Linux /proc)."""
+    inodes = set()
+    for fd in os.listdir(f"/proc/{pid}/fd"):
+        with_target = os.readlink(f"/proc/{pid}/fd/{fd}") if os.path.exists(f"/proc/{pid}/fd/{fd}") else ""
+        if with_target.startswith("socket:["):
+            inodes.add(with_target[8:-1])
+    found = []
+    for table, width in (("/proc/net/tcp", 8), ("/proc/net/tcp6", 32)):
+        with open(table) as f:
+            for line in f.readlines()[1:]:
+                cols = line.split()
+                local, state, inode = cols[1], cols[3], cols[9]
+                if state == "0A" and inode in inodes:
+                    ip_hex, port_hex = local.split(":")
+                    if width == 8:
+                        ip = ".".join(str(int(ip_hex[k:k + 2], 16)) for k in (6, 4, 2, 0))
+                    else:
+                        ip = ip_hex
+                    found.append((ip, int(port_hex, 16)))
+    return found
+
+
+needs_linux = pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+
+
+@needs_linux
+def test_meshcat_server_listens_on_127_0_0_1_only():
+    from dhlab.viz import View
+
+    View(dhlab.load_robot("planar_2r"))
+    srv = _meshcat_server.start_server()
+    addrs = _listening_addresses(srv.process.pid)
+    ports = {p for _, p in addrs}
+    assert int(srv.web_url.rsplit(":", 1)[1].split("/")[0]) in ports
+    assert int(srv.zmq_url.rsplit(":", 1)[1]) in ports
+    assert addrs and all(ip == "127.0.0.1" for ip, _ in addrs), addrs
+
+
+def test_one_server_per_process_shared_by_views():
+    from dhlab.viz import View
+
+    v1 = View(dhlab.load_robot("planar_2r"))
+    pid = _meshcat_server.start_server().process.pid
+    v2 = View(dhlab.load_robot("scara"))
+    assert _meshcat_server.start_server().process.pid == pid
+    assert v1.vis is v2.vis
+
+
+def test_save_html_writes_a_self_contained_page(tmp_path):
+    from dhlab.viz import View
+
+    robot = dhlab.load_robot("puma560")
+    view = View(robot, q=robot.configurations["qz"])
+    page = view.save_html(tmp_path / "puma.html").read_text()
+    assert "new MeshCat.Viewer" in page
+    assert len(page) > 500_000  # the JS bundle is inlined
+    assert 'src="http' not in page and "src='http" not in page  # nothing fetched from the network
+    assert page.count("handle_command_bytearray") > 3 * robot.n  # the scene's commands
+
+
+def _alive(pid):
+    try:
+        with open(f"/proc/{pid}/status") as f:
+            return "\nState:\tZ" not in f.read()
+    except FileNotFoundError:
+        return False
+
+
+@needs_linux
+@pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGTERM])
+def test_meshcat_server_dies_when_its_kernel_is_killed(sig):
+    code = ("import dhlab, sys, time\nfrom dhlab.viz import View, _meshcat_server\n"
+            "View(dhlab.load_robot('planar_2r'))\n"
+            "print(_meshcat_server.start_server().process.pid, flush=True)\ntime.sleep(60)\n")
+    kernel = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True)
+    try:
+        server_pid = int(kernel.stdout.readline())
+        assert _alive(server_pid)
+        kernel.send_signal(sig)
+        kernel.wait(timeout=10)
+        deadline = time.monotonic() + 10
+        while _alive(server_pid) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert not _alive(server_pid), f"meshcat server {server_pid} outlived its kernel ({sig.name})"
+    finally:
+        kernel.kill()
+
+
+# ---------------------------------------------------------------- notebooks
+NOTEBOOKS = sorted(REPO.glob("notebooks/*.ipynb")) + sorted(REPO.glob("tests/browser/*.ipynb"))
+
+
+@pytest.mark.parametrize("nb", NOTEBOOKS, ids=[p.name for p in NOTEBOOKS])
+def test_committed_notebooks_store_no_meshcat_page(nb):
+    text = nb.read_text()
+    assert "MeshCat.Viewer" not in text, f"{nb.name} stores a static meshcat page (~1 MB); clear it"
+    json.loads(text)

@@ -1,0 +1,207 @@
+"""dhlab.widgets: every callback is a plain function, tested here without a browser."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import dhlab
+from dhlab import widgets as W
+
+
+class RecordingView:
+    mode = "iframe"
+
+    def __init__(self):
+        self.shown, self.targets = [], []
+
+    def show(self, q):
+        self.shown.append(np.array(q))
+
+    def set_target(self, T):
+        self.targets.append(np.array(T))
+
+    def widget(self):
+        import ipywidgets
+
+        return ipywidgets.HTML("view")
+
+
+def test_running_as_notebook_is_false_under_pytest():
+    assert W.running_as_notebook is False
+
+
+@pytest.mark.parametrize("name", ["puma560", "stanford_arm", "cartesian_ppp", "scara"])
+def test_slider_specs_follow_limits_in_degrees_and_metres(name):
+    robot = dhlab.load_robot(name)
+    for spec, (lo, hi), p in zip(W.slider_specs(robot), robot.limits, robot.is_prismatic):
+        k = 1.0 if p else 180 / np.pi
+        assert spec["unit"] == ("m" if p else "deg")
+        assert spec["min"] == pytest.approx(lo * k) and spec["max"] == pytest.approx(hi * k)
+        assert spec["min"] <= spec["value"] <= spec["max"]
+
+
+def test_sliders_and_q_round_trip_on_random_joints():
+    robot = dhlab.load_robot("stanford_arm")
+    rng = np.random.default_rng(5)
+    for _ in range(20):
+        q = robot.limits[:, 0] + (robot.limits[:, 1] - robot.limits[:, 0]) * rng.random(robot.n)
+        assert np.allclose(W.q_from_sliders(robot, W.sliders_from_q(robot, q)), q)
+    with pytest.raises(ValueError, match="6 joints"):
+        W.q_from_sliders(robot, [0, 0])
+
+
+def test_on_joints_moves_the_view_and_reads_out_fk():
+    robot = dhlab.load_robot("puma560")
+    view = RecordingView()
+    q, text = W.on_joints(robot, [10, 20, 30, 40, 50, 60], view)
+    assert np.allclose(view.shown[-1], np.radians([10, 20, 30, 40, 50, 60]))
+    x, y, z = robot.fk(q)[:3, 3]
+    assert f"x = {x:.3f} m" in text and f"z = {z:.3f} m" in text and "roll" in text
+
+
+@pytest.mark.parametrize("coords", ["cartesian", "cylindrical", "spherical"])
+def test_ik_request_converts_degrees_and_keeps_the_coordinate_system(coords):
+    req = W.ik_request(coords, 0.5, 30.0, 0.2 if coords != "spherical" else 45.0, 10, 20, 30)
+    assert req["coords"] == coords
+    assert np.allclose(req["rpy"], np.radians([10, 20, 30]))
+    if coords != "cartesian":
+        assert req["position"][1] == pytest.approx(np.radians(30.0))
+    with pytest.raises(ValueError, match="cartesian, cylindrical, spherical"):
+        W.ik_request("polar", 0, 0, 0, 0, 0, 0)
+
+
+class Sol:
+    def __init__(self, q, branch, singular=None):
+        self.q, self.branch, self.singular = np.asarray(q, float), branch, singular
+
+
+class Sols(list):
+    reason = None
+
+
+class StubRobot:
+    """Stands in for robot.ik: reachable inside radius 1, else 'out of reach'."""
+    n, name = 2, "stub"
+    is_prismatic = np.array([False, False])
+
+    def __init__(self):
+        self.calls = []
+
+    def check_q(self, q):
+        return np.asarray(q, float)
+
+    def ik(self, **kw):
+        self.calls.append(kw)
+        sols = Sols()
+        if np.linalg.norm(kw["position"]) > 1:
+            sols.reason = "out of reach by 0.12 m"
+        else:
+            sols += [Sol([0.1, 0.2], {"elbow": "up"}), Sol([0.3, -0.2], {"elbow": "down"}, "boundary")]
+        return sols
+
+
+def test_ik_choices_and_status_label_each_branch_and_say_unreachable_plainly():
+    robot = StubRobot()
+    sols = W.on_target(robot, W.ik_request("cartesian", 0.5, 0, 0, 0, 0, 0))
+    assert W.ik_status(sols) == "2 solutions"
+    assert W.ik_choices(sols) == [("1: elbow up", 0), ("2: elbow down (singular)", 1)]
+    far = W.on_target(robot, W.ik_request("cartesian", 2, 0, 0, 0, 0, 0))
+    assert W.ik_status(far) == "unreachable: out of reach by 0.12 m"
+    assert W.ik_choices(far) == [] and W.ik_table(robot, far) == ""
+
+
+def test_on_branch_moves_the_view_to_the_chosen_solution():
+    sols = StubRobot().ik(position=np.zeros(3))
+    view = RecordingView()
+    assert np.allclose(W.on_branch(sols, 1, view), [0.3, -0.2])
+    assert np.allclose(view.shown[-1], [0.3, -0.2])
+    assert W.on_branch(Sols(), None, view) is None
+
+
+@pytest.mark.parametrize("coords", ["cartesian", "cylindrical", "spherical"])
+def test_on_target_marks_the_cartesian_target_and_real_ik_reaches_it(coords):
+    robot = dhlab.load_robot("puma560")
+    T = robot.fk(np.radians([20, -30, 40, 10, 30, 5]))
+    p = T[:3, 3]
+    from dhlab.transforms import cylindrical_from_cartesian, rpy_from_matrix, spherical_from_cartesian
+
+    v = {"cartesian": p, "cylindrical": cylindrical_from_cartesian(p), "spherical": spherical_from_cartesian(p)}[coords]
+    v = [np.degrees(x) if unit == "deg" else x for x, (_, unit) in zip(v, W.COORDS[coords])]
+    req = W.ik_request(coords, *v, *np.degrees(rpy_from_matrix(T[:3, :3])))
+    view = RecordingView()
+    sols = W.on_target(robot, req, view)
+    assert np.allclose(view.targets[-1], T, atol=1e-9)
+    assert len(sols) >= 1
+    for s in sols:
+        assert np.allclose(robot.fk(s.q), T, atol=1e-8)
+
+
+def test_ik_panel_lists_solutions_and_reports_unreachable_with_a_stub():
+    robot = StubRobot()
+    robot.limits = np.array([[-np.pi, np.pi]] * 2)
+    robot.configurations, robot.a, robot.d = {}, np.array([0.5, 0.5]), np.zeros(2)
+    robot.tool = np.eye(4)
+    robot.fk = lambda q: np.eye(4)
+    view = RecordingView()
+    panel = W.ik_panel(robot, view)
+    assert "2 solutions" in panel.status.value
+    assert [o[1] for o in panel.branch.options] == [0, 1]
+    panel.branch.value = 1
+    assert np.allclose(view.shown[-1], [0.3, -0.2])
+    panel.position[0].value = 1.2
+    assert "unreachable: out of reach by 0.12 m" in panel.status.value
+    assert panel.branch.options == ()
+
+
+def test_joint_sliders_drive_the_view_and_the_readout():
+    robot = dhlab.load_robot("planar_2r")
+    view = RecordingView()
+    panel = W.joint_sliders(robot, view)
+    assert len(panel.sliders) == 2
+    panel.sliders[1].value = 90.0
+    assert np.allclose(view.shown[-1], [0.0, np.pi / 2])
+    assert "y = 1.000 m" in panel.readout.value
+
+
+def test_joint_sliders_without_a_view_draw_matplotlib():
+    import matplotlib.pyplot as plt
+
+    panel = W.joint_sliders(dhlab.load_robot("planar_2r"))
+    panel.sliders[0].value = 45.0
+    assert "x = 1.414 m" in panel.readout.value
+    plt.close("all")
+
+
+@pytest.mark.parametrize("convention", ["standard", "modified"])
+def test_dh_row_transform_matches_the_robot_link(convention):
+    rng = np.random.default_rng(6)
+    from dhlab.dh import modified_link, standard_link
+
+    link = standard_link if convention == "standard" else modified_link
+    for _ in range(10):
+        a, d = rng.uniform(-1, 1, 2)
+        alpha, theta = rng.uniform(-180, 180, 2)
+        assert np.allclose(W.dh_row_transform(a, alpha, d, theta, convention),
+                           link(a, np.radians(alpha), d, np.radians(theta)))
+    with pytest.raises(ValueError, match="'standard' or 'modified'"):
+        W.dh_row_transform(0, 0, 0, 0, "craig")
+
+
+def test_dh_explorer_updates_the_matrix_when_a_slider_moves():
+    import matplotlib.pyplot as plt
+
+    panel = W.dh_explorer()
+    before = panel.matrix.value
+    panel.sliders["theta"].value = 0.0
+    assert panel.matrix.value != before
+    A = W.dh_row_transform(0.5, 90, 0.3, 0.0)
+    assert f"{A[0, 3]: .4f}" in panel.matrix.value
+    plt.close("all")
+
+
+def test_play_ends_at_once_under_test_on_the_last_configuration():
+    view = RecordingView()
+    Q = np.linspace([0, 0], [1, 2], 50)
+    assert W.play(view, Q, fps=1) == 1
+    assert np.allclose(view.shown[-1], [1, 2])
