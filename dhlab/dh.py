@@ -88,94 +88,142 @@ def fk_chain(convention, a, alpha, d0, theta0, is_prismatic, base, tool, q):
 
 
 def fk_batch(convention, a, alpha, d0, theta0, is_prismatic, base, tool, Q, chunk=8192):
-    """End-effector poses for Q of shape (N, n): returns (N, 4, 4).
+    """End-effector poses :math:`T = B A_1(q_1) \\cdots A_n(q_n) E` for Q of shape (N, n): (N, 4, 4).
 
-    The recurrence works on columns, not on 4x4 products: with
-    :math:`T = [x\\; y\\; z\\; p]`, a standard link updates
+    Parameters
+    ----------
+    convention : ``"standard"`` or ``"modified"``
+    a, alpha, d0, theta0 : sequence of float, length n (metres, radians; offsets for d, theta)
+    is_prismatic : sequence of bool, length n
+    base, tool : array-like, shape (4, 4)
+    Q : array-like, shape (N, n)
+    chunk : int
+        Configurations per block; a block's working arrays (about 8 arrays of 3 x chunk
+        floats) stay in the L2 cache.
+
+    Notes
+    -----
+    The recurrence works on the columns of the running transform
+    :math:`T = [x\\; y\\; z\\; p]` (each a 3-vector per configuration), not on 4x4
+    products. Right-multiplying by :math:`R_z(\\theta) T_z(d)` and :math:`T_x(a) R_x(\\alpha)`
+    (the two halves of the standard link, Spong et al. 2020 eq. 3.10) gives
 
     .. math::
-        x' = c_\\theta x + s_\\theta y, \\quad y'' = -s_\\theta x + c_\\theta y, \\quad
-        p' = p + d\\, z + a\\, x', \\\\
-        y' = c_\\alpha y'' + s_\\alpha z, \\quad z' = -s_\\alpha y'' + c_\\alpha z,
+        x' = c_\\theta x + s_\\theta y, \\quad y' = c_\\theta y - s_\\theta x, \\quad
+        p' = p + d\\, z, \\\\
+        p'' = p' + a\\, x', \\quad y'' = c_\\alpha y' + s_\\alpha z, \\quad
+        z'' = c_\\alpha z - s_\\alpha y'.
 
-    each a handful of whole-array operations. Work is done in chunks that fit in cache.
+    The modified link (Craig 2005 eq. 3.6) applies the same updates in the other order:
+    first :math:`R_x(\\alpha_{i-1}) T_x(a_{i-1})`, then :math:`R_z(\\theta_i) T_z(d_i)`.
+    Every update is a few in-place numpy operations on arrays of shape (3, chunk) held in
+    preallocated buffers. Constant rotations skip their multiplications when the angle
+    is a multiple of 90 degrees (|cos| or |sin| below 1e-15 is taken as exactly 0, a change
+    of at most 1e-16 in any entry), and zero lengths skip their terms.
+
+    >>> Q = np.array([[0.0, np.pi / 2], [0.0, 0.0]])
+    >>> T = fk_batch("standard", [1, 1], [0, 0], [0, 0], [0, 0], [False, False], np.eye(4), np.eye(4), Q)
+    >>> np.round(T[:, :2, 3], 12).tolist()
+    [[1.0, 1.0], [2.0, 0.0]]
     """
     Q = np.asarray(Q, dtype=float)
     N, n = Q.shape
+    base = np.asarray(base, dtype=float)
+    tool = np.asarray(tool, dtype=float)
     out = np.empty((N, 4, 4))
     out[:, 3, :3] = 0.0
     out[:, 3, 3] = 1.0
-    ca = [math.cos(v) for v in alpha]
-    sa = [math.sin(v) for v in alpha]
-    base = np.asarray(base, dtype=float)
-    tool = np.asarray(tool, dtype=float)
-    tool_is_identity = bool(np.array_equal(tool, np.eye(4)))
+    standard = convention == "standard"
+    links = [(float(a[i]), _cos_sin(alpha[i]), float(d0[i]), float(theta0[i]), bool(is_prismatic[i]))
+             for i in range(n)]
+    m_max = min(chunk, N)
+    buf = np.empty((6, 3, m_max))  # x, y, z, p and two temporaries
+    ang = np.empty(m_max)
+    cq = np.empty(m_max)
+    sq = np.empty(m_max)
     for start in range(0, N, chunk):
         q = Q[start:start + chunk]
         m = q.shape[0]
-        # columns of the running transform, each a list of 3 arrays (or scalars at first)
-        x = [np.full(m, base[r, 0]) for r in range(3)]
-        y = [np.full(m, base[r, 1]) for r in range(3)]
-        z = [np.full(m, base[r, 2]) for r in range(3)]
-        p = [np.full(m, base[r, 3]) for r in range(3)]
-        for i in range(n):
-            if is_prismatic[i]:
-                th = theta0[i]
-                ct, st = math.cos(th), math.sin(th)
-                dd = d0[i] + q[:, i]
-            else:
-                th = q[:, i] + theta0[i] if theta0[i] != 0.0 else q[:, i]
-                ct, st = np.cos(th), np.sin(th)
-                dd = d0[i]
-            if convention == "standard":
-                x, y, z, p = _standard_step(x, y, z, p, ct, st, dd, a[i], ca[i], sa[i])
-            else:
-                x, y, z, p = _modified_step(x, y, z, p, ct, st, dd, a[i], ca[i], sa[i])
-        for r in range(3):
-            blk = out[start:start + m]
-            blk[:, r, 0], blk[:, r, 1], blk[:, r, 2], blk[:, r, 3] = x[r], y[r], z[r], p[r]
-    if not tool_is_identity:
-        out = out @ tool
+        x, y, z, p, t1, t2 = (b[:, :m] for b in buf)
+        for col, arr in enumerate((x, y, z, p)):
+            arr[...] = base[:3, col, None]
+        for i, (ai, (ca, sa), di, thi, prismatic) in enumerate(links):
+            if prismatic:  # theta constant, d = d0 + q
+                ct, st = _cos_sin(thi)
+                dd = np.add(q[:, i], di, out=ang[:m])
+            else:  # theta = theta0 + q, d constant
+                th = np.add(q[:, i], thi, out=ang[:m])  # contiguous: cos and sin run faster
+                ct, st = np.cos(th, out=cq[:m]), np.sin(th, out=sq[:m])
+                dd = di
+            if not standard:  # Craig: R_x(alpha_{i-1}) T_x(a_{i-1}) first
+                y, z, t1, t2 = _rotate_pair(y, z, ca, sa, t1, t2)
+                _add_scaled(p, x, ai, t1)
+            x, y, t1, t2 = _rotate_pair(x, y, ct, st, t1, t2)
+            _add_scaled(p, z, dd, t1)
+            if standard:  # Spong: T_x(a_i) R_x(alpha_i) after
+                _add_scaled(p, x, ai, t1)
+                y, z, t1, t2 = _rotate_pair(y, z, ca, sa, t1, t2)
+        if not np.array_equal(tool, np.eye(4)):
+            x, y, z, p = _times_constant(x, y, z, p, tool)
+        blk = out[start:start + m, :3]
+        for col, arr in enumerate((x, y, z, p)):
+            blk[:, :, col] = arr.T
     return out
 
 
-def _rot_about_z(x, y, c, s):
-    """Columns of R Rz(angle): x' = c x + s y, y' = -s x + c y."""
-    xn = [c * x[r] + s * y[r] for r in range(3)]
-    yn = [c * y[r] - s * x[r] for r in range(3)]
-    return xn, yn
+def _cos_sin(angle):
+    """cos and sin of a constant angle, with values below 1e-15 snapped to exactly 0."""
+    c, s = math.cos(angle), math.sin(angle)
+    c = 0.0 if abs(c) < 1e-15 else c
+    s = 0.0 if abs(s) < 1e-15 else s
+    return c, s
 
 
-def _rot_about_x(y, z, c, s):
-    """Columns of R Rx(angle): y' = c y + s z, z' = -s y + c z (scalar c, s)."""
-    if s == 0.0 and c == 1.0:
-        return y, z
-    if c == 0.0:  # alpha = ±pi/2: a swap with a sign, no multiplications
-        if s > 0:
-            return z, [-v for v in y]
-        return [-v for v in z], y
-    yn = [c * y[r] + s * z[r] for r in range(3)]
-    zn = [c * z[r] - s * y[r] for r in range(3)]
-    return yn, zn
+def _rotate_pair(u, v, c, s, t1, t2):
+    """Two columns after a rotation about the third axis: u' = c u + s v, v' = c v - s u.
+
+    ``c, s`` are scalars or arrays of shape (m,). Writes into the temporaries ``t1, t2`` and
+    returns ``(u', v', free1, free2)``, the last two being buffers that may be overwritten.
+    Rotations by 0, ±90 and 180 degrees are swaps and sign changes.
+    """
+    if np.isscalar(c):
+        if s == 0.0 and c == 1.0:
+            return u, v, t1, t2
+        if c == 0.0:  # s = ±1: (v, -u) or (-v, u)
+            np.negative(u if s > 0 else v, out=u if s > 0 else v)
+            return (v, u, t1, t2)
+        if s == 0.0 and c == -1.0:
+            np.negative(u, out=u)
+            np.negative(v, out=v)
+            return u, v, t1, t2
+    np.multiply(u, c, out=t1)
+    np.multiply(v, s, out=t2)
+    np.add(t1, t2, out=t1)  # u'
+    np.multiply(v, c, out=t2)
+    np.multiply(u, s, out=u)
+    np.subtract(t2, u, out=t2)  # v'
+    return t1, t2, u, v
 
 
-def _standard_step(x, y, z, p, ct, st, d, a, ca, sa):
-    x, y = _rot_about_z(x, y, ct, st)
-    p = [p[r] + d * z[r] if _nonzero(d) else p[r] for r in range(3)]
-    if a != 0.0:
-        p = [p[r] + a * x[r] for r in range(3)]
-    y, z = _rot_about_x(y, z, ca, sa)
-    return x, y, z, p
+def _add_scaled(p, w, k, tmp):
+    """p += k w in place, skipping k = 0; k is a scalar or an array of shape (m,)."""
+    if np.isscalar(k):
+        if k == 0.0:
+            return
+        if k == 1.0:
+            np.add(p, w, out=p)
+            return
+    np.multiply(w, k, out=tmp)
+    np.add(p, tmp, out=p)
 
 
-def _modified_step(x, y, z, p, ct, st, d, a, ca, sa):
-    y, z = _rot_about_x(y, z, ca, sa)
-    if a != 0.0:
-        p = [p[r] + a * x[r] for r in range(3)]
-    x, y = _rot_about_z(x, y, ct, st)
-    p = [p[r] + d * z[r] if _nonzero(d) else p[r] for r in range(3)]
-    return x, y, z, p
-
-
-def _nonzero(d):
-    return not (np.isscalar(d) and d == 0.0)
+def _times_constant(x, y, z, p, E):
+    """Columns of T E for a constant transform E (the tool): column k = sum_j E[j, k] col_j."""
+    cols = (x, y, z)
+    R = E[:3, :3]
+    if np.array_equal(R, np.eye(3)):
+        new = [x, y, z]
+    else:
+        new = [sum(R[j, k] * cols[j] for j in range(3) if R[j, k] != 0.0) for k in range(3)]
+    p = p + sum(E[j, 3] * cols[j] for j in range(3) if E[j, 3] != 0.0)
+    return (*new, p)
