@@ -32,7 +32,7 @@ browser-deps:
 	  || echo "!!!!! WARNING: could not install chromium; the browser tests in tests/browser will be SKIPPED !!!!!"; }
 
 test: $(STAMP) browser-deps
-	MPLBACKEND=Agg $(BIN)/python -m pytest -q tests $(wildcard notebooks/*.ipynb) --nbval-lax
+	MPLBACKEND=Agg $(BIN)/python -m pytest -q --doctest-modules dhlab tests $(wildcard notebooks/*.ipynb) --nbval-lax
 
 bench: $(STAMP)
 	@for b in benchmarks/bench_*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done

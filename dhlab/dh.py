@@ -47,14 +47,14 @@ def standard_link(a, alpha, d, theta):
 def modified_link(a, alpha, d, theta):
     """Modified (Craig) DH link transform, shape (4, 4); ``a, alpha`` are :math:`a_{i-1}, \\alpha_{i-1}`.
 
-    >>> np.round(modified_link(1.0, 0.0, 0.5, 0.0)[:3, 3], 12).tolist()
+    >>> modified_link(1.0, 0.0, 0.5, 0.0)[:3, 3].tolist()
     [1.0, 0.0, 0.5]
     """
     ct, st = math.cos(theta), math.sin(theta)
     ca, sa = math.cos(alpha), math.sin(alpha)
     return np.array([
         [ct, -st, 0.0, a],
-        [st * ca, ct * ca, -sa, -sa * d],
+        [st * ca, ct * ca, -sa, 0.0 - sa * d],
         [st * sa, ct * sa, ca, ca * d],
         [0.0, 0.0, 0.0, 1.0],
     ])

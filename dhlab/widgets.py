@@ -25,7 +25,7 @@ import numpy as np
 
 from .transforms import rpy_from_matrix
 
-__all__ = ["joint_sliders", "ik_panel", "dh_explorer", "play", "running_as_notebook",
+__all__ = ["joint_sliders", "ik_panel", "dh_explorer", "dh_explorer_figure", "play", "running_as_notebook",
            "slider_specs", "q_from_sliders", "sliders_from_q", "end_effector_readout", "on_joints",
            "ik_request", "ik_choices", "ik_status", "dh_row_transform", "dh_row_text"]
 

@@ -13,12 +13,13 @@ from __future__ import annotations
 
 import importlib
 
-__all__ = ["plot_robot", "plot_workspace", "plot_path", "View", "configure", "display_mode"]
+__all__ = ["plot_robot", "plot_workspace", "plot_path", "draw_triad", "View", "configure", "display_mode"]
 
 _WHERE = {
     "plot_robot": "matplotlib_plots",
     "plot_workspace": "matplotlib_plots",
     "plot_path": "matplotlib_plots",
+    "draw_triad": "matplotlib_plots",
     "View": "meshcat_view",
     "configure": "_display",
     "display_mode": "_display",
