@@ -25,7 +25,7 @@ import math
 
 import numpy as np
 
-__all__ = ["standard_link", "modified_link", "joint_values", "fk_chain", "fk_batch"]
+__all__ = ["standard_link", "modified_link", "joint_values", "fk_chain", "fk_one", "fk_batch"]
 
 
 def standard_link(a, alpha, d, theta):
@@ -85,6 +85,41 @@ def fk_chain(convention, a, alpha, d0, theta0, is_prismatic, base, tool, q):
         T = T @ A
         frames[i + 1] = T
     return frames
+
+
+def fk_one(convention, a, alpha, d0, theta0, is_prismatic, base, tool, q):
+    """End-effector pose of one joint vector, shape (4, 4), on plain Python floats.
+
+    The same column recurrence as :func:`fk_batch` (x, y, z, p of the running transform,
+    updated by :math:`R_z(\\theta)` and :math:`R_x(\\alpha)`), without numpy calls per link:
+    the fast path for a single configuration. Arguments are lists of floats.
+    """
+    (x0, y0, z0, p0), (x1, y1, z1, p1), (x2, y2, z2, p2) = base.tolist()[:3]
+    standard = convention == "standard"
+    cos, sin = math.cos, math.sin
+    for i in range(len(q)):
+        if is_prismatic[i]:
+            th, d = theta0[i], d0[i] + q[i]
+        else:
+            th, d = theta0[i] + q[i], d0[i]
+        ct, st, ca, sa, ai = cos(th), sin(th), cos(alpha[i]), sin(alpha[i]), a[i]
+        if not standard:  # modified: Rx(alpha_{i-1}) Tx(a_{i-1}) first
+            y0, z0 = ca * y0 + sa * z0, ca * z0 - sa * y0
+            y1, z1 = ca * y1 + sa * z1, ca * z1 - sa * y1
+            y2, z2 = ca * y2 + sa * z2, ca * z2 - sa * y2
+            p0, p1, p2 = p0 + ai * x0, p1 + ai * x1, p2 + ai * x2
+        # Rz(theta) Tz(d)
+        x0, y0 = ct * x0 + st * y0, ct * y0 - st * x0
+        x1, y1 = ct * x1 + st * y1, ct * y1 - st * x1
+        x2, y2 = ct * x2 + st * y2, ct * y2 - st * x2
+        p0, p1, p2 = p0 + d * z0, p1 + d * z1, p2 + d * z2
+        if standard:  # standard: Tx(a_i) Rx(alpha_i) last
+            p0, p1, p2 = p0 + ai * x0, p1 + ai * x1, p2 + ai * x2
+            y0, z0 = ca * y0 + sa * z0, ca * z0 - sa * y0
+            y1, z1 = ca * y1 + sa * z1, ca * z1 - sa * y1
+            y2, z2 = ca * y2 + sa * z2, ca * z2 - sa * y2
+    T = np.array([[x0, y0, z0, p0], [x1, y1, z1, p1], [x2, y2, z2, p2], [0.0, 0.0, 0.0, 1.0]])
+    return T if tool is None else T @ tool
 
 
 def fk_batch(convention, a, alpha, d0, theta0, is_prismatic, base, tool, Q, chunk=8192):

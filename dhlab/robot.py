@@ -96,6 +96,7 @@ class Robot:
         self._d = self.d.tolist()
         self._theta = self.theta.tolist()
         self._prismatic = self.is_prismatic.tolist()
+        self._tool_or_none = None if np.array_equal(self.tool, np.eye(4)) else self.tool
 
     # ------------------------------------------------------------------ building
     @classmethod
@@ -215,15 +216,8 @@ class Robot:
 
     def _fk_one(self, q):
         """FK of one joint vector given as a list of floats (no checks; the IK hot path)."""
-        link = dh.standard_link if self.convention == "standard" else dh.modified_link
-        T = self.base
-        a, al, d, th, pr = self._a, self._alpha, self._d, self._theta, self._prismatic
-        for i in range(self.n):
-            if pr[i]:
-                T = T @ link(a[i], al[i], d[i] + q[i], th[i])
-            else:
-                T = T @ link(a[i], al[i], d[i], th[i] + q[i])
-        return T @ self.tool
+        return dh.fk_one(self.convention, self._a, self._alpha, self._d, self._theta, self._prismatic,
+                         self.base, self._tool_or_none, q)
 
     def frames(self, q, tool=False):
         """Every DH frame for one joint vector: shape (n + 1, 4, 4).
