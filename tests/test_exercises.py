@@ -164,8 +164,57 @@ def test_classify_cases_cover_every_class_and_the_course_robots():
     assert {c.expected for c in cases} == set(LABELS)
     by_robot = {c.label: c.expected for c in cases if c.label.startswith("robots/")}
     assert by_robot["robots/puma560.yaml"] == by_robot["robots/puma560_mdh.yaml"] == "elbow-wrist-6R"
-    assert by_robot["robots/ur5.yaml"] == "UR-6R" and by_robot["robots/stanford_arm.yaml"] == "stanford-6R"
+    assert by_robot["robots/ur5.yaml"] == "ur-6R" and by_robot["robots/stanford_arm.yaml"] == "stanford-6R"
 
+
+
+def _robot_from_table(types, a, alpha, d, theta):
+    import math
+
+    from dhlab import Robot
+
+    limits = [[0.0, 1.0] if t == "P" else [-math.pi, math.pi] for t in types]
+    return Robot.from_dh(a, alpha, d, theta, types=types, limits=limits, name=f"random {types}")
+
+
+def test_classify_reference_uses_dhlab_names_and_agrees_with_dhlab_classify_on_every_robot_file():
+    import dhlab
+    from dhlab.grading.exercises.ex09_classify import LABELS, ROBOTS, classify_table, table_of
+    import importlib
+
+    from dhlab.ik.classify import SOLVERS
+
+    assert set(ROBOTS) == {p.stem for p in (ROOT / "robots").glob("*.yaml")}
+    modules = [importlib.import_module(f"dhlab.ik.{name}") for name in SOLVERS]
+    dhlab_names = {m.NAME for mod in modules for m in getattr(mod, "VARIANTS", (mod,))}
+    assert set(LABELS) == dhlab_names | {"none"}
+    for name in ROBOTS:
+        robot = dhlab.load_robot(name)
+        assert classify_table(*table_of(robot)) == dhlab.classify(robot).name, name
+
+
+def test_classify_reference_agrees_with_dhlab_classify_on_random_tables_of_every_class():
+    import dhlab
+    from dhlab.grading.exercises.ex09_classify import LABELS
+
+    cases = [c for c in EXERCISES["ex09"].cases()["classify_table"] if not c.label.startswith("robots/")]
+    random_classes = {c.expected for c in cases if c.label == "random table"}
+    assert random_classes == set(LABELS) - {"none"}  # every class, unbroken, among the random tables
+    assert sum(c.expected == "none" for c in cases if c.label.startswith("random table, ")) >= 10
+    for case in cases:
+        got = dhlab.classify(_robot_from_table(*case.args)).name
+        assert got == case.expected, f"{case.label}: {case.show}: grader {case.expected!r}, dhlab {got!r}"
+
+
+def test_classify_reference_agrees_with_dhlab_classify_on_fresh_seeded_tables():
+    import dhlab
+    from dhlab.grading.exercises import ex09_classify
+
+    for seed in range(5):
+        for table, label in ex09_classify._random_tables(np.random.default_rng(seed)):
+            expected = ex09_classify.classify_table(*table)
+            got = dhlab.classify(_robot_from_table(*table)).name
+            assert got == expected, f"seed {seed}, {label}: {table}: grader {expected!r}, dhlab {got!r}"
 
 def test_importing_dhlab_grading_stays_light():
     import subprocess

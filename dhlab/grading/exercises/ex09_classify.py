@@ -3,9 +3,14 @@
 The rules test :math:`\\sin\\alpha` and :math:`\\cos\\alpha`, never raw angles (tolerance 1e-9):
 PAR(i): axes i and i+1 parallel, :math:`|\\sin\\alpha_i| < \\epsilon`; ORTHO(i):
 :math:`|\\cos\\alpha_i| < \\epsilon`; a length is zero when :math:`|x| < \\epsilon`. The
-reference is the grader's own rule list below (the course's simplified decision table); the
-student's code runs with ``dhlab.classify`` disabled. Cases: every robot in ``robots/`` (in
-standard DH) and seeded random tables built to sit on either side of each rule.
+reference is the grader's own rule list below. It uses the class names and the rules of
+``dhlab.classify`` (see :mod:`dhlab.ik.classify` and notebook 10), simplified in two ways that do
+not change any answer here: lengths are compared with an absolute tolerance (dhlab's is relative
+to the arm's size) and the table is taken as given (dhlab also folds a tool of the form
+:math:`T_z T_x R_x` into the last link). ``tests/test_exercises.py`` checks that the two agree on
+every case. The student's code runs with ``dhlab.classify`` disabled. Cases: every robot in
+``robots/`` (in standard DH), seeded random tables built to sit on either side of each rule, and
+a few named tables that break one rule of a course robot.
 """
 
 from __future__ import annotations
@@ -20,8 +25,8 @@ from .._exercise import Case, Exercise, Task, compare_label
 
 NAME = "ex09_classify"
 TOL = 1e-9
-LABELS = ("planar-2R", "planar-3R", "elbow-3R", "cartesian", "cylindrical", "spherical-arm", "SCARA",
-          "elbow-wrist-6R", "UR-6R", "stanford-6R", "none")
+LABELS = ("R", "P", "planar-2R", "planar-3R", "elbow-3R", "cartesian-PPP", "cylindrical-RPP", "PRP",
+          "spherical-RRP", "scara-RRP", "scara-RRPR", "elbow-wrist-6R", "ur-6R", "stanford-6R", "none")
 RELATIONS = ("coincident", "parallel", "intersecting", "skew")
 ROBOTS = ("planar_2r", "planar_3r", "cartesian_ppp", "cylindrical_rpp", "spherical_rrp", "scara", "scara_rrp",
           "elbow_3r", "stanford_arm", "puma560", "puma560_mdh", "irb140", "kr5", "ur5", "ur10")
@@ -47,7 +52,6 @@ def _rotation_z_axes(alpha, theta):
 
 def classify_table(types, a, alpha, d, theta):
     """The class of a standard DH table (first matching rule wins; see the notebook)."""
-    n = len(types)
     par = [abs(math.sin(v)) < TOL for v in alpha]
     ortho = [abs(math.cos(v)) < TOL for v in alpha]
     zero = lambda x: abs(x) < TOL  # noqa: E731
@@ -55,29 +59,35 @@ def classify_table(types, a, alpha, d, theta):
     def wrist():  # joints 4-6: a spherical wrist with orthogonal twists
         return ortho[3] and ortho[4] and zero(a[3]) and zero(a[4]) and zero(d[4])
 
-    def spherical_arm():
+    def spherical_arm():  # joints 1-3: RRP, axes 1-2 and 2-3 perpendicular, all meeting in a point
         return types[:3] == "RRP" and ortho[0] and ortho[1] and zero(a[0]) and zero(a[1]) and zero(a[2])
 
-    if types == "RR" and par[0]:
+    def scara():  # all axes vertical, two links with length, the quill on axis 3
+        return all(par[: len(types) - 1]) and not zero(a[0]) and not zero(a[1]) and zero(a[2])
+
+    if types in ("R", "P"):
+        return types
+    if types == "RR" and par[0] and not zero(a[0]) and not zero(a[1]):
         return "planar-2R"
-    if types == "RRR" and par[0] and par[1]:
+    if types == "RRR" and par[0] and par[1] and not zero(a[0]) and not zero(a[1]):
         return "planar-3R"
-    if types == "RRR" and ortho[0] and par[1] and not zero(a[1]):
+    if types == "RRR" and ortho[0] and par[1] and not zero(a[1]) and not zero(a[2]):
         return "elbow-3R"
     if types == "PPP" and abs(np.linalg.det(np.array(_rotation_z_axes(alpha, theta)[:3]))) > TOL:
-        return "cartesian"
-    if types == "RPP" and par[0] and ortho[1]:
-        return "cylindrical"
-    if n == 3 and spherical_arm():
-        return "spherical-arm"
-    if types in ("RRP", "RRPR") and all(par[: n - 1]) and not zero(a[0]) and not zero(a[1]):
-        return "SCARA"
-    if types == "RRRRRR" and ortho[0] and par[1] and ortho[2] and wrist():
+        return "cartesian-PPP"
+    if types in ("RPP", "PRP") and par[0] and ortho[1]:
+        return "cylindrical-RPP" if types == "RPP" else "PRP"
+    if types == "RRP" and spherical_arm():
+        return "spherical-RRP"
+    if types in ("RRP", "RRPR") and scara():
+        return "scara-" + types
+    if (types == "RRRRRR" and ortho[0] and par[1] and ortho[2] and not zero(a[1])
+            and not (zero(a[2]) and zero(d[3])) and wrist()):
         return "elbow-wrist-6R"
-    if (types == "RRRRRR" and zero(a[0]) and ortho[0] and par[1] and par[2] and ortho[3] and ortho[4]
-            and zero(a[3]) and zero(a[4]) and not zero(d[4])):
-        return "UR-6R"
-    if types == "RRPRRR" and spherical_arm() and wrist():
+    if (types == "RRRRRR" and zero(a[0]) and ortho[0] and par[1] and par[2] and not zero(a[1]) and not zero(a[2])
+            and ortho[3] and ortho[4] and zero(a[3]) and zero(a[4]) and not zero(d[4])):
+        return "ur-6R"
+    if types == "RRPRRR" and spherical_arm() and zero(d[3] * math.sin(alpha[2])) and wrist():
         return "stanford-6R"
     return "none"
 
@@ -89,48 +99,77 @@ def table_of(robot):
 
 
 def _random_tables(rng):
-    """Random tables around each rule: each class, and the same with one rule broken."""
+    """Random tables around each rule: each class twice, and twice with one rule broken."""
     L = lambda: float(rng.uniform(0.1, 1.0)) * rng.choice([-1, 1])  # noqa: E731 - a nonzero length
     par = lambda: float(rng.choice([0.0, math.pi, -math.pi]))  # noqa: E731
     ortho = lambda: float(rng.choice([math.pi / 2, -math.pi / 2]))  # noqa: E731
     any_ = lambda: float(rng.uniform(-math.pi, math.pi))  # noqa: E731
     th = lambda n: [float(v) for v in rng.uniform(-math.pi, math.pi, n)]  # noqa: E731
     templates = [
+        ("R", lambda: ([L()], [any_()], [L()], th(1))),
+        ("P", lambda: ([L()], [any_()], [L()], th(1))),
         ("RR", lambda: ([L(), L()], [par(), any_()], [L(), L()], th(2))),
         ("RRR", lambda: ([L(), L(), L()], [par(), par(), any_()], [L(), L(), L()], th(3))),
         ("RRR", lambda: ([L(), L(), L()], [ortho(), par(), any_()], [L(), L(), L()], th(3))),
         ("PPP", lambda: ([L(), L(), L()], [ortho(), ortho(), any_()], [L(), L(), L()],
                          [0.0, float(rng.choice([math.pi / 2, -math.pi / 2])), 0.0])),
         ("RPP", lambda: ([L(), L(), L()], [par(), ortho(), any_()], [L(), L(), L()], th(3))),
+        ("PRP", lambda: ([L(), L(), L()], [par(), ortho(), any_()], [L(), L(), L()], th(3))),
         ("RRP", lambda: ([0.0, 0.0, 0.0], [ortho(), ortho(), any_()], [L(), L(), L()], th(3))),
+        ("RRP", lambda: ([L(), L(), 0.0], [par(), par(), any_()], [L(), L(), L()], th(3))),
         ("RRPR", lambda: ([L(), L(), 0.0, L()], [par(), par(), par(), any_()], [L(), L(), L(), L()], th(4))),
         ("RRRRRR", lambda: ([L(), L(), L(), 0.0, 0.0, L()], [ortho(), par(), ortho(), ortho(), ortho(), any_()],
                             [L(), L(), L(), L(), 0.0, L()], th(6))),
         ("RRRRRR", lambda: ([0.0, L(), L(), 0.0, 0.0, L()], [ortho(), par(), par(), ortho(), ortho(), any_()],
                             [L(), L(), L(), L(), L(), L()], th(6))),
-        ("RRPRRR", lambda: ([0.0, 0.0, 0.0, 0.0, 0.0, L()], [ortho(), ortho(), any_(), ortho(), ortho(), any_()],
+        ("RRPRRR", lambda: ([0.0, 0.0, 0.0, 0.0, 0.0, L()], [ortho(), ortho(), par(), ortho(), ortho(), any_()],
                             [L(), L(), L(), L(), 0.0, L()], th(6))),
     ]
     out = []
     for types, make in templates:
-        for broken in (False, False, True):
+        for broken in (False, False, True, True)[: 2 if len(types) == 1 else 4]:
             a, alpha, d, theta = make()
             label = "random table"
-            if broken:  # break one rule: a twist off by 0.3 rad, or a required zero length made nonzero
+            if broken:  # break one rule: a twist off by 0.3 rad, a zero length made 0.05 m, or a length made 0
                 i = int(rng.integers(0, len(types) - 1))
-                if rng.random() < 0.5:
+                zeros = [k for k in range(len(types)) if a[k] == 0.0]
+                how = rng.choice(["twist", "zero", "length"])
+                if how == "zero" and zeros:
+                    k = zeros[int(rng.integers(0, len(zeros)))]
+                    a[k] = 0.05
+                    label = f"random table, a{k + 1} = 0.05 m"
+                elif how == "length":
+                    k = int(rng.integers(0, len(types)))
+                    a[k] = 0.0
+                    label = f"random table, a{k + 1} = 0"
+                else:
                     alpha[i] += 0.3
                     label = f"random table, alpha{i + 1} off by 0.3 rad"
-                else:
-                    zeros = [k for k in range(len(types)) if a[k] == 0.0]
-                    if zeros:
-                        a[zeros[0]] = 0.05
-                        label = f"random table, a{zeros[0] + 1} = 0.05 m"
-                    else:
-                        alpha[i] += 0.3
-                        label = f"random table, alpha{i + 1} off by 0.3 rad"
             out.append(((types, a, alpha, d, theta), label))
     return out
+
+
+def _named_tables():
+    """Course robots with one rule broken, each the mistake a student is likely to miss."""
+    def edit(name, label, **change):
+        types, a, alpha, d, theta = table_of(load_robot(find_robot_file(name)))
+        cols = {"a": a, "alpha": alpha, "d": d}
+        for key, value in change.items():
+            cols[key[:-1]][int(key[-1]) - 1] = value
+        return (types, a, alpha, d, theta), label
+
+    return [
+        edit("planar_2r", "planar 2R with a2 = 0 (the second link has no length)", a2=0.0),
+        edit("elbow_3r", "elbow 3R with a3 = 0 (the forearm has no length)", a3=0.0),
+        edit("scara", "SCARA with a3 = 0.05 m (the quill is off axis 3)", a3=0.05),
+        edit("scara_rrp", "SCARA RRP with alpha2 = pi (still parallel)", alpha2=math.pi),
+        edit("puma560", "PUMA 560 with a2 = 0 (no upper arm)", a2=0.0),
+        edit("ur5", "UR5 with a3 = 0 (no forearm)", a3=0.0),
+        edit("stanford_arm", "Stanford arm with alpha3 = -pi/2, d4 = 0.1 m (wrist centre off the prism axis)",
+             alpha3=-math.pi / 2, d4=0.1),
+        edit("stanford_arm", "Stanford arm with alpha3 = -pi/2, d4 = 0 (wrist centre still on the prism axis)",
+             alpha3=-math.pi / 2),
+    ]
 
 
 def _show(table):
@@ -141,7 +180,7 @@ def _show(table):
 
 def _classify_cases(rng):
     tables = [(table_of(load_robot(find_robot_file(name))), f"robots/{name}.yaml") for name in ROBOTS]
-    tables += _random_tables(rng)
+    tables += _random_tables(rng) + _named_tables()
     return [Case(t, classify_table(*t), label=lab, show=_show(t)) for t, lab in tables]
 
 
