@@ -31,7 +31,7 @@ __all__ = [
     "matrix_from_axis_angle", "axis_angle_from_matrix",
     "cartesian_from_cylindrical", "cylindrical_from_cartesian",
     "cartesian_from_spherical", "spherical_from_cartesian",
-    "check_rotation", "check_transform", "rotation_error", "wrap_angle",
+    "check_vector", "check_rotation", "check_transform", "rotation_error", "wrap_angle",
     "random_rotation",
 ]
 
@@ -69,7 +69,8 @@ def transl(x, y=None, z=None):
     return T
 
 
-def _as_vector(v, size, name):
+def check_vector(v, size, name):
+    """Return v as a float array of shape (size,), or raise ValueError naming it (wrong size, NaN, inf)."""
     arr = np.asarray(v, dtype=float)
     if arr.shape != (size,):
         raise ValueError(f"{name} must have {size} numbers, got shape {arr.shape}")
@@ -95,13 +96,13 @@ def pose(xyz=(0.0, 0.0, 0.0), rpy=None, zyz=None, quat=None, R=None):
     if len(given) > 1:
         raise ValueError(f"give at most one orientation, got {', '.join(given)}")
     T = np.eye(4)
-    T[:3, 3] = _as_vector(xyz, 3, "xyz")
+    T[:3, 3] = check_vector(xyz, 3, "xyz")
     if rpy is not None:
-        T[:3, :3] = matrix_from_rpy(_as_vector(rpy, 3, "rpy"))
+        T[:3, :3] = matrix_from_rpy(check_vector(rpy, 3, "rpy"))
     elif zyz is not None:
-        T[:3, :3] = matrix_from_zyz(_as_vector(zyz, 3, "zyz"))
+        T[:3, :3] = matrix_from_zyz(check_vector(zyz, 3, "zyz"))
     elif quat is not None:
-        T[:3, :3] = matrix_from_quaternion(_as_vector(quat, 4, "quat"))
+        T[:3, :3] = matrix_from_quaternion(check_vector(quat, 4, "quat"))
     elif R is not None:
         T[:3, :3] = check_rotation(R)
     return T

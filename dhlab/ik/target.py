@@ -6,20 +6,11 @@ from __future__ import annotations
 import numpy as np
 
 from ..transforms import (cartesian_from_cylindrical, cartesian_from_spherical, check_rotation,
-                          check_transform, matrix_from_quaternion, matrix_from_rpy, matrix_from_zyz)
+                          check_transform, check_vector, matrix_from_quaternion, matrix_from_rpy, matrix_from_zyz)
 
 __all__ = ["parse_target"]
 
 COORDS = ("cartesian", "cylindrical", "spherical")
-
-
-def _vector(v, size, name):
-    arr = np.asarray(v, dtype=float)
-    if arr.shape != (size,):
-        raise ValueError(f"{name} must have {size} numbers, got shape {arr.shape}")
-    if not np.all(np.isfinite(arr)):
-        raise ValueError(f"{name} contains NaN or inf: {arr.tolist()}")
-    return arr
 
 
 def parse_target(target=None, position=None, orientation=None, rpy=None, zyz=None, quat=None,
@@ -42,7 +33,7 @@ def parse_target(target=None, position=None, orientation=None, rpy=None, zyz=Non
         return check_transform(T, name="target"), True
     if coords not in COORDS:
         raise ValueError(f"coords must be one of {', '.join(COORDS)}, got {coords!r}")
-    p = _vector(position, 3, "position")
+    p = check_vector(position, 3, "position")
     if coords == "cylindrical":
         p = cartesian_from_cylindrical(p)
     elif coords == "spherical":
@@ -56,9 +47,9 @@ def parse_target(target=None, position=None, orientation=None, rpy=None, zyz=Non
     if orientation is not None:
         T[:3, :3] = check_rotation(orientation, name="orientation")
     elif rpy is not None:
-        T[:3, :3] = matrix_from_rpy(_vector(rpy, 3, "rpy"))
+        T[:3, :3] = matrix_from_rpy(check_vector(rpy, 3, "rpy"))
     elif zyz is not None:
-        T[:3, :3] = matrix_from_zyz(_vector(zyz, 3, "zyz"))
+        T[:3, :3] = matrix_from_zyz(check_vector(zyz, 3, "zyz"))
     elif quat is not None:
-        T[:3, :3] = matrix_from_quaternion(_vector(quat, 4, "quat"))
+        T[:3, :3] = matrix_from_quaternion(check_vector(quat, 4, "quat"))
     return T, bool(given)
