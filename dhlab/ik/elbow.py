@@ -179,21 +179,22 @@ def arm_solve(arm, px, py, pz):
                 continue
             S2 = 0.0
         S = math.sqrt(S2)
-        elbow_note = None
-        if S <= NEAR * R3:
+        elbow_one = S <= NEAR * R3
+        if elbow_one:
             S = 0.0
-            elbow_note = "elbow singular: the arm is fully stretched or folded, elbow up and down coincide"
         A = a2 + K
-        for el in (1.0, -1.0):
-            if el < 0.0 and S == 0.0:
-                break
-            s = el * sh * kup * S  # sign chosen so that el = +1 is "up"
-            B = eps * s
-            t3 = math.atan2(s, K) - gamma
-            t2 = math.atan2(A * y1 - B * x1, A * x1 + B * y1)
-            notes = [n for n in (note, elbow_note) if n]
-            out.append((t1, t2, t3, _SHOULDERS[sh < 0.0], _ELBOWS[el < 0.0],
-                        "; ".join(notes) if notes else None))
+        shoulder = _SHOULDERS[sh < 0.0]
+        s = sh * kup * S  # elbow "up" (for "down" s changes sign)
+        B = eps * s
+        t2 = math.atan2(A * y1 - B * x1, A * x1 + B * y1)
+        t3 = math.atan2(s, K) - gamma
+        if elbow_one:  # only one solution, flagged
+            elbow_note = "elbow singular: the arm is fully stretched or folded, elbow up and down coincide"
+            out.append((t1, t2, t3, shoulder, "up", elbow_note if note is None else f"{note}; {elbow_note}"))
+            continue
+        out.append((t1, t2, t3, shoulder, "up", note))
+        out.append((t1, math.atan2(A * y1 + B * x1, A * x1 - B * y1), math.atan2(-s, K) - gamma,
+                    shoulder, "down", note))
     if not out:
         where, by = miss
         return [], f"out of reach: the target point is {fmt(by, 'm')} {where} workspace boundary"

@@ -111,7 +111,7 @@ def solve(consts, T):
         M = rotate_back(M1, math.cos(t23), math.sin(t23), ca23, sa23)
         for t4, t5, t6, wr, wsg in solve_wrist(M, s, e):
             note = sg if wsg is None else (wsg if sg is None else f"{sg}; {wsg}")
-            out.append(([t1, t2, t3, t4, t5, t6], {"shoulder": sh, "elbow": el, "wrist": wr}, note))
+            out.append(([t1, t2, t3, t4, t5, t6], _LABELS[sh, el, wr], note))
     return out, None
 
 
@@ -120,8 +120,12 @@ def branches():
     return [{"shoulder": sh, "elbow": el, "wrist": wr} for sh, el in arm_branches() for wr in ("noflip", "flip")]
 
 
+# the labels dicts, built once and shared by all candidates (treat them as read-only)
+_LABELS = {(b["shoulder"], b["elbow"], b["wrist"]): b for b in branches()}
+
+
 def solve_batch(consts, T):
-    """Vectorised :func:`solve` (run in blocks of 2048 poses)."""
+    """Vectorised :func:`solve` (run in blocks of 4096 poses)."""
     return in_blocks(_solve_block, consts, T)
 
 
@@ -138,7 +142,8 @@ def _solve_block(consts, T):
     valid = np.zeros((N, 8), dtype=bool)
     for k in range(4):
         t1, t2, t3 = arm_q[:, k, 0], arm_q[:, k, 1], arm_q[:, k, 2]
-        M1 = rotate_back(Rb, np.cos(t1), np.sin(t1), ca1, sa1)
+        if k % 2 == 0:  # elbow up and down (k, k + 1) share theta1, hence M1 (and up is valid where down is)
+            M1 = rotate_back(Rb, np.cos(t1), np.sin(t1), ca1, sa1)
         t23 = t2 + eps * t3
         M = rotate_back(M1, np.cos(t23), np.sin(t23), ca23, sa23)
         wa, wb, singular = solve_wrist_batch(M, s, e)

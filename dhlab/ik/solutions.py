@@ -34,12 +34,13 @@ class IKSolution:
         the part it does not (reduced-DOF robots). Computed when first asked for.
     """
 
-    __slots__ = ("_q", "_array", "branch", "singular", "_owner", "_error")
+    __slots__ = ("_q", "_array", "_branch", "_branch_copy", "singular", "_owner", "_error")
 
     def __init__(self, q, branch, singular, owner):
         self._q = q  # a list of floats on the hot path; the array is made when first asked for
         self._array = None
-        self.branch = branch
+        self._branch = branch  # solvers may share one labels dict between calls: copied when asked for
+        self._branch_copy = None
         self.singular = singular
         self._owner = owner
         self._error = None
@@ -49,6 +50,16 @@ class IKSolution:
         if self._array is None:
             self._array = np.array(self._q, dtype=float)
         return self._array
+
+    @property
+    def branch(self):
+        if self._branch_copy is None:
+            self._branch_copy = dict(self._branch)
+        return self._branch_copy
+
+    @branch.setter
+    def branch(self, value):
+        self._branch = self._branch_copy = value
 
     @property
     def error(self):
@@ -72,13 +83,40 @@ class IKSolutions:
     def __init__(self, robot, target, solutions, reason=None, geometry=None, notes=()):
         self.robot = robot
         self.target = target
-        self._solutions = solutions
+        self._built = solutions  # IKSolution objects, or None until first asked for
+        self._rows = None        # the hot path stores (q list, branch, singular) rows instead
         self.reason = reason
         self.geometry = geometry
         self.notes = list(notes)
 
+    @classmethod
+    def _from_rows(cls, robot, target, rows, geometry):
+        """The fast constructor of :func:`dhlab.ik.solve`: rows of (q list, branch, singular)."""
+        self = cls.__new__(cls)
+        self.robot = robot
+        self.target = target
+        self._built = None
+        self._rows = rows
+        self.reason = None
+        self.geometry = geometry
+        self.notes = []
+        return self
+
+    @property
+    def _solutions(self):
+        """The :class:`IKSolution` objects, built on first use from the rows of the hot path."""
+        if self._built is None:
+            self._built = [IKSolution(q, branch, singular, self) for q, branch, singular in self._rows]
+            self._rows = None
+        return self._built
+
+    @_solutions.setter
+    def _solutions(self, solutions):
+        self._built = solutions
+        self._rows = None
+
     def __len__(self):
-        return len(self._solutions)
+        return len(self._rows if self._built is None else self._built)
 
     def __iter__(self):
         return iter(self._solutions)
@@ -87,13 +125,14 @@ class IKSolutions:
         return self._solutions[k]
 
     def __bool__(self):
-        return bool(self._solutions)
+        return bool(self._rows if self._built is None else self._built)
 
     @property
     def q(self):
-        if not self._solutions:
+        qs = [row[0] for row in self._rows] if self._built is None else [s._q for s in self._built]
+        if not qs:
             return np.empty((0, self.robot.n))
-        return np.array([s._q for s in self._solutions], dtype=float)
+        return np.array(qs, dtype=float)
 
     @property
     def best(self):

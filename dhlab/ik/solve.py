@@ -16,14 +16,16 @@ Steps (the same for every class):
 from __future__ import annotations
 
 import math
+from operator import gt, le, lt, or_
 
 import numpy as np
 
-from .solutions import IKBatch, IKSolution, IKSolutions, NoClosedForm
+from .solutions import IKBatch, IKSolutions, NoClosedForm
 from .target import parse_target
 
 __all__ = ["solve", "solve_batch"]
 
+PI = math.pi
 TWO_PI = 2.0 * math.pi
 DUP_TOL = 1e-9
 
@@ -36,28 +38,64 @@ def _geometry(robot):
     return geo
 
 
+class _JointTable:
+    """Per-robot constants of step 3 as plain floats (built once, cached on the robot).
+
+    ``plain``: all joints revolute with zero offsets, so step 3 is just the wrap
+    :math:`q_i = \\operatorname{remainder}(\\theta_i, 2\\pi)`. ``shifts[i]``: a ±2 pi shift can
+    change whether joint i is inside its limits. It cannot when the limits hold all of
+    [-pi, pi] (a wrapped angle is always inside) or lie strictly inside (-pi, pi) (a shifted
+    angle is always outside), and then step 3 only compares.
+    """
+
+    __slots__ = ("off", "rev", "lo", "hi", "lo_tol", "hi_tol", "plain", "two_pis", "shifts", "any_shift", "joints")
+
+    def __init__(self, offsets, prismatic, limits):
+        self.off = tuple(float(v) for v in offsets)
+        self.rev = tuple(not pr for pr in prismatic)
+        self.lo = tuple(float(lo) for lo, _ in limits)
+        self.hi = tuple(float(hi) for _, hi in limits)
+        self.plain = all(self.rev) and not any(self.off)
+        self.two_pis = (TWO_PI,) * len(self.off)
+        margin = 1e-9
+        self.shifts = tuple(rev and not ((lo <= -math.pi - margin and hi >= math.pi + margin)
+                                         or (lo > -math.pi + margin and hi < math.pi - margin))
+                            for rev, lo, hi in zip(self.rev, self.lo, self.hi))
+        self.any_shift = any(self.shifts)
+        self.lo_tol = tuple(lo - 1e-12 for lo in self.lo)
+        self.hi_tol = tuple(hi + 1e-12 for hi in self.hi)
+        self.joints = tuple(zip(range(len(self.off)), self.rev, self.shifts, self.lo, self.hi))
+
+
 def _joint_table(robot):
-    """Per joint (offset, is_revolute, lo, hi) as plain floats, cached on the robot."""
+    """The :class:`_JointTable` of a robot, cached on it."""
     tab = robot.__dict__.get("_ik_joint_table")
     if tab is None:
-        geo = robot.geometry
-        tab = [(off, not pr, float(lo), float(hi))
-               for off, pr, (lo, hi) in zip(geo.offsets, robot._prismatic, robot.limits.tolist())]
+        tab = _JointTable(robot.geometry.offsets, robot._prismatic, robot.limits.tolist())
         robot.__dict__["_ik_joint_table"] = tab
     return tab
 
 
 def _to_q(values, table, limits, near):
     """Joint values -> q (a list), or (None, index of the first joint out of limits)."""
-    q = [math.remainder(v - off, TWO_PI) if rev else v - off for v, (off, rev, lo, hi) in zip(values, table)]
-    if near is None and (not limits or all(lo <= v <= hi for v, (_, _, lo, hi) in zip(q, table))):
-        return q, -1
-    for i, (off, rev, lo, hi) in enumerate(table):
+    if table.plain:  # q_i = remainder(theta_i, 2 pi): all revolute, no offsets; = theta_i for |theta_i| <= pi
+        q = list(map(math.remainder, values, table.two_pis))
+    else:
+        q = [math.remainder(v - off, TWO_PI) if rev else v - off for v, off, rev in zip(values, table.off, table.rev)]
+    if near is None:
+        if not limits:
+            return q, -1
+        if not table.any_shift:  # compare only (see _JointTable): the first joint outside lo - 1e-12, hi + 1e-12
+            bad = list(map(or_, map(lt, q, table.lo_tol), map(gt, q, table.hi_tol)))
+            return (None, bad.index(True)) if True in bad else (q, -1)
+        if all(map(le, table.lo, q)) and all(map(le, q, table.hi)):
+            return q, -1
+    for i, rev, shifts, lo, hi in table.joints:
         v = q[i]
         if rev:
             if near is not None:
                 v += TWO_PI * round((near[i] - v) / TWO_PI)
-            if limits:
+            if limits and (shifts or near is not None):
                 if v < lo:
                     v += TWO_PI * math.ceil((lo - v) / TWO_PI - 1e-12)
                 elif v > hi:
@@ -147,32 +185,40 @@ def solve(robot, target=None, *, position=None, orientation=None, rpy=None, zyz=
         Tc = Tc @ geo.tool_inv
     candidates, reason = geo.module.solve(geo.consts, Tc)
     table = robot.__dict__.get("_ik_joint_table") or _joint_table(robot)
-    sols, out_of_limits = [], []
+    rows, out_of_limits = [], []
     check_dups = False
+    compare_only = table.plain and not table.any_shift and limits and near is None
+    two_pis, lo_tol, hi_tol = table.two_pis, table.lo_tol, table.hi_tol
     for values, branch, singular in candidates:
-        q, bad = _to_q(values, table, limits, near)
-        if q is None:
-            out_of_limits.append(bad)
-            continue
-        check_dups = check_dups or singular is not None
-        sols.append(IKSolution(q, branch, singular, None))
+        if compare_only:  # _to_q inlined for the common case (Puma, UR, ...): wrap, then compare
+            q = list(map(math.remainder, values, two_pis))
+            bad = list(map(or_, map(lt, q, lo_tol), map(gt, q, hi_tol)))
+            if True in bad:
+                out_of_limits.append(bad.index(True))
+                continue
+        else:
+            q, bad = _to_q(values, table, limits, near)
+            if q is None:
+                out_of_limits.append(bad)
+                continue
+        if singular is not None:
+            check_dups = True
+        rows.append((q, branch, singular))
     if check_dups:
         kept = []
-        for s in sols:
-            twin = next((k for k in kept if _same(s._q, k._q)), None)
-            if twin is None:
-                kept.append(s)
-            elif s.singular and not twin.singular:
-                twin.singular = s.singular
-        sols = kept
-    result = IKSolutions(robot, T, sols, None, geo)
-    for s in sols:
-        s._owner = result
-    if orientation_given and geo.controls != "pose" and target is None and sols:
+        for row in rows:
+            k = next((k for k, other in enumerate(kept) if _same(row[0], other[0])), None)
+            if k is None:
+                kept.append(row)
+            elif row[2] and not kept[k][2]:
+                kept[k] = (kept[k][0], kept[k][1], row[2])  # the twin inherits the singular flag
+        rows = kept
+    result = IKSolutions._from_rows(robot, T, rows, geo)
+    if orientation_given and geo.controls != "pose" and target is None and rows:
         result = _keep_reached_orientation(robot, geo, result)
     if near is not None and len(result) > 1:
         result._solutions.sort(key=lambda s: sum((a - b) ** 2 for a, b in zip(s._q, near)))
-    if not result._solutions:
+    if not result:
         result.reason = result.reason or reason or _limits_reason(len(candidates), out_of_limits, robot)
     return result
 
@@ -207,44 +253,82 @@ def _keep_reached_orientation(robot, geo, result):
     return result
 
 
+BLOCK = 4096  # poses per block in solve_batch: the working arrays of a block stay in cache
+
+
 def solve_batch(robot, T, *, limits=True):
     """Vectorised IK for T of shape (N, 4, 4).
 
     Returns an :class:`IKBatch` with ``q`` of shape (N, m, n) (NaN where a branch does not
     exist or, with ``limits=True``, violates the limits) and ``valid`` of shape (N, m).
     Agrees with :func:`solve` pose by pose. Targets are not checked for rigidity.
+
+    The poses are solved in blocks of :data:`BLOCK`; steps 2-4 of :func:`solve` run in place
+    on each block (no Python loop over poses).
     """
     geo = _geometry(robot)
     T = np.asarray(T, dtype=float)
     if T.ndim != 3 or T.shape[1:] != (4, 4):
         raise ValueError(f"ik_batch takes targets of shape (N, 4, 4), got {T.shape}")
-    if not np.all(np.isfinite(T)):
+    if not np.isfinite(T).all():
         raise ValueError("ik_batch: the targets contain NaN or inf")
-    if geo.base_inv is not None:
-        T = geo.base_inv @ T
-    if geo.tool_inv is not None:
-        T = T @ geo.tool_inv
-    values, valid, branches = geo.module.solve_batch(geo.consts, T)
-    offsets = np.asarray(geo.offsets)
-    rev = ~robot.is_prismatic
-    q = values - offsets
-    q[..., rev] = np.remainder(q[..., rev] + math.pi, TWO_PI) - math.pi
-    q[..., rev] = np.where(q[..., rev] == -math.pi, math.pi, q[..., rev])
-    valid = valid & np.all(np.isfinite(q), axis=-1)
-    if limits:
-        lo, hi = robot.limits[:, 0], robot.limits[:, 1]
-        qr = q[..., rev]
-        lo_r, hi_r = lo[rev], hi[rev]
-        qr = np.where(qr < lo_r, qr + TWO_PI * np.ceil((lo_r - qr) / TWO_PI), qr)
-        qr = np.where(qr > hi_r, qr - TWO_PI * np.ceil((qr - hi_r) / TWO_PI), qr)
-        q[..., rev] = qr
-        inside = np.all((q >= lo - 1e-12) & (q <= hi + 1e-12), axis=-1)
-        valid = valid & inside
-    m = q.shape[1]
-    for j in range(1, m):  # duplicates (branches that coincide at singular poses), as in solve()
-        for k in range(j):
-            d = np.abs(q[:, j] - q[:, k])
-            d[..., rev] = np.minimum(d[..., rev], np.abs(d[..., rev] - TWO_PI))
-            valid[:, j] &= ~(valid[:, k] & np.all(d <= DUP_TOL, axis=-1))
-    q[~valid] = np.nan
+    table = robot.__dict__.get("_ik_joint_table") or _joint_table(robot)
+    N = T.shape[0]
+    q = valid = branches = None
+    for start in range(0, max(N, 1), BLOCK):
+        Tb = T[start:start + BLOCK]
+        if geo.base_inv is not None:
+            Tb = geo.base_inv @ Tb
+        if geo.tool_inv is not None:
+            Tb = Tb @ geo.tool_inv
+        values, ok, branches = geo.module.solve_batch(geo.consts, Tb)
+        if q is None:
+            q = np.empty((N,) + values.shape[1:])
+            valid = np.empty((N, values.shape[1]), dtype=bool)
+        _to_q_batch(values, ok, table, limits)
+        q[start:start + len(Tb)] = values
+        valid[start:start + len(Tb)] = ok
     return IKBatch(q, valid, branches)
+
+
+def _to_q_batch(q, valid, table, limits):
+    """Steps 3 and 4 of :func:`solve` in place on a block: q (N, m, n) full joint values, valid (N, m)."""
+    rev = np.array(table.rev)
+    if any(table.off):
+        q -= np.array(table.off)
+    # wrap revolute angles: q - 2 pi round(q / 2 pi), the same as math.remainder(q, 2 pi)
+    cols = q if table.plain else q[..., rev]
+    wrapped = np.rint(cols * (1.0 / TWO_PI))
+    wrapped *= TWO_PI
+    np.subtract(cols, wrapped, out=cols)
+    if not table.plain:
+        q[..., rev] = cols
+    if limits:
+        for j, (rev_j, shifts, lo, hi) in enumerate(zip(table.rev, table.shifts, table.lo, table.hi)):
+            qj = q[..., j]
+            if shifts:  # a 2 pi shift may bring it inside (see _JointTable)
+                qj[...] = np.where(qj < lo, qj + TWO_PI * np.ceil((lo - qj) / TWO_PI - 1e-12), qj)
+                qj[...] = np.where(qj > hi, qj - TWO_PI * np.ceil((qj - hi) / TWO_PI - 1e-12), qj)
+            valid &= qj >= lo - 1e-12
+            valid &= qj <= hi + 1e-12  # (NaN compares False: missing branches drop out here too)
+    # sum_j |q_j| is continuous across the wrap at ±pi, so two duplicates (every joint within
+    # DUP_TOL, modulo 2 pi) have sums within n DUP_TOL: a cheap test before the full one
+    size = np.abs(q).sum(axis=-1)
+    valid &= np.isfinite(size)
+    m, n = q.shape[1], q.shape[2]
+    if m > 1:  # duplicates (branches that coincide at singular poses), as in solve()
+        size[~valid] = np.nan  # (NaN is never close)
+        close = np.zeros(len(q), dtype=bool)
+        for j in range(1, m):
+            gap = np.abs(size[:, :j] - size[:, j:j + 1])
+            close |= (gap <= n * DUP_TOL).any(axis=1)
+        rows = np.flatnonzero(close)
+        if rows.size:
+            qs, vs = q[rows], valid[rows]
+            for j in range(1, m):
+                for k in range(j):
+                    d = np.abs(qs[:, j] - qs[:, k])
+                    d[..., rev] = np.minimum(d[..., rev], np.abs(d[..., rev] - TWO_PI))
+                    vs[:, j] &= ~(vs[:, k] & np.all(d <= DUP_TOL, axis=-1))
+            valid[rows] = vs
+    q[~valid] = np.nan

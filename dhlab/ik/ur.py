@@ -228,7 +228,7 @@ def branches():
 
 
 def solve_batch(consts, T):
-    """Vectorised :func:`solve` (run in blocks of 2048 poses)."""
+    """Vectorised :func:`solve` (run in blocks of 4096 poses)."""
     return in_blocks(_solve_block, consts, T)
 
 

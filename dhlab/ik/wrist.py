@@ -159,7 +159,7 @@ def rotation_rows(T):
     return tuple(np.ascontiguousarray(T[:, :3, :3].reshape(-1, 9).T))
 
 
-def in_blocks(block_solver, consts, T, block=2048):
+def in_blocks(block_solver, consts, T, block=4096):
     """Run a batch solver on blocks of poses so its working arrays stay in cache; same result."""
     T = np.asarray(T, dtype=float)
     if T.shape[0] <= block:
