@@ -48,7 +48,8 @@ class _JointTable:
     angle is always outside), and then step 3 only compares.
     """
 
-    __slots__ = ("off", "rev", "lo", "hi", "lo_tol", "hi_tol", "plain", "two_pis", "shifts", "any_shift", "joints")
+    __slots__ = ("off", "rev", "lo", "hi", "lo_tol", "hi_tol", "plain", "two_pis", "shifts", "any_shift", "joints",
+                 "checked")
 
     def __init__(self, offsets, prismatic, limits):
         self.off = tuple(float(v) for v in offsets)
@@ -65,6 +66,9 @@ class _JointTable:
         self.lo_tol = tuple(lo - 1e-12 for lo in self.lo)
         self.hi_tol = tuple(hi + 1e-12 for hi in self.hi)
         self.joints = tuple(zip(range(len(self.off)), self.rev, self.shifts, self.lo, self.hi))
+        # (i, lo, hi) of the joints a wrapped angle can leave: the rest hold all of [-pi, pi]
+        self.checked = tuple((i, lo, hi) for i, lo, hi in zip(range(len(self.off)), self.lo_tol, self.hi_tol)
+                             if not (lo <= -math.pi and hi >= math.pi))
 
 
 def _joint_table(robot):
@@ -188,13 +192,17 @@ def solve(robot, target=None, *, position=None, orientation=None, rpy=None, zyz=
     rows, out_of_limits = [], []
     check_dups = False
     compare_only = table.plain and not table.any_shift and limits and near is None
-    two_pis, lo_tol, hi_tol = table.two_pis, table.lo_tol, table.hi_tol
+    checked, remainder = table.checked, math.remainder
     for values, branch, singular in candidates:
         if compare_only:  # _to_q inlined for the common case (Puma, UR, ...): wrap, then compare
-            q = list(map(math.remainder, values, two_pis))
-            bad = list(map(or_, map(lt, q, lo_tol), map(gt, q, hi_tol)))
-            if True in bad:
-                out_of_limits.append(bad.index(True))
+            q = [remainder(v, TWO_PI) for v in values]
+            for i, lo, hi in checked:  # only joints whose limits do not hold all of [-pi, pi]
+                if not lo <= q[i] <= hi:
+                    out_of_limits.append(i)
+                    break
+            else:
+                i = -1
+            if i >= 0:
                 continue
         else:
             q, bad = _to_q(values, table, limits, near)
