@@ -19,9 +19,12 @@ True
 
 from __future__ import annotations
 
+import contextlib
+import ctypes
 import logging
 import math
 import os
+import sys
 import time
 
 import numpy as np
@@ -36,37 +39,35 @@ log = logging.getLogger(__name__)
 TIME_STEP = 1.0 / 240.0  # PyBullet's default step, s
 
 
-def _pybullet():
-    """Import pybullet once, without the "pybullet build time" banner it prints on stdout.
+@contextlib.contextmanager
+def _quiet_c_stdout():
+    """Send what C code prints on stdout to /dev/null meanwhile (pybullet's "build time" banner).
 
-    The banner comes from C code, so Python's sys.stdout cannot catch it: file descriptor 1
-    is pointed at /dev/null for the duration of the first import.
+    Python's ``sys.stdout`` cannot catch C's printf, so file descriptor 1 itself is pointed at
+    /dev/null, and C's stdio buffer is flushed before it is pointed back.
     """
-    import sys
-
-    if "pybullet" in sys.modules:
-        return sys.modules["pybullet"]
     sys.stdout.flush()
     saved = os.dup(1)
     try:
         with open(os.devnull, "w") as devnull:
             os.dup2(devnull.fileno(), 1)
-            import pybullet
-
-            _flush_c_stdout()  # the banner sits in C's stdio buffer until flushed
+            try:
+                yield
+            finally:
+                try:
+                    ctypes.CDLL(None).fflush(None)
+                except (OSError, AttributeError):
+                    pass
     finally:
         os.dup2(saved, 1)
         os.close(saved)
+
+
+def _pybullet():
+    """pybullet, imported on first use (``import dhlab`` never loads it)."""
+    import pybullet
+
     return pybullet
-
-
-def _flush_c_stdout():
-    try:
-        import ctypes
-
-        ctypes.CDLL(None).fflush(None)
-    except (OSError, AttributeError):
-        pass
 
 
 class Simulation:
@@ -118,7 +119,8 @@ class Simulation:
             raise RuntimeError("Simulation(gui=True) needs a display, but DISPLAY is not set "
                                "(a headless machine or a remote session). Use gui=False and "
                                "sim.snapshot() for pictures, or run where a desktop is available.")
-        self.client = p.connect(p.GUI if self.gui else p.DIRECT)
+        with _quiet_c_stdout():  # connect() prints pybullet's build-time banner
+            self.client = p.connect(p.GUI if self.gui else p.DIRECT)
         if self.client < 0:
             raise RuntimeError("could not connect to PyBullet "
                                f"({'GUI' if self.gui else 'DIRECT'} mode)")
