@@ -40,17 +40,20 @@ TIME_STEP = 1.0 / 240.0  # PyBullet's default step, s
 
 
 @contextlib.contextmanager
-def _quiet_c_stdout():
-    """Send what C code prints on stdout to /dev/null meanwhile (pybullet's "build time" banner).
+def _quiet_c_output():
+    """Send what C code prints meanwhile to /dev/null (pybullet's "build time" banner).
 
-    Python's ``sys.stdout`` cannot catch C's printf, so file descriptor 1 itself is pointed at
-    /dev/null, and C's stdio buffer is flushed before it is pointed back.
+    Python's ``sys.stdout``/``sys.stderr`` cannot catch C's printf, so file descriptors 1
+    and 2 themselves are pointed at /dev/null, and C's stdio buffers are flushed before they
+    are pointed back.
     """
     sys.stdout.flush()
-    saved = os.dup(1)
+    sys.stderr.flush()
+    saved = [os.dup(1), os.dup(2)]
     try:
         with open(os.devnull, "w") as devnull:
             os.dup2(devnull.fileno(), 1)
+            os.dup2(devnull.fileno(), 2)
             try:
                 yield
             finally:
@@ -59,15 +62,18 @@ def _quiet_c_stdout():
                 except (OSError, AttributeError):
                     pass
     finally:
-        os.dup2(saved, 1)
-        os.close(saved)
+        os.dup2(saved[0], 1)
+        os.dup2(saved[1], 2)
+        os.close(saved[0])
+        os.close(saved[1])
 
 
 def _pybullet():
-    """pybullet, imported on first use (``import dhlab`` never loads it)."""
-    import pybullet
-
-    return pybullet
+    """pybullet, imported on first use (``import dhlab`` never loads it), without its banner."""
+    if "pybullet" not in sys.modules:
+        with _quiet_c_output():
+            import pybullet  # noqa: F401
+    return sys.modules["pybullet"]
 
 
 class Simulation:
@@ -119,8 +125,11 @@ class Simulation:
             raise RuntimeError("Simulation(gui=True) needs a display, but DISPLAY is not set "
                                "(a headless machine or a remote session). Use gui=False and "
                                "sim.snapshot() for pictures, or run where a desktop is available.")
-        with _quiet_c_stdout():  # connect() prints pybullet's build-time banner
-            self.client = p.connect(p.GUI if self.gui else p.DIRECT)
+        if self.gui:
+            self.client = p.connect(p.GUI)
+        else:
+            with _quiet_c_output():  # a headless connect() prints only pybullet's build-time banner
+                self.client = p.connect(p.DIRECT)
         if self.client < 0:
             raise RuntimeError("could not connect to PyBullet "
                                f"({'GUI' if self.gui else 'DIRECT'} mode)")
