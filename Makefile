@@ -39,7 +39,7 @@ bench: $(STAMP)
 
 # Re-execute every notebook and save its outputs in place.
 notebooks: $(STAMP)
-	MPLBACKEND=Agg $(BIN)/jupyter nbconvert --to notebook --execute --inplace notebooks/*.ipynb
+	MPLBACKEND=Agg $(BIN)/jupyter nbconvert --to notebook --execute --inplace --ExecutePreprocessor.timeout=300 notebooks/*.ipynb
 
 clean-venv:
 	rm -rf $(VENV)
