@@ -1,7 +1,7 @@
 """Benchmark of robot.ik (one call, all solutions, limits on) and robot.ik_batch, per class.
 
 Prints, for one robot of every class: the median time of a single ``robot.ik`` call in
-microseconds, the batch throughput in poses/s, the mean number of solutions and the worst FK
+microseconds, the batch throughput in poses/s (best of 5 runs), the mean number of solutions and the worst FK
 residual over all returned solutions. Where roboticstoolbox-python (``pip install
 roboticstoolbox-python``) or ik-geo's Python bindings (``pip install ik-geo``) are installed,
 the Puma 560 poses also go through them in the same run and the ratios are printed. Both are
@@ -40,11 +40,16 @@ def time_single(robot, T, repeat):
     return statistics.median(times) * 1e6
 
 
-def time_batch(robot, T):
+def time_batch(robot, T, repeat=5):
+    """Batch throughput in poses/s: the best of ``repeat`` runs (other processes share the cores,
+    so the fastest run is the one least disturbed by them)."""
     robot.ik_batch(T[:100])
-    t0 = time.perf_counter()
-    robot.ik_batch(T)
-    return len(T) / (time.perf_counter() - t0)
+    best = float("inf")
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        robot.ik_batch(T)
+        best = min(best, time.perf_counter() - t0)
+    return len(T) / best
 
 
 def accuracy(robot, T):
@@ -100,7 +105,7 @@ def main(argv=None):
             robot.ik(Tk)  # warm-up (classification, caches)
         us = time_single(robot, T, n_single)
         _, TB = sample_targets(robot, n_batch, rng)
-        rate = time_batch(robot, TB)
+        rate = time_batch(robot, TB, 3 if args.quick else 5)
         worst, per = accuracy(robot, T[:n_acc])
         if name == "puma560":
             puma_us, puma_T = us, T

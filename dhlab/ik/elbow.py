@@ -64,6 +64,7 @@ import math
 import numpy as np
 
 from .chain import deg, fmt
+from .wrist import nan_where_invalid
 
 __all__ = ["NAME", "CONTROLS", "COUNT", "recognise", "prepare", "solve", "solve_batch",
            "arm_prepare", "arm_solve", "arm_solve_batch", "arm_rules"]
@@ -216,46 +217,70 @@ def arm_branches():
 def arm_solve_batch(arm, px, py, pz):
     """Vectorised :func:`arm_solve`: px, py, pz of shape (N,).
 
-    Returns ``(theta, valid)`` with theta (N, 4, 3) and valid (N, 4), branches in the order
-    of :func:`arm_branches` (right-up, right-down, left-up, left-down).
+    Returns ``(theta, valid)`` with theta of shape (4, 3, N) (branch, joint, pose: every
+    joint of every branch a contiguous row) and valid (4, N), branches in the order of
+    :func:`arm_branches` (right-up, right-down, left-up, left-down). Where a branch is not
+    valid its theta is unspecified (finite): callers fill in NaN once, at the end.
+
+    The equations of :func:`arm_solve`, with the elbow pair sharing its products:
+    with :math:`s_{down} = -s_{up}` and :math:`B = \\cos\\alpha_2\\, s`,
+    :math:`\\theta_2^{up,down} = \\operatorname{atan2}(A y_1 \\mp B x_1,\\, A x_1 \\pm B y_1)`.
     """
     a1, sigma, d1, a2, eps, D, sumsq, two_a2, R3, gamma, kup, tol, abs_a2 = arm
     N = px.shape[0]
     r2 = px * px + py * py
     m2 = r2 - D * D
-    reach1 = (m2 >= 0.0) | (abs(D) - np.sqrt(r2) <= tol)
-    m = np.sqrt(np.maximum(m2, 0.0))
+    reach1 = m2 >= 0.0
+    close = np.flatnonzero(~reach1)  # |D| - sqrt(r2) <= tol: closer to axis 1 than |D| by rounding only
+    if close.size:
+        reach1[close] = abs(D) - np.sqrt(r2[close]) <= tol
+    m = np.sqrt(np.maximum(m2, 0.0, out=m2), out=m2)
     shoulder_one = m <= (tol if abs(D) <= tol else NEAR * abs(D))
-    m = np.where(shoulder_one, 0.0, m)
+    if shoulder_one.any():
+        m[shoulder_one] = 0.0
     phi = np.arctan2(py, px)
-    y1 = sigma * (pz - d1)
-    theta = np.full((N, 4, 3), np.nan)
-    valid = np.zeros((N, 4), dtype=bool)
+    y1 = np.subtract(pz, d1)
+    y1 *= sigma
+    theta = np.empty((4, 3, N))
+    valid = np.empty((4, N), dtype=bool)
     for i, sh in enumerate((1.0, -1.0)):
-        mm = sh * m
-        t1 = phi - np.arctan2(np.full(N, -sigma * D), mm)
-        x1 = mm - a1
-        rho2 = x1 * x1 + y1 * y1
-        K = (rho2 - sumsq) / two_a2
-        S2 = (R3 - K) * (R3 + K)
-        rho = np.sqrt(rho2)
-        miss = np.maximum(rho - (abs_a2 + R3), abs(abs_a2 - R3) - rho)
-        ok = reach1 & ((S2 >= 0.0) | (miss <= tol))
+        up, down = theta[2 * i], theta[2 * i + 1]
+        mm = m * sh
+        t1 = np.arctan2(-sigma * D, mm, out=up[0])
+        np.subtract(phi, t1, out=t1)
+        down[0] = t1
+        x1 = np.subtract(mm, a1, out=mm)
+        rho2 = x1 * x1
+        rho2 += y1 * y1
+        K = np.subtract(rho2, sumsq)
+        K /= two_a2
+        S2 = np.subtract(R3, K)
+        S2 *= R3 + K
+        ok = valid[2 * i]
+        np.greater_equal(S2, 0.0, out=ok)
+        short = np.flatnonzero(~ok)  # beyond reach unless the miss is rounding only (<= tol)
+        if short.size:
+            rho = np.sqrt(rho2[short])
+            ok[short] = np.maximum(rho - (abs_a2 + R3), abs(abs_a2 - R3) - rho) <= tol
+        ok &= reach1
         if sh < 0.0:
             ok &= ~shoulder_one
-        S = np.sqrt(np.maximum(S2, 0.0))
+        S = np.sqrt(np.maximum(S2, 0.0, out=S2), out=S2)
         elbow_one = S <= NEAR * R3
-        S = np.where(elbow_one, 0.0, S)
-        A = a2 + K
-        for j, el in enumerate((1.0, -1.0)):
-            s = (el * sh * kup) * S
-            B = eps * s
-            k = 2 * i + j
-            theta[:, k, 0] = t1
-            theta[:, k, 1] = np.arctan2(A * y1 - B * x1, A * x1 + B * y1)
-            theta[:, k, 2] = np.arctan2(s, K) - gamma
-            valid[:, k] = ok if el > 0 else ok & ~elbow_one
-    theta[~valid] = np.nan
+        if elbow_one.any():
+            S[elbow_one] = 0.0
+        np.logical_and(ok, ~elbow_one, out=valid[2 * i + 1])
+        A = np.add(K, a2)
+        s = np.multiply(S, sh * kup, out=S)  # elbow up (down: -s)
+        B = s * eps
+        Ay1, Ax1 = A * y1, A * x1
+        Bx1, By1 = B * x1, B * y1
+        np.arctan2(Ay1 - Bx1, Ax1 + By1, out=up[1])
+        np.arctan2(Ay1 + Bx1, Ax1 - By1, out=down[1])
+        np.arctan2(s, K, out=up[2])
+        up[2] -= gamma
+        np.arctan2(np.negative(s, out=s), K, out=down[2])
+        down[2] -= gamma
     return theta, valid
 
 
@@ -263,4 +288,5 @@ def solve_batch(consts, T):
     """Vectorised :func:`solve` for T of shape (N, 4, 4): (values (N, 4, 3), valid (N, 4), branches)."""
     T = np.asarray(T, dtype=float)
     theta, valid = arm_solve_batch(consts, T[:, 0, 3], T[:, 1, 3], T[:, 2, 3])
-    return theta, valid, [{"shoulder": sh, "elbow": el} for sh, el in arm_branches()]
+    nan_where_invalid(theta, valid)
+    return theta.transpose(2, 0, 1), valid.T, [{"shoulder": sh, "elbow": el} for sh, el in arm_branches()]

@@ -36,7 +36,8 @@ import numpy as np
 
 from .chain import deg, fmt
 from .elbow import arm_branches, arm_prepare, arm_rules, arm_solve, arm_solve_batch
-from .wrist import in_blocks, rotate_back, rotation_rows, rotated_target, solve_wrist, solve_wrist_batch, tool_offset, wrist_constants
+from .wrist import (in_blocks, nan_where_invalid, rotate_back, rotate_back_batch, rotated_target, rotated_target_batch,
+                    solve_wrist, solve_wrist_batch, split_pose, tool_offset, wrist_center_batch, wrist_constants)
 
 __all__ = ["NAME", "CONTROLS", "COUNT", "recognise", "prepare", "solve", "solve_batch", "wrist_rules"]
 
@@ -130,28 +131,37 @@ def solve_batch(consts, T):
 
 
 def _solve_block(consts, T):
-    """One block of :func:`solve_batch`: T (N, 4, 4) -> (values (N, 8, 6), valid (N, 8), branches)."""
+    """One block of :func:`solve_batch`: T (N, 4, 4) -> (values (N, 8, 6), valid (N, 8), branches).
+
+    The block works in structure-of-arrays form, ``values[k, j]`` the contiguous (N,) row of
+    joint j in branch k; the result is its transposed view. Per shoulder (theta1)
+    :math:`M_1 = (R_z(\\theta_1) R_x(\\alpha_1))^T R R_x(-\\beta)`, per arm branch
+    :math:`M = (R_z(\\theta_2 + \\cos\\alpha_2 \\theta_3) R_x(\\alpha_2 + \\alpha_3))^T M_1`, then the wrist.
+    """
     arm, (s, e, cb, sb), b, (ca1, sa1, ca23, sa23, eps) = consts
-    T = np.asarray(T, dtype=float)
-    N = T.shape[0]
-    R = T[:, :3, :3]
-    pc = T[:, :3, 3] - R @ np.array(b)
-    arm_q, arm_ok = arm_solve_batch(arm, pc[:, 0], pc[:, 1], pc[:, 2])
-    Rb = rotated_target(rotation_rows(T), cb, sb)
-    values = np.full((N, 8, 6), np.nan)
-    valid = np.zeros((N, 8), dtype=bool)
+    R, _ = split_pose(T)
+    N = R.shape[2]
+    pc = wrist_center_batch(T, b)
+    arm_q, arm_ok = arm_solve_batch(arm, pc[0], pc[1], pc[2])
+    Rb = rotated_target_batch(R, cb, sb)
+    values = np.empty((8, 6, N))
+    valid = np.empty((8, N), dtype=bool)
+    M1, M, work = np.empty((3, 3, N)), np.empty((3, 3, N)), np.empty((3, N))
+    c, sn, t23 = np.empty(N), np.empty(N), np.empty(N)
+    noflip, flip = (0, 1) if s > 0 else (1, 0)  # which of the wrist solutions a, b is "noflip"
     for k in range(4):
-        t1, t2, t3 = arm_q[:, k, 0], arm_q[:, k, 1], arm_q[:, k, 2]
-        if k % 2 == 0:  # elbow up and down (k, k + 1) share theta1, hence M1 (and up is valid where down is)
-            M1 = rotate_back(Rb, np.cos(t1), np.sin(t1), ca1, sa1)
-        t23 = t2 + eps * t3
-        M = rotate_back(M1, np.cos(t23), np.sin(t23), ca23, sa23)
-        wa, wb, singular = solve_wrist_batch(M, s, e)
-        noflip = np.where(singular[:, None], wa, wa if s > 0 else wb)
-        flip = wb if s > 0 else wa
-        for j, w, ok in ((0, noflip, arm_ok[:, k]), (1, flip, arm_ok[:, k] & ~singular)):
-            values[:, 2 * k + j, :3] = arm_q[:, k]
-            values[:, 2 * k + j, 3:] = w
-            valid[:, 2 * k + j] = ok
-    values[~valid] = np.nan
-    return values, valid, branches()
+        t1, t2, t3 = arm_q[k]
+        if k % 2 == 0:  # elbow up and down (k, k + 1) share theta1, hence M1
+            rotate_back_batch(Rb, np.cos(t1, out=c), np.sin(t1, out=sn), ca1, sa1, M1, work)
+        np.multiply(t3, eps, out=t23)
+        t23 += t2
+        rotate_back_batch(M1, np.cos(t23, out=c), np.sin(t23, out=sn), ca23, sa23, M, work)
+        a_slot, b_slot = values[2 * k + noflip], values[2 * k + flip]
+        singular = solve_wrist_batch(M, s, e, a_slot[3:], b_slot[3:])
+        if s < 0 and singular.any():  # the singular representative (a) is labelled "noflip"
+            values[2 * k, 3:, singular] = a_slot[3:, singular].T
+        values[2 * k, :3] = values[2 * k + 1, :3] = arm_q[k]
+        valid[2 * k] = arm_ok[k]
+        np.logical_and(arm_ok[k], ~singular, out=valid[2 * k + 1])
+    nan_where_invalid(values, valid)
+    return values.transpose(2, 0, 1), valid.T, branches()

@@ -278,13 +278,13 @@ def solve_batch(robot, T, *, limits=True):
     T = np.asarray(T, dtype=float)
     if T.ndim != 3 or T.shape[1:] != (4, 4):
         raise ValueError(f"ik_batch takes targets of shape (N, 4, 4), got {T.shape}")
-    if not np.isfinite(T).all():
-        raise ValueError("ik_batch: the targets contain NaN or inf")
     table = robot.__dict__.get("_ik_joint_table") or _joint_table(robot)
     N = T.shape[0]
     q = valid = branches = None
     for start in range(0, max(N, 1), BLOCK):
         Tb = T[start:start + BLOCK]
+        if not np.isfinite(Tb).all():
+            raise ValueError("ik_batch: the targets contain NaN or inf")
         if geo.base_inv is not None:
             Tb = geo.base_inv @ Tb
         if geo.tool_inv is not None:
@@ -300,7 +300,13 @@ def solve_batch(robot, T, *, limits=True):
 
 
 def _to_q_batch(q, valid, table, limits):
-    """Steps 3 and 4 of :func:`solve` in place on a block: q (N, m, n) full joint values, valid (N, m)."""
+    """Steps 3 and 4 of :func:`solve` in place on a block: q (N, m, n) full joint values, valid (N, m).
+
+    Works on the (m, n, N) view ``q.transpose(1, 2, 0)``: when q is the transposed view of a
+    structure-of-arrays block (the 6R solvers return one), every joint of every branch is a
+    contiguous row there.
+    """
+    qs, vs = q.transpose(1, 2, 0), valid.T
     rev = np.array(table.rev)
     if any(table.off):
         q -= np.array(table.off)
@@ -313,30 +319,35 @@ def _to_q_batch(q, valid, table, limits):
         q[..., rev] = cols
     if limits:
         for j, (rev_j, shifts, lo, hi) in enumerate(zip(table.rev, table.shifts, table.lo, table.hi)):
-            qj = q[..., j]
+            qj = qs[:, j]
             if shifts:  # a 2 pi shift may bring it inside (see _JointTable)
                 qj[...] = np.where(qj < lo, qj + TWO_PI * np.ceil((lo - qj) / TWO_PI - 1e-12), qj)
                 qj[...] = np.where(qj > hi, qj - TWO_PI * np.ceil((qj - hi) / TWO_PI - 1e-12), qj)
-            valid &= qj >= lo - 1e-12
-            valid &= qj <= hi + 1e-12  # (NaN compares False: missing branches drop out here too)
+            vs &= qj >= lo - 1e-12
+            vs &= qj <= hi + 1e-12  # (NaN compares False: missing branches drop out here too)
     # sum_j |q_j| is continuous across the wrap at ±pi, so two duplicates (every joint within
     # DUP_TOL, modulo 2 pi) have sums within n DUP_TOL: a cheap test before the full one
-    size = np.abs(q).sum(axis=-1)
-    valid &= np.isfinite(size)
-    m, n = q.shape[1], q.shape[2]
+    m, n = qs.shape[0], qs.shape[1]
+    size = np.abs(qs[:, 0])
+    for j in range(1, n):
+        size += np.abs(qs[:, j])
+    vs &= np.isfinite(size)
     if m > 1:  # duplicates (branches that coincide at singular poses), as in solve()
-        size[~valid] = np.nan  # (NaN is never close)
+        size[~vs] = np.nan  # (NaN is never close)
         close = np.zeros(len(q), dtype=bool)
+        gap = np.empty_like(size)
         for j in range(1, m):
-            gap = np.abs(size[:, :j] - size[:, j:j + 1])
-            close |= (gap <= n * DUP_TOL).any(axis=1)
+            np.subtract(size[:j], size[j], out=gap[:j])
+            np.abs(gap[:j], out=gap[:j])
+            close |= (gap[:j] <= 2 * n * DUP_TOL).any(axis=0)  # (twice the bound: room for rounding)
         rows = np.flatnonzero(close)
-        if rows.size:
-            qs, vs = q[rows], valid[rows]
+        if rows.size:  # the full test, on the few candidate poses
+            qd, vd = q[rows], valid[rows]
             for j in range(1, m):
                 for k in range(j):
-                    d = np.abs(qs[:, j] - qs[:, k])
+                    d = np.abs(qd[:, j] - qd[:, k])
                     d[..., rev] = np.minimum(d[..., rev], np.abs(d[..., rev] - TWO_PI))
-                    vs[:, j] &= ~(vs[:, k] & np.all(d <= DUP_TOL, axis=-1))
-            valid[rows] = vs
-    q[~valid] = np.nan
+                    vd[:, j] &= ~(vd[:, k] & np.all(d <= DUP_TOL, axis=-1))
+            valid[rows] = vd
+    for k in range(m):  # NaN where not valid, one branch at a time (contiguous rows)
+        qs[k][:, np.flatnonzero(~vs[k])] = np.nan

@@ -44,6 +44,7 @@ import math
 import numpy as np
 
 from .chain import deg, fmt
+from .wrist import nan_where_invalid
 
 __all__ = ["NAME", "CONTROLS", "COUNT", "recognise", "prepare", "solve", "solve_batch",
            "rrp_rules", "rrp_prepare", "rrp_solve", "rrp_solve_batch", "rrp_branches"]
@@ -143,37 +144,52 @@ def rrp_branches():
 
 
 def rrp_solve_batch(c, px, py, pz):
-    """Vectorised :func:`rrp_solve`: (values (N, 4, 3), valid (N, 4)) in the order of :func:`rrp_branches`."""
+    """Vectorised :func:`rrp_solve`: (values (4, 3, N), valid (4, N)) in the order of :func:`rrp_branches`.
+
+    Structure-of-arrays (branch, joint, pose) like :func:`dhlab.ik.elbow.arm_solve_batch`;
+    the values of invalid branches are unspecified (finite).
+    """
     s1, s2, d1, d2, h, tol = c
     N = px.shape[0]
     r2 = px * px + py * py
     m2 = r2 - d2 * d2
-    reach = (m2 >= 0.0) | (abs(d2) - np.sqrt(r2) <= tol)
-    m = np.sqrt(np.maximum(m2, 0.0))
+    reach = m2 >= 0.0
+    close = np.flatnonzero(~reach)  # |d2| - sqrt(r2) <= tol: closer to axis 1 than |d2| by rounding only
+    if close.size:
+        reach[close] = abs(d2) - np.sqrt(r2[close]) <= tol
+    m = np.sqrt(np.maximum(m2, 0.0, out=m2), out=m2)
     one = m <= (tol if abs(d2) <= tol else NEAR * abs(d2))
-    m = np.where(one, 0.0, m)
+    if one.any():
+        m[one] = 0.0
     phi = np.arctan2(py, px)
-    z = -s1 * s2 * (pz - d1)
-    values = np.full((N, 4, 3), np.nan)
-    valid = np.zeros((N, 4), dtype=bool)
+    z = np.subtract(pz, d1)
+    z *= -s1 * s2
+    values = np.empty((4, 3, N))
+    valid = np.empty((4, N), dtype=bool)
     for i, sh in enumerate((1.0, -1.0)):
-        mm = sh * m
-        t1 = phi - np.arctan2(np.full(N, -s1 * d2), mm)
-        t = np.sqrt(mm * mm + z * z)
+        pos, neg = values[2 * i], values[2 * i + 1]
+        mm = m * sh
+        t1 = np.arctan2(-s1 * d2, mm, out=pos[0])
+        np.subtract(phi, t1, out=t1)
+        neg[0] = t1
+        t = mm * mm
+        t += z * z
+        np.sqrt(t, out=t)
         origin = t <= tol
-        t2 = np.where(origin, 0.0, np.arctan2(s2 * mm, z))
-        ok = reach if sh > 0 else reach & ~one
-        for j, sg in enumerate((1.0, -1.0)):
-            k = 2 * i + j
-            values[:, k, 0] = t1
-            values[:, k, 1] = t2 if sg > 0 else t2 + math.pi
-            values[:, k, 2] = sg * t - h
-            valid[:, k] = ok if sg > 0 else ok & ~origin
-    values[~valid] = np.nan
+        t2 = np.arctan2(mm * s2, z, out=pos[1])
+        if origin.any():
+            t2[origin] = 0.0
+        np.add(t2, math.pi, out=neg[1])
+        np.subtract(t, h, out=pos[2])
+        np.negative(t, out=t)
+        np.subtract(t, h, out=neg[2])
+        valid[2 * i] = reach if sh > 0 else reach & ~one
+        np.logical_and(valid[2 * i], ~origin, out=valid[2 * i + 1])
     return values, valid
 
 
 def solve_batch(consts, T):
     T = np.asarray(T, dtype=float)
     values, valid = rrp_solve_batch(consts, T[:, 0, 3], T[:, 1, 3], T[:, 2, 3])
-    return values, valid, [{"shoulder": sh, "d3": sg} for sh, sg in rrp_branches()]
+    nan_where_invalid(values, valid)
+    return values.transpose(2, 0, 1), valid.T, [{"shoulder": sh, "d3": sg} for sh, sg in rrp_branches()]

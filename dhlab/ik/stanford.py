@@ -34,7 +34,8 @@ import numpy as np
 from .chain import fmt
 from .elbow_wrist import wrist_rules
 from .spherical_arm import rrp_branches, rrp_prepare, rrp_rules, rrp_solve, rrp_solve_batch
-from .wrist import in_blocks, rotate_back, rotation_rows, rotated_target, solve_wrist, solve_wrist_batch, tool_offset, wrist_constants
+from .wrist import (in_blocks, nan_where_invalid, rotate_back, rotate_back_batch, rotated_target, rotated_target_batch,
+                    solve_wrist, solve_wrist_batch, split_pose, tool_offset, wrist_center_batch, wrist_constants)
 
 __all__ = ["NAME", "CONTROLS", "COUNT", "recognise", "prepare", "solve", "solve_batch"]
 
@@ -94,28 +95,35 @@ def solve_batch(consts, T):
 
 
 def _solve_block(consts, T):
-    """One block of :func:`solve_batch`: (values (N, 8, 6), valid (N, 8), branches)."""
+    """One block of :func:`solve_batch`: (values (N, 8, 6), valid (N, 8), branches).
+
+    Structure-of-arrays as in :func:`dhlab.ik.elbow_wrist._solve_block`, with
+    :math:`M = (R_z(\\theta_3) R_x(\\alpha_3))^T (R_z(\\theta_2) R_x(\\alpha_2))^T
+    (R_z(\\theta_1) R_x(\\alpha_1))^T R R_x(-\\beta)`.
+    """
     arm, (s, e, cb, sb), b, (ca1, sa1, ca2, sa2, c3, s3, ca3, sa3) = consts
-    T = np.asarray(T, dtype=float)
-    N = T.shape[0]
-    R = T[:, :3, :3]
-    pc = T[:, :3, 3] - R @ np.array(b)
-    arm_q, arm_ok = rrp_solve_batch(arm, pc[:, 0], pc[:, 1], pc[:, 2])
-    Rb = rotated_target(rotation_rows(T), cb, sb)
-    values = np.full((N, 8, 6), np.nan)
-    valid = np.zeros((N, 8), dtype=bool)
+    R, _ = split_pose(T)
+    N = R.shape[2]
+    pc = wrist_center_batch(T, b)
+    arm_q, arm_ok = rrp_solve_batch(arm, pc[0], pc[1], pc[2])
+    Rb = rotated_target_batch(R, cb, sb)
+    values = np.empty((8, 6, N))
+    valid = np.empty((8, N), dtype=bool)
+    M1, M2, work = np.empty((3, 3, N)), np.empty((3, 3, N)), np.empty((3, N))
+    c, sn = np.empty(N), np.empty(N)
+    noflip, flip = (0, 1) if s > 0 else (1, 0)  # which of the wrist solutions a, b is "noflip"
     for k in range(4):
-        t1, t2 = arm_q[:, k, 0], arm_q[:, k, 1]
-        M = rotate_back(Rb, np.cos(t1), np.sin(t1), ca1, sa1)
-        M = rotate_back(M, np.cos(t2), np.sin(t2), ca2, sa2)
-        M = rotate_back(M, c3, s3, ca3, sa3)
-        wa, wb, singular = solve_wrist_batch(M, s, e)
-        noflip = np.where(singular[:, None], wa, wa if s > 0 else wb)
-        flip = wb if s > 0 else wa
-        for j, w, ok in ((0, noflip, arm_ok[:, k]), (1, flip, arm_ok[:, k] & ~singular)):
-            values[:, 2 * k + j, :3] = arm_q[:, k]
-            values[:, 2 * k + j, 3:] = w
-            valid[:, 2 * k + j] = ok
-    values[~valid] = np.nan
+        t1, t2 = arm_q[k, 0], arm_q[k, 1]
+        rotate_back_batch(Rb, np.cos(t1, out=c), np.sin(t1, out=sn), ca1, sa1, M1, work)
+        rotate_back_batch(M1, np.cos(t2, out=c), np.sin(t2, out=sn), ca2, sa2, M2, work)
+        M = rotate_back_batch(M2, c3, s3, ca3, sa3, M1, work)
+        a_slot, b_slot = values[2 * k + noflip], values[2 * k + flip]
+        singular = solve_wrist_batch(M, s, e, a_slot[3:], b_slot[3:])
+        if s < 0 and singular.any():  # the singular representative (a) is labelled "noflip"
+            values[2 * k, 3:, singular] = a_slot[3:, singular].T
+        values[2 * k, :3] = values[2 * k + 1, :3] = arm_q[k]
+        valid[2 * k] = arm_ok[k]
+        np.logical_and(arm_ok[k], ~singular, out=valid[2 * k + 1])
+    nan_where_invalid(values, valid)
     branches = [{"shoulder": sh, "d3": sg, "wrist": wr} for sh, sg in rrp_branches() for wr in ("noflip", "flip")]
-    return values, valid, branches
+    return values.transpose(2, 0, 1), valid.T, branches

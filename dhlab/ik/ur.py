@@ -53,7 +53,7 @@ import math
 import numpy as np
 
 from .chain import deg, fmt
-from .wrist import SINGULAR_SIN, in_blocks, rotation_rows, tool_offset
+from .wrist import SINGULAR_SIN, in_blocks, nan_where_invalid, split_pose, tool_offset
 
 __all__ = ["NAME", "CONTROLS", "COUNT", "recognise", "prepare", "solve", "solve_batch"]
 
@@ -238,7 +238,7 @@ def _solve_block(consts, T):
     T = np.asarray(T, dtype=float)
     N = T.shape[0]
     R = T[:, :3, :3]
-    r11, r12, r13, r21, r22, r23, r31, r32, r33 = rotation_rows(T)
+    r11, r12, r13, r21, r22, r23, r31, r32, r33 = split_pose(T)[0].reshape(9, -1)
     o = T[:, :3, 3] - R @ np.array(b)
     ox, oy, oz = o[:, 0], o[:, 1], o[:, 2]
     r2 = ox * ox + oy * oy
@@ -251,8 +251,8 @@ def _solve_block(consts, T):
     P = 2.0 * a2 * a3
     absP = abs(P)
     sumsq = a2 * a2 + a3 * a3
-    values = np.full((N, 8, 6), np.nan)
-    valid = np.zeros((N, 8), dtype=bool)
+    values = np.empty((8, 6, N))  # structure-of-arrays: values[k, j] is joint j of branch k
+    valid = np.empty((8, N), dtype=bool)
     k = 0
     for sh in (1.0, -1.0):
         mm = sh * m
@@ -307,8 +307,10 @@ def _solve_block(consts, T):
                 A, B = a2 + a3 * c3, a3 * s3
                 t2 = np.arctan2(A * p1y - B * p1x, A * p1x + B * p1y)
                 t3p = np.arctan2(s3, c3)
-                values[:, k] = np.stack([t1, t2, e2 * t3p, e2 * e3 * (phi4 - t2 - t3p), t5w, t6], axis=-1)
-                valid[:, k] = ok if el > 0 else ok & ~el_one
+                values[k, 0], values[k, 1], values[k, 4], values[k, 5] = t1, t2, t5w, t6
+                np.multiply(t3p, e2, out=values[k, 2])
+                values[k, 3] = e2 * e3 * (phi4 - t2 - t3p)
+                valid[k] = ok if el > 0 else ok & ~el_one
                 k += 1
-    values[~valid] = np.nan
-    return values, valid, branches()
+    nan_where_invalid(values, valid)
+    return values.transpose(2, 0, 1), valid.T, branches()

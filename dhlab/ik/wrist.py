@@ -54,8 +54,9 @@ import numpy as np
 
 from .chain import fmt
 
-__all__ = ["SINGULAR_SIN", "in_blocks", "rotation_rows", "tool_offset", "wrist_center", "wrist_constants", "rotate_back",
-           "solve_wrist", "solve_wrist_batch"]
+__all__ = ["SINGULAR_SIN", "in_blocks", "nan_where_invalid", "split_pose", "tool_offset", "wrist_center",
+           "wrist_center_batch", "wrist_constants", "rotate_back", "rotate_back_batch", "rotated_target",
+           "rotated_target_batch", "solve_wrist", "solve_wrist_batch"]
 
 SINGULAR_SIN = 1e-10  # |sin theta5| below this: the wrist is treated as exactly singular
 _PI = math.pi
@@ -154,9 +155,72 @@ def solve_wrist(m, s, e):
             (t4 + _PI, -s * beta, e * (gamma + _PI), second, None)]
 
 
-def rotation_rows(T):
-    """The 9 rotation entries of T (N, 4, 4), row by row, as contiguous arrays of shape (N,)."""
-    return tuple(np.ascontiguousarray(T[:, :3, :3].reshape(-1, 9).T))
+def split_pose(T):
+    """T (N, 4, 4) as structure-of-arrays: R (3, 3, N) with ``R[i, j]`` the contiguous (N,) array of
+    :math:`r_{i+1, j+1}`, and p (3, N). Every batch step then works on whole contiguous rows."""
+    T = np.asarray(T, dtype=float)
+    return (np.ascontiguousarray(T[:, :3, :3].transpose(1, 2, 0)),
+            np.ascontiguousarray(T[:, :3, 3].T))
+
+
+def wrist_center_batch(T, b):
+    """:func:`wrist_center` for T (N, 4, 4) and b from :func:`tool_offset`, as rows p_c (3, N).
+
+    :math:`p_c = p - R\\,b`. The product R b is the BLAS one of :func:`wrist_center` (a dot
+    product that starts from +0.0). When at most one :math:`b_k` is nonzero (every robot with
+    :math:`a_6 = 0` and :math:`\\alpha_6 \\in \\{0, \\pi\\}` exactly, e.g. the Puma 560) it is
+    computed without BLAS as :math:`r_{:k} b_k + 0` (the same number: one exact product, and
+    the +0 gives the dot product's sign of zero).
+    """
+    nonzero = [k for k in range(3) if b[k] != 0.0]
+    if len(nonzero) > 1:
+        Rb = (np.ascontiguousarray(T[:, :3, :3]).reshape(-1, 3) @ np.array(b)).reshape(-1, 3)
+        return np.ascontiguousarray((T[:, :3, 3] - Rb).T)
+    pc = np.ascontiguousarray(T[:, :3, 3].T)
+    if nonzero:
+        k = nonzero[0]
+        Rb = T[:, :3, k].T * b[k]
+        Rb += 0.0
+        pc -= Rb
+    return pc
+
+
+def rotated_target_batch(R, cb, sb):
+    """:func:`rotated_target` for R (3, 3, N): :math:`R\\, R_x(-\\beta)`, column by column, as (3, 3, N)."""
+    out = np.empty_like(R)
+    out[:, 0] = R[:, 0]
+    np.multiply(R[:, 1], cb, out=out[:, 1])
+    out[:, 1] -= sb * R[:, 2]
+    np.multiply(R[:, 1], sb, out=out[:, 2])
+    out[:, 2] += cb * R[:, 2]
+    return out
+
+
+def rotate_back_batch(m, c, s, ca, sa, out, work):
+    """:func:`rotate_back` on rows: :math:`(R_z(\\theta) R_x(\\alpha))^T M` for M (3, 3, N), into ``out`` (3, 3, N).
+
+    ``c, s`` (N,) or floats: cos, sin of theta; ``ca, sa``: of alpha; ``work`` (3, N) scratch.
+    Row by row, with the same products and sums as :func:`rotate_back`:
+    :math:`\\text{row}_1 = c\\,m_1 + s\\,m_2`, :math:`r = c\\,m_2 - s\\,m_1`,
+    :math:`\\text{row}_2 = c_\\alpha r + s_\\alpha m_3`, :math:`\\text{row}_3 = c_\\alpha m_3 - s_\\alpha r`.
+    """
+    r, tmp = work, out[2]  # row 3 of out is free until the last step
+    np.multiply(m[0], c, out=out[0])
+    out[0] += np.multiply(m[1], s, out=tmp)
+    np.multiply(m[1], c, out=r)
+    r -= np.multiply(m[0], s, out=tmp)
+    np.multiply(r, ca, out=out[1])
+    out[1] += np.multiply(m[2], sa, out=tmp)
+    np.multiply(m[2], ca, out=out[2])
+    out[2] -= np.multiply(r, sa, out=r)
+    return out
+
+
+def nan_where_invalid(values, valid):
+    """Set NaN in the branches that do not exist: values (m, n, N) structure-of-arrays, valid (m, N)."""
+    for k in range(values.shape[0]):
+        values[k][:, np.flatnonzero(~valid[k])] = np.nan
+    return values
 
 
 def in_blocks(block_solver, consts, T, block=4096):
@@ -168,23 +232,36 @@ def in_blocks(block_solver, consts, T, block=4096):
     return (np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts]), parts[0][2])
 
 
-def solve_wrist_batch(m, s, e):
-    """Vectorised :func:`solve_wrist`: m is 9 arrays of shape (...,).
+def solve_wrist_batch(m, s, e, out_a, out_b):
+    """Vectorised :func:`solve_wrist`: m (3, 3, N) rows of M; writes the angles into ``out_a``, ``out_b`` (3, N).
 
-    Returns ``(theta_a, theta_b, singular)``: theta_a, theta_b of shape (..., 3) are the
-    solution with :math:`\\beta \\ge 0` and its flip; where ``singular`` the flip is invalid
-    and theta_a is the representative with theta4 = 0. Which of a/b is ``"noflip"``
-    depends on s, as in :func:`solve_wrist`.
+    ``out_a`` = (theta4, theta5, theta6) is the solution with :math:`s\\,\\theta_5 = \\beta \\ge 0` and
+    ``out_b`` = :math:`(\\theta_4 + \\pi, -\\theta_5, \\theta_6 + e\\pi)` its flip. Returns ``singular`` (N,)
+    bool: there the flip is invalid and ``out_a`` is the representative with theta4 = 0. Which of
+    a/b is ``"noflip"`` depends on s, as in :func:`solve_wrist`. Same equations as
+    :func:`solve_wrist` (module docstring); m31, m32 are not used.
     """
-    m11, m12, m13, m21, m22, m23, m31, m32, m33 = m
-    sb = np.sqrt(m13 * m13 + m23 * m23)
+    m11, m12, m13 = m[0]
+    m21, m22, m23 = m[1]
+    m33 = m[2, 2]
+    t4, t5, t6 = out_a
+    sb = np.multiply(m13, m13)
+    sb += m23 * m23
+    np.sqrt(sb, out=sb)  # sin(beta) >= 0
     beta = np.arctan2(sb, m33)
-    pos = m33 >= 0.0
-    total = np.arctan2(m21 - m12, m11 + m22)
-    diff = np.arctan2(-(m21 + m12), m22 - m11)
+    np.multiply(beta, s, out=t5)
+    np.multiply(beta, -s, out=out_b[1])
+    total = np.arctan2(m21 - m12, m11 + m22)  # theta4 + gamma (used where m33 >= 0)
+    diff = np.arctan2(-(m21 + m12), m22 - m11)  # theta4 - gamma (used where m33 < 0)
     singular = sb < SINGULAR_SIN
-    t4 = np.where(singular, 0.0, np.arctan2(m23, m13))
-    gamma = np.where(pos, total - t4, t4 - diff)
-    a = np.stack([t4, s * beta, e * gamma], axis=-1)
-    b = np.stack([t4 + _PI, -s * beta, e * (gamma + _PI)], axis=-1)
-    return a, b, singular
+    np.arctan2(m23, m13, out=t4)
+    if singular.any():
+        t4[singular] = 0.0
+    total -= t4  # gamma = (theta4 + gamma) - theta4 ...
+    np.subtract(t4, diff, out=diff)  # ... or theta4 - (theta4 - gamma)
+    np.copyto(total, diff, where=~(m33 >= 0.0))
+    np.multiply(total, e, out=t6)
+    np.add(t4, _PI, out=out_b[0])
+    total += _PI
+    np.multiply(total, e, out=out_b[2])
+    return singular
