@@ -182,17 +182,20 @@ class Robot:
         return df
 
     # --------------------------------------------------------------- joint input
-    def check_q(self, q, name="q"):
-        """Return q as float array of shape (n,) or (N, n), or raise a ValueError saying what is wrong."""
+    def check_q(self, q, name="q", copy=True):
+        """Return q as float array of shape (n,) or (N, n), or raise a ValueError saying what is wrong.
+
+        With ``copy=False`` a float64 input is returned as it is (for read-only use).
+        """
         arr = np.asarray(q)
         if arr.dtype == object or not (np.issubdtype(arr.dtype, np.number) or arr.dtype == bool) \
                 or np.iscomplexobj(arr) or arr.dtype == bool:
             raise ValueError(f"{name} must be real numbers (radians and metres), got dtype {arr.dtype}")
-        arr = arr.astype(float)
+        arr = arr.astype(float, copy=copy)
         if arr.ndim not in (1, 2) or arr.shape[-1] != self.n:
             raise ValueError(f"{name} must have {self.n} values, one per joint of {self.name} "
                              f"({self.joint_types}), or shape (N, {self.n}); got shape {arr.shape}")
-        if not np.all(np.isfinite(arr)):
+        if not np.isfinite(arr.sum()) and not np.all(np.isfinite(arr)):  # the sum is the cheap first test
             bad = np.argwhere(~np.isfinite(arr))[0]
             raise ValueError(f"{name} contains NaN or inf (at index {tuple(int(b) for b in bad)})")
         return arr
@@ -208,7 +211,7 @@ class Robot:
 
         q of shape (n,) gives (4, 4); Q of shape (N, n) gives (N, 4, 4), vectorised.
         """
-        q = self.check_q(q)
+        q = self.check_q(q, copy=False)  # read only
         if q.ndim == 2:
             return dh.fk_batch(self.convention, self._a, self._alpha, self._d, self._theta,
                                self._prismatic, self.base, self.tool, q)
