@@ -121,10 +121,23 @@ def _singular_theta6(R, c1, s1, px, py, d5, mid, sa5, ca6, sa6, sig1):
     return math.atan2(sa5 * z0, sa5 * (ca6 * z1 - sa6 * z2))
 
 
+def _frame4(R, ox, oy, oz, c5, s5, c6, s6, d5, sa5, ca6, sa6):
+    """Origin and x axis of frame 4 in frame 0, from the target rotation R (9 entries, row by row),
+    the point o5 = (ox, oy, oz) and theta5, theta6: :math:`o_4 = o_5 - d_5 z_4`, with z_4 and x_4
+    the columns of :math:`R (A_5 A_6)^{-1}` rotation. Pure arithmetic: floats or arrays."""
+    r11, r12, r13, r21, r22, r23, r31, r32, r33 = R
+    z4a, z4b, z4c = sa5 * s6, sa5 * c6 * ca6, -sa5 * sa6 * c6
+    x4a, x4b, x4c = c6 * c5, -ca6 * s6 * c5 + sa6 * sa5 * s5, sa6 * s6 * c5 + ca6 * sa5 * s5
+    return (ox - d5 * (r11 * z4a + r12 * z4b + r13 * z4c), oy - d5 * (r21 * z4a + r22 * z4b + r23 * z4c),
+            oz - d5 * (r31 * z4a + r32 * z4b + r33 * z4c),
+            r11 * x4a + r12 * x4b + r13 * x4c, r21 * x4a + r22 * x4b + r23 * x4c, r31 * x4a + r32 * x4b + r33 * x4c)
+
+
 def solve(consts, T):
     """All candidates (up to 8) for the pose T (4, 4) of frame 6; see the module docstring."""
     sig1, e2, e3, D, tau, sa5, ca6, sa6, d1, a2, a3, d5, kup, (b1, b2, b3), tol, mid = consts
     (r11, r12, r13, px), (r21, r22, r23, py), (r31, r32, r33, pz), _ = T.tolist()
+    R = (r11, r12, r13, r21, r22, r23, r31, r32, r33)
     ox = px - (r11 * b1 + r12 * b2 + r13 * b3)
     oy = py - (r21 * b1 + r22 * b2 + r23 * b3)
     oz = pz - (r31 * b1 + r32 * b2 + r33 * b3)
@@ -166,7 +179,7 @@ def solve(consts, T):
         if sh_note and sh_note.startswith("o5 is on"):
             notes[0] += f"; theta1 = {fmt(t1)} rad chosen"
         if S5 < SINGULAR_SIN:
-            t6 = _singular_theta6((r11, r12, r13, r21, r22, r23, r31, r32, r33), c1, s1, mm,
+            t6 = _singular_theta6(R, c1, s1, mm,
                                   sig1 * (oz - d1), d5, mid, sa5, ca6, sa6, sig1)
             wrists = ((t5, t6, "noflip"),)
             notes.append("wrist singular (sin theta5 = 0): axes 2, 3, 4 and 6 are parallel, theta6 is free "
@@ -175,16 +188,8 @@ def solve(consts, T):
             wrists = ((t5, math.atan2(-tau * w2, tau * v1), "noflip"),
                       (-t5, math.atan2(tau * w2, -tau * v1), "flip"))
         for t5, t6, wr in wrists:
-            c5, s5 = math.cos(t5), math.sin(t5)
-            c6, s6 = math.cos(t6), math.sin(t6)
-            z4a, z4b, z4c = sa5 * s6, sa5 * c6 * ca6, -sa5 * sa6 * c6
-            x4a, x4b, x4c = c6 * c5, -ca6 * s6 * c5 + sa6 * sa5 * s5, sa6 * s6 * c5 + ca6 * sa5 * s5
-            qx = ox - d5 * (r11 * z4a + r12 * z4b + r13 * z4c)
-            qy = oy - d5 * (r21 * z4a + r22 * z4b + r23 * z4c)
-            qz = oz - d5 * (r31 * z4a + r32 * z4b + r33 * z4c)
-            xx = r11 * x4a + r12 * x4b + r13 * x4c
-            xy = r21 * x4a + r22 * x4b + r23 * x4c
-            xz = r31 * x4a + r32 * x4b + r33 * x4c
+            qx, qy, qz, xx, xy, xz = _frame4(R, ox, oy, oz, math.cos(t5), math.sin(t5), math.cos(t6), math.sin(t6),
+                                             d5, sa5, ca6, sa6)
             p1x = qx * c1 + qy * s1
             p1y = sig1 * (qz - d1)
             phi4 = math.atan2(sig1 * xz, xx * c1 + xy * s1)
@@ -280,16 +285,8 @@ def _solve_block(consts, T):
             if t6s is not None and wr > 0:
                 t6 = np.where(singular, t6s, t6)
             ok_w = ok_sh if wr > 0 else ok_sh & ~singular
-            c5, s5 = np.cos(t5w), np.sin(t5w)
-            c6, s6 = np.cos(t6), np.sin(t6)
-            z4a, z4b, z4c = sa5 * s6, sa5 * ca6 * c6, -sa5 * sa6 * c6
-            x4a, x4b, x4c = c6 * c5, -ca6 * s6 * c5 + sa6 * sa5 * s5, sa6 * s6 * c5 + ca6 * sa5 * s5
-            qx = ox - d5 * (r11 * z4a + r12 * z4b + r13 * z4c)
-            qy = oy - d5 * (r21 * z4a + r22 * z4b + r23 * z4c)
-            qz = oz - d5 * (r31 * z4a + r32 * z4b + r33 * z4c)
-            xx = r11 * x4a + r12 * x4b + r13 * x4c
-            xy = r21 * x4a + r22 * x4b + r23 * x4c
-            xz = r31 * x4a + r32 * x4b + r33 * x4c
+            qx, qy, qz, xx, xy, xz = _frame4((r11, r12, r13, r21, r22, r23, r31, r32, r33), ox, oy, oz,
+                                             np.cos(t5w), np.sin(t5w), np.cos(t6), np.sin(t6), d5, sa5, ca6, sa6)
             p1x = qx * c1 + qy * s1
             p1y = sig1 * (qz - d1)
             phi4 = np.arctan2(sig1 * xz, xx * c1 + xy * s1)
