@@ -275,9 +275,9 @@ class Robot:
 
     def ik(self, target=None, **kwargs):
         """All closed-form IK solutions; see :func:`dhlab.ik.solve`."""
-        from .ik import solve
+        import dhlab.ik  # (per call, a plain import costs less than ``from .ik import solve``)
 
-        return solve(self, target, **kwargs)
+        return dhlab.ik.solve(self, target, **kwargs)
 
     def ik_batch(self, T, **kwargs):
         """Vectorised IK for T of shape (N, 4, 4); see :func:`dhlab.ik.solve_batch`."""

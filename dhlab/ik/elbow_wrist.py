@@ -36,10 +36,10 @@ import numpy as np
 
 from .chain import deg, fmt
 from .elbow import arm_branches, arm_prepare, arm_rules, arm_solve, arm_solve_batch
-from .wrist import (in_blocks, nan_where_invalid, rotate_back, rotate_back_batch, rotated_target, rotated_target_batch,
+from .wrist import (SINGULAR_SIN, in_blocks, nan_where_invalid, rotate_back, rotate_back_batch, rotated_target, rotated_target_batch,
                     solve_wrist, solve_wrist_batch, split_pose, tool_offset, wrist_center_batch, wrist_constants)
 
-__all__ = ["NAME", "CONTROLS", "COUNT", "recognise", "prepare", "solve", "solve_batch", "wrist_rules"]
+__all__ = ["NAME", "CONTROLS", "COUNT", "recognise", "prepare", "solve", "solve_rows", "solve_batch", "wrist_rules"]
 
 NAME = "elbow-wrist-6R"
 CONTROLS = "pose"  # position and orientation
@@ -94,25 +94,80 @@ def prepare(chain):
 
 def solve(consts, T):
     """All candidates (up to 8) for the pose T (4, 4) of frame 6; see the module docstring."""
+    return solve_rows(consts, T.tolist())
+
+
+def solve_rows(consts, rows, wrap=False):
+    """:func:`solve` for T given as its 4 rows of floats (``T.tolist()``, as the caller already has them).
+
+    With ``wrap=True`` the angles come wrapped to [-pi, pi] as
+    :math:`\\operatorname{remainder}(\\theta_i, 2\\pi)` (step 3 of :func:`dhlab.ik.solve` for a
+    robot without joint offsets), each shared value once: theta1 per shoulder, theta3 per arm
+    solution. theta2 and theta4 (atan2) and theta5 (:math:`\\pm\\beta`, :math:`\\beta \\in [0, \\pi]`)
+    are inside already, and the remainder leaves them unchanged.
+
+    Per shoulder (theta1) :math:`M_1 = (R_z(\\theta_1) R_x(\\alpha_1))^T R\\, R_x(-\\beta)`
+    (:func:`dhlab.ik.wrist.rotate_back`); per arm solution the wrist matrix
+    :math:`M = (R_z(\\theta_2 + \\cos\\alpha_2\\, \\theta_3) R_x(\\alpha_2 + \\alpha_3))^T M_1`, of which
+    only the 7 entries the wrist uses are computed (the products and sums of ``rotate_back``,
+    so the same numbers), and then the robust ZYZ angles of :func:`dhlab.ik.wrist.solve_wrist`
+    inline (ik-notes sec. 4):
+
+    .. math::
+        \\theta_4 = \\operatorname{atan2}(m_{23}, m_{13}), \\quad
+        \\beta = \\operatorname{atan2}(\\sqrt{m_{13}^2 + m_{23}^2}, m_{33}), \\quad
+        \\gamma = \\operatorname{atan2}(m_{21} - m_{12}, m_{11} + m_{22}) - \\theta_4 \\ (m_{33} \\ge 0)
+        \\text{ or } \\theta_4 - \\operatorname{atan2}(-(m_{21} + m_{12}), m_{22} - m_{11}),
+
+    giving :math:`(\\theta_4, s\\beta, e\\gamma)` and its flip :math:`(\\theta_4 + \\pi, -s\\beta, e(\\gamma + \\pi))`.
+    At a wrist singularity (:math:`\\sqrt{m_{13}^2 + m_{23}^2} <` ``SINGULAR_SIN``) it calls
+    :func:`dhlab.ik.wrist.solve_wrist` for the flagged representative.
+    """
     arm, (s, e, cb, sb), (b1, b2, b3), (ca1, sa1, ca23, sa23, eps) = consts
-    (r11, r12, r13, px), (r21, r22, r23, py), (r31, r32, r33, pz), _ = T.tolist()
+    (r11, r12, r13, px), (r21, r22, r23, py), (r31, r32, r33, pz), _ = rows
     sols, reason = arm_solve(arm, px - (r11 * b1 + r12 * b2 + r13 * b3),
                              py - (r21 * b1 + r22 * b2 + r23 * b3),
                              pz - (r31 * b1 + r32 * b2 + r33 * b3))
     if not sols:
         return [], reason.replace("target point", "wrist centre")
     Rb = rotated_target((r11, r12, r13, r21, r22, r23, r31, r32, r33), cb, sb)
+    labels = _PAIRS[s > 0.0]
+    cos, sin, atan2, sqrt, remainder = math.cos, math.sin, math.atan2, math.sqrt, math.remainder
     out = []
-    last_t1, M1 = None, None
+    append = out.append
+    last_t1 = None
     for t1, t2, t3, sh, el, sg in sols:
         if t1 != last_t1:
-            M1 = rotate_back(Rb, math.cos(t1), math.sin(t1), ca1, sa1)
+            M1 = rotate_back(Rb, cos(t1), sin(t1), ca1, sa1)
+            n11, n12, n13, n21, n22, n23, n31, n32, n33 = M1
             last_t1 = t1
+            q1 = remainder(t1, _TWO_PI) if wrap else t1
+        q3 = remainder(t3, _TWO_PI) if wrap else t3
         t23 = t2 + eps * t3
-        M = rotate_back(M1, math.cos(t23), math.sin(t23), ca23, sa23)
-        for t4, t5, t6, wr, wsg in solve_wrist(M, s, e):
-            note = sg if wsg is None else (wsg if sg is None else f"{sg}; {wsg}")
-            out.append(([t1, t2, t3, t4, t5, t6], _LABELS[sh, el, wr], note))
+        c, sn = cos(t23), sin(t23)
+        m11, m12, m13 = c * n11 + sn * n21, c * n12 + sn * n22, c * n13 + sn * n23
+        r21, r22, r23 = c * n21 - sn * n11, c * n22 - sn * n12, c * n23 - sn * n13
+        m21, m22, m23 = ca23 * r21 + sa23 * n31, ca23 * r22 + sa23 * n32, ca23 * r23 + sa23 * n33
+        m33 = ca23 * n33 - sa23 * r23
+        sin_b = sqrt(m13 * m13 + m23 * m23)
+        if sin_b < SINGULAR_SIN:  # wrist singular: one flagged representative
+            for t4, t5, t6, wr, wsg in solve_wrist(rotate_back(M1, c, sn, ca23, sa23), s, e):
+                if wrap:
+                    t4, t5, t6 = remainder(t4, _TWO_PI), remainder(t5, _TWO_PI), remainder(t6, _TWO_PI)
+                out.append(([q1, t2, q3, t4, t5, t6], _LABELS[sh, el, wr], wsg if sg is None else f"{sg}; {wsg}"))
+            continue
+        beta = atan2(sin_b, m33)
+        t4 = atan2(m23, m13)
+        if m33 >= 0.0:
+            gamma = atan2(m21 - m12, m11 + m22) - t4
+        else:
+            gamma = t4 - atan2(-(m21 + m12), m22 - m11)
+        t6, flip4, flip6 = e * gamma, t4 + _PI, e * (gamma + _PI)
+        if wrap:
+            t6, flip4, flip6 = remainder(t6, _TWO_PI), remainder(flip4, _TWO_PI), remainder(flip6, _TWO_PI)
+        first, second = labels[sh, el]
+        append(([q1, t2, q3, t4, s * beta, t6], first, sg))
+        append(([q1, t2, q3, flip4, -s * beta, flip6], second, sg))
     return out, None
 
 
@@ -123,6 +178,12 @@ def branches():
 
 # the labels dicts, built once and shared by all candidates (treat them as read-only)
 _LABELS = {(b["shoulder"], b["elbow"], b["wrist"]): b for b in branches()}
+# per sign of s (s > 0: the first wrist solution is "noflip"): (shoulder, elbow) -> (first, second) labels
+_PAIRS = {positive: {(sh, el): (_LABELS[sh, el, "noflip" if positive else "flip"],
+                                _LABELS[sh, el, "flip" if positive else "noflip"]) for sh, el in arm_branches()}
+          for positive in (True, False)}
+_PI = math.pi
+_TWO_PI = 2.0 * math.pi
 
 
 def solve_batch(consts, T):

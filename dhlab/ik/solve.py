@@ -110,6 +110,18 @@ def _to_q(values, table, limits, near):
     return q, -1
 
 
+def _remove_duplicates(rows):
+    """Step 4: rows (q, branch, singular) without the later twins (:func:`_same`) of earlier ones."""
+    kept = []
+    for row in rows:
+        k = next((k for k, other in enumerate(kept) if _same(row[0], other[0])), None)
+        if k is None:
+            kept.append(row)
+        elif row[2] and not kept[k][2]:
+            kept[k] = (kept[k][0], kept[k][1], row[2])  # the twin inherits the singular flag
+    return kept
+
+
 def _same(q1, q2):
     for a, b in zip(q1, q2):
         d = abs(a - b)
@@ -118,13 +130,16 @@ def _same(q1, q2):
     return True
 
 
-def _fast_pose(target):
-    """A float (4, 4) ndarray target checked in pure Python (the hot path); None if not that."""
+def _fast_rows(target):
+    """The rows (``target.tolist()``) of a rigid (4, 4) ndarray target, checked in pure Python
+    (the hot path); None if it is not that (then :func:`dhlab.ik.target.parse_target` decides)."""
     if type(target) is not np.ndarray or target.shape != (4, 4):
         return None
     rows = target.tolist()
     (r11, r12, r13, px), (r21, r22, r23, py), (r31, r32, r33, pz), last = rows
-    if not all(map(math.isfinite, (r11, r12, r13, px, r21, r22, r23, py, r31, r32, r33, pz))):
+    # a NaN or inf anywhere makes the sum NaN or inf (a finite sum that overflows only sends the
+    # target to the general path, which checks it again)
+    if not math.isfinite(r11 + r12 + r13 + px + r21 + r22 + r23 + py + r31 + r32 + r33 + pz):
         return None
     if last != [0.0, 0.0, 0.0, 1.0]:
         return None
@@ -134,7 +149,73 @@ def _fast_pose(target):
             or abs(r21 * r32 - r31 * r22 - r13) > 1e-6 or abs(r31 * r12 - r11 * r32 - r23) > 1e-6
             or abs(r11 * r22 - r21 * r12 - r33) > 1e-6):
         return None
+    return rows
+
+
+def _fast_pose(target):
+    """A float (4, 4) ndarray target checked in pure Python (the hot path); None if not that."""
+    if _fast_rows(target) is None:
+        return None
     return target if target.dtype == np.float64 else target.astype(float)
+
+
+class _FastPath:
+    """What the fast path of :func:`solve` needs, cached on the robot (built once).
+
+    It applies to a robot whose class solver takes the target's rows and wraps the angles
+    itself (``solve_rows(consts, rows, wrap=True)``, see
+    :func:`dhlab.ik.elbow_wrist.solve_rows`), with no base or tool transform, and whose step 3
+    is that plain wrap :math:`q_i = \\operatorname{remainder}(\\theta_i, 2\\pi)` followed by a
+    comparison with the limits (see :class:`_JointTable`), for a float64 (4, 4) target with
+    ``limits=True`` and no ``near``.
+    """
+
+    __slots__ = ("geo", "solve_rows", "consts", "checked")
+
+    def __init__(self, geo, table):
+        self.geo = geo
+        self.solve_rows = geo.module.solve_rows
+        self.consts = geo.consts
+        self.checked = table.checked
+
+
+def _fast_path(robot):
+    """The :class:`_FastPath` of a robot, or False when it does not apply (cached on the robot)."""
+    fast = robot.__dict__.get("_ik_fast_path")
+    if fast is None:
+        geo = robot.geometry
+        table = _joint_table(robot)
+        usable = (geo.name != "none" and geo.module is not None and hasattr(geo.module, "solve_rows")
+                  and geo.base_inv is None and geo.tool_inv is None and table.plain and not table.any_shift)
+        fast = _FastPath(geo, table) if usable else False
+        robot.__dict__["_ik_fast_path"] = fast
+    return fast
+
+
+def _solve_fast(robot, fast, target, rows):
+    """:func:`solve` for the common case (see :class:`_FastPath`): steps 2-4 with
+    :math:`q_i = \\operatorname{remainder}(\\theta_i, 2\\pi)` (done by the solver) and
+    :math:`lo_i - 10^{-12} \\le q_i \\le hi_i + 10^{-12}` for the joints whose limits do not
+    hold all of [-pi, pi] (the others always pass). The same results as the general path."""
+    candidates, reason = fast.solve_rows(fast.consts, rows, True)
+    checked = fast.checked
+    kept, out_of_limits = [], []
+    check_dups = False
+    for q, branch, singular in candidates:
+        for i, lo, hi in checked:  # only joints whose limits do not hold all of [-pi, pi]
+            if not lo <= q[i] <= hi:
+                out_of_limits.append(i)
+                break
+        else:
+            if singular is not None:
+                check_dups = True
+            kept.append((q, branch, singular))
+    if check_dups:
+        kept = _remove_duplicates(kept)
+    result = IKSolutions._from_rows(robot, target, kept, fast.geo)
+    if not kept:
+        result.reason = reason or _limits_reason(len(candidates), out_of_limits, robot)
+    return result
 
 
 def solve(robot, target=None, *, position=None, orientation=None, rpy=None, zyz=None, quat=None,
@@ -168,6 +249,14 @@ def solve(robot, target=None, *, position=None, orientation=None, rpy=None, zyz=
     >>> sorted(s.branch["elbow"] for s in sols)
     ['down', 'up']
     """
+    if position is None and near is None and limits is True:
+        fast = robot.__dict__.get("_ik_fast_path")
+        if fast is None:
+            fast = _fast_path(robot)
+        if fast and type(target) is np.ndarray and target.dtype == np.float64:
+            rows = _fast_rows(target)
+            if rows is not None:
+                return _solve_fast(robot, fast, target, rows)
     geo = robot.__dict__.get("geometry") or _geometry(robot)
     if geo.module is None:
         _geometry(robot)
@@ -213,14 +302,7 @@ def solve(robot, target=None, *, position=None, orientation=None, rpy=None, zyz=
             check_dups = True
         rows.append((q, branch, singular))
     if check_dups:
-        kept = []
-        for row in rows:
-            k = next((k for k, other in enumerate(kept) if _same(row[0], other[0])), None)
-            if k is None:
-                kept.append(row)
-            elif row[2] and not kept[k][2]:
-                kept[k] = (kept[k][0], kept[k][1], row[2])  # the twin inherits the singular flag
-        rows = kept
+        rows = _remove_duplicates(rows)
     result = IKSolutions._from_rows(robot, T, rows, geo)
     if orientation_given and geo.controls != "pose" and target is None and rows:
         result = _keep_reached_orientation(robot, geo, result)
