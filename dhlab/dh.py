@@ -25,7 +25,7 @@ import math
 
 import numpy as np
 
-__all__ = ["standard_link", "modified_link", "joint_values", "fk_chain", "fk_one", "fk_batch"]
+__all__ = ["standard_link", "modified_link", "fk_chain", "fk_one", "fk_batch"]
 
 
 def standard_link(a, alpha, d, theta):
@@ -58,14 +58,6 @@ def modified_link(a, alpha, d, theta):
         [st * sa, ct * sa, ca, ca * d],
         [0.0, 0.0, 0.0, 1.0],
     ])
-
-
-def joint_values(is_prismatic, theta0, d0, q):
-    """Return ``(theta, d)`` arrays for joint vector(s) q of shape (..., n)."""
-    q = np.asarray(q, dtype=float)
-    theta = np.where(is_prismatic, theta0, theta0 + q)
-    d = np.where(is_prismatic, d0 + q, d0)
-    return theta, d
 
 
 def fk_chain(convention, a, alpha, d0, theta0, is_prismatic, base, tool, q):
