@@ -130,6 +130,48 @@ def prepare(chain):
 
 
 # ----------------------------------------------------------------------- scalar solver
+def shoulder_distance(px, py, D, tol, near):
+    """The shoulder step shared by the elbow, spherical and UR arms.
+
+    With a lateral offset D between the planes of axis 1 and the arm, the point (px, py) seen
+    from axis 1 lies at distance :math:`m = \\sqrt{p_x^2 + p_y^2 - D^2}` inside the arm plane,
+    and :math:`\\theta_1 = \\operatorname{atan2}(p_y, p_x) - \\operatorname{atan2}(\\mp D, \\pm m)`
+    for the two shoulders. Returns ``(m, short, kind)``:
+
+    * ``m = None`` and ``short`` (metres) when the point is closer to axis 1 than |D| by more
+      than ``tol`` (out of reach);
+    * otherwise ``m`` and ``kind``: None, ``"on axis"`` (|D| = 0 and the point on axis 1: theta1
+      free) or ``"coincide"`` (m = 0 with |D| > 0: the two shoulders coincide); m is then 0.
+    """
+    r2 = px * px + py * py
+    m2 = r2 - D * D
+    if m2 < 0.0:
+        short = abs(D) - math.sqrt(r2)
+        if short > tol:
+            return None, short, None
+        m2 = 0.0
+    m = math.sqrt(m2)
+    if m <= (tol if abs(D) <= tol else near * abs(D)):
+        return 0.0, None, "on axis" if abs(D) <= tol else "coincide"
+    return m, None, None
+
+
+def shoulder_distance_batch(px, py, D, tol, near):
+    """Vectorised :func:`shoulder_distance`: ``(m, reach, one)`` for arrays px, py of shape (N,);
+    ``one`` marks where the shoulders coincide or the point is on axis 1 (there m = 0)."""
+    r2 = px * px + py * py
+    m2 = r2 - D * D
+    reach = m2 >= 0.0
+    close = np.flatnonzero(~reach)  # |D| - sqrt(r2) <= tol: closer to axis 1 than |D| by rounding only
+    if close.size:
+        reach[close] = abs(D) - np.sqrt(r2[close]) <= tol
+    m = np.sqrt(np.maximum(m2, 0.0, out=m2), out=m2)
+    one = m <= (tol if abs(D) <= tol else near * abs(D))
+    if one.any():
+        m[one] = 0.0
+    return m, reach, one
+
+
 def arm_solve(arm, px, py, pz):
     """All (theta1, theta2, theta3) placing the point at (px, py, pz).
 
@@ -137,23 +179,14 @@ def arm_solve(arm, px, py, pz):
     ``(theta1, theta2, theta3, shoulder, elbow, singular)`` with ``singular`` None or text.
     """
     a1, sigma, d1, a2, eps, D, sumsq, two_a2, R3, gamma, kup, tol, abs_a2 = arm
-    r2 = px * px + py * py
-    m2 = r2 - D * D
-    shoulder_note = None
-    if m2 < 0.0:
-        short = abs(D) - math.sqrt(r2)
-        if short > tol:
-            return [], (f"out of reach: the target point is {fmt(short, 'm')} too close to axis 1 "
-                        f"(the lateral offset D = d2 + cos(alpha2) d3 = {fmt(D, 'm')} keeps it at least "
-                        f"|D| from the axis)")
-        m2 = 0.0
-    m = math.sqrt(m2)
-    if m <= (tol if abs(D) <= tol else NEAR * abs(D)):
-        m = 0.0
-        if abs(D) <= tol:
-            shoulder_note = "the point is on axis 1: theta1 is free"
-        else:
-            shoulder_note = "shoulder singular: the point is at distance |D| from axis 1, left and right coincide"
+    m, short, kind = shoulder_distance(px, py, D, tol, NEAR)
+    if m is None:
+        return [], (f"out of reach: the target point is {fmt(short, 'm')} too close to axis 1 "
+                    f"(the lateral offset D = d2 + cos(alpha2) d3 = {fmt(D, 'm')} keeps it at least "
+                    f"|D| from the axis)")
+    shoulder_note = {None: None, "on axis": "the point is on axis 1: theta1 is free",
+                     "coincide": "shoulder singular: the point is at distance |D| from axis 1, left and right "
+                                 "coincide"}[kind]
     phi = math.atan2(py, px)
     y1 = sigma * (pz - d1)
     out = []
@@ -228,16 +261,7 @@ def arm_solve_batch(arm, px, py, pz):
     """
     a1, sigma, d1, a2, eps, D, sumsq, two_a2, R3, gamma, kup, tol, abs_a2 = arm
     N = px.shape[0]
-    r2 = px * px + py * py
-    m2 = r2 - D * D
-    reach1 = m2 >= 0.0
-    close = np.flatnonzero(~reach1)  # |D| - sqrt(r2) <= tol: closer to axis 1 than |D| by rounding only
-    if close.size:
-        reach1[close] = abs(D) - np.sqrt(r2[close]) <= tol
-    m = np.sqrt(np.maximum(m2, 0.0, out=m2), out=m2)
-    shoulder_one = m <= (tol if abs(D) <= tol else NEAR * abs(D))
-    if shoulder_one.any():
-        m[shoulder_one] = 0.0
+    m, reach1, shoulder_one = shoulder_distance_batch(px, py, D, tol, NEAR)
     phi = np.arctan2(py, px)
     y1 = np.subtract(pz, d1)
     y1 *= sigma

@@ -44,6 +44,7 @@ import math
 import numpy as np
 
 from .chain import deg, fmt
+from .elbow import shoulder_distance, shoulder_distance_batch
 from .wrist import nan_where_invalid
 
 __all__ = ["NAME", "CONTROLS", "COUNT", "recognise", "prepare", "solve", "solve_batch",
@@ -95,20 +96,12 @@ def rrp_solve(c, px, py, pz):
     """All (theta1, theta2, d3) placing the point; ``(solutions, reason)``, each solution
     ``(theta1, theta2, d3, shoulder, sign, singular)``."""
     s1, s2, d1, d2, h, tol = c
-    r2 = px * px + py * py
-    m2 = r2 - d2 * d2
-    if m2 < 0.0:
-        short = abs(d2) - math.sqrt(r2)
-        if short > tol:
-            return [], (f"out of reach: the target point is {fmt(short, 'm')} too close to axis 1 "
-                        f"(the shoulder offset d2 = {fmt(d2, 'm')} keeps it at least |d2| from the axis)")
-        m2 = 0.0
-    m = math.sqrt(m2)
-    note = None
-    if m <= (tol if abs(d2) <= tol else NEAR * abs(d2)):
-        m = 0.0
-        note = ("the point is on axis 1: theta1 is free" if abs(d2) <= tol else
-                "shoulder singular: the point is at distance |d2| from axis 1, left and right coincide")
+    m, short, kind = shoulder_distance(px, py, d2, tol, NEAR)
+    if m is None:
+        return [], (f"out of reach: the target point is {fmt(short, 'm')} too close to axis 1 "
+                    f"(the shoulder offset d2 = {fmt(d2, 'm')} keeps it at least |d2| from the axis)")
+    note = {None: None, "on axis": "the point is on axis 1: theta1 is free",
+            "coincide": "shoulder singular: the point is at distance |d2| from axis 1, left and right coincide"}[kind]
     phi = math.atan2(py, px)
     z = -s1 * s2 * (pz - d1)
     out = []
@@ -151,16 +144,7 @@ def rrp_solve_batch(c, px, py, pz):
     """
     s1, s2, d1, d2, h, tol = c
     N = px.shape[0]
-    r2 = px * px + py * py
-    m2 = r2 - d2 * d2
-    reach = m2 >= 0.0
-    close = np.flatnonzero(~reach)  # |d2| - sqrt(r2) <= tol: closer to axis 1 than |d2| by rounding only
-    if close.size:
-        reach[close] = abs(d2) - np.sqrt(r2[close]) <= tol
-    m = np.sqrt(np.maximum(m2, 0.0, out=m2), out=m2)
-    one = m <= (tol if abs(d2) <= tol else NEAR * abs(d2))
-    if one.any():
-        m[one] = 0.0
+    m, reach, one = shoulder_distance_batch(px, py, d2, tol, NEAR)
     phi = np.arctan2(py, px)
     z = np.subtract(pz, d1)
     z *= -s1 * s2

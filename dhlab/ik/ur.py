@@ -53,6 +53,7 @@ import math
 import numpy as np
 
 from .chain import deg, fmt
+from .elbow import shoulder_distance, shoulder_distance_batch
 from .wrist import SINGULAR_SIN, in_blocks, nan_where_invalid, split_pose, tool_offset
 
 __all__ = ["NAME", "CONTROLS", "COUNT", "recognise", "prepare", "solve", "solve_batch"]
@@ -141,20 +142,12 @@ def solve(consts, T):
     ox = px - (r11 * b1 + r12 * b2 + r13 * b3)
     oy = py - (r21 * b1 + r22 * b2 + r23 * b3)
     oz = pz - (r31 * b1 + r32 * b2 + r33 * b3)
-    r2 = ox * ox + oy * oy
-    m2 = r2 - D * D
-    if m2 < 0.0:
-        short = abs(D) - math.sqrt(r2)
-        if short > tol:
-            return [], (f"out of reach: the wrist point o5 is {fmt(short, 'm')} too close to axis 1 "
-                        f"(the offset D = d2 + d3 + d4 = {fmt(D, 'm')} keeps it at least |D| from the axis)")
-        m2 = 0.0
-    m = math.sqrt(m2)
-    sh_note = None
-    if m <= (tol if abs(D) <= tol else NEAR * abs(D)):
-        m = 0.0
-        sh_note = ("o5 is on axis 1: theta1 is free" if abs(D) <= tol else
-                   "shoulder singular: o5 is at distance |D| from axis 1, left and right coincide")
+    m, short, kind = shoulder_distance(ox, oy, D, tol, NEAR)
+    if m is None:
+        return [], (f"out of reach: the wrist point o5 is {fmt(short, 'm')} too close to axis 1 "
+                    f"(the offset D = d2 + d3 + d4 = {fmt(D, 'm')} keeps it at least |D| from the axis)")
+    sh_note = {None: None, "on axis": "o5 is on axis 1: theta1 is free",
+               "coincide": "shoulder singular: o5 is at distance |D| from axis 1, left and right coincide"}[kind]
     phi = math.atan2(oy, ox)
     P = 2.0 * a2 * a3
     absP = abs(P)
@@ -246,12 +239,7 @@ def _solve_block(consts, T):
     r11, r12, r13, r21, r22, r23, r31, r32, r33 = split_pose(T)[0].reshape(9, -1)
     o = T[:, :3, 3] - R @ np.array(b)
     ox, oy, oz = o[:, 0], o[:, 1], o[:, 2]
-    r2 = ox * ox + oy * oy
-    m2 = r2 - D * D
-    reach = (m2 >= 0.0) | (abs(D) - np.sqrt(r2) <= tol)
-    m = np.sqrt(np.maximum(m2, 0.0))
-    one = m <= (tol if abs(D) <= tol else NEAR * abs(D))
-    m = np.where(one, 0.0, m)
+    m, reach, one = shoulder_distance_batch(ox, oy, D, tol, NEAR)
     phi = np.arctan2(oy, ox)
     P = 2.0 * a2 * a3
     absP = abs(P)
