@@ -8,7 +8,7 @@ import pytest
 import dhlab
 from dhlab import transforms as tf
 
-from support import ROBOT_NAMES, joint_distance, random_q
+from support import PUMA_QN_SOLUTIONS, ROBOT_NAMES, joint_distance, random_q
 
 PI = math.pi
 
@@ -128,15 +128,7 @@ def test_puma_tv1_all_eight_solutions_and_limits():
     qn = puma.configurations["qn"]
     sols = puma.ik(puma.fk(qn), limits=False)
     assert len(sols) == 8
-    tv1 = np.array([
-        [0, -0.8335330627, 0.0939558327, 0, -0.8312190967, 0],
-        [0, -0.8335330627, 0.0939558327, -PI, 0.8312190967, -PI],
-        [0, 0.7853981634, -PI, -PI, -0.7853981634, -PI],
-        [0, 0.7853981634, PI, 0, 0.7853981634, 0],
-        [2.6485612092, 2.3561944902, 0.0939558327, -0.6090332165, -0.9743495849, -2.7681930768],
-        [2.6485612092, 2.3561944902, 0.0939558327, 2.5325594371, 0.9743495849, 0.3733995768],
-        [2.6485612092, -2.3080595908, -PI, -2.4673264003, -0.8603902645, -0.4804680006],
-        [2.6485612092, -2.3080595908, -PI, 0.6742662533, 0.8603902645, 2.6611246530]])
+    tv1 = np.array(PUMA_QN_SOLUTIONS)
     for ref in tv1:
         assert min(joint_distance(s.q, ref, puma.is_prismatic) for s in sols) < 1e-9
     limited = puma.ik(puma.fk(qn))

@@ -17,6 +17,7 @@ from dhlab import Robot, load_robot
 from dhlab.ik import elbow, elbow_wrist, spherical_arm, stanford, ur, wrist
 from dhlab.ik.chain import chain_from_robot
 
+from support import PUMA_QN_SOLUTIONS
 from helpers_ik import TOL, angle_diff, chain_and_fk, full_values, joint_q, random_q, residual
 
 PI = math.pi
@@ -148,15 +149,7 @@ def test_tv1_puma560_qn_all_eight_solutions():
     T = fk(robot.configurations["qn"])
     np.testing.assert_allclose(T[:3, 3], [0.5963031486, -0.15005, 0.6574757323], atol=1e-10)
     cands, _ = elbow_wrist.solve(elbow_wrist.prepare(chain), T)
-    _match_table(std, cands, [
-        [0, -0.8335330627, 0.0939558327, 0, -0.8312190967, 0],
-        [0, -0.8335330627, 0.0939558327, -PI, 0.8312190967, -PI],
-        [0, 0.7853981634, -PI, -PI, -0.7853981634, -PI],
-        [0, 0.7853981634, PI, 0, 0.7853981634, 0],
-        [2.6485612092, 2.3561944902, 0.0939558327, -0.6090332165, -0.9743495849, -2.7681930768],
-        [2.6485612092, 2.3561944902, 0.0939558327, 2.5325594371, 0.9743495849, 0.3733995768],
-        [2.6485612092, -2.3080595908, -PI, -2.4673264003, -0.8603902645, -0.4804680006],
-        [2.6485612092, -2.3080595908, -PI, 0.6742662533, 0.8603902645, 2.6611246530]])
+    _match_table(std, cands, PUMA_QN_SOLUTIONS)
     qn = next(c for c in cands if np.abs(angle_diff(std, c[0], robot.configurations["qn"])).max() < 1e-9)
     assert qn[1] == {"shoulder": "right", "elbow": "up", "wrist": "noflip"}
 
