@@ -130,23 +130,16 @@ def test_quintic_reference_meets_its_boundary_conditions_and_derivatives():
     assert np.allclose(np.gradient(q[:, 0], t), qd[:, 0], atol=1e-5)
 
 
-def test_quintic_reference_agrees_with_dhlab_trajectory_when_it_exists():
-    traj = pytest.importorskip("dhlab.trajectory", reason="dhlab.trajectory is not written yet")
+def test_quintic_reference_agrees_with_dhlab_trajectory():
+    import dhlab.trajectory as traj
+
     q0, q1 = np.array([0.1, -0.5]), np.array([1.2, 0.4])
     tr = traj.joint_trajectory(q0, q1, 2.0, profile="quintic", dt=0.01)
     q, qd, qdd = ex08_quintic.quintic(q0, q1, 2.0, np.asarray(tr.t))
     assert np.allclose(tr.q, q, atol=1e-9) and np.allclose(tr.qd, qd, atol=1e-9)
 
 
-def _dhlab_ik_or_skip():
-    import dhlab.ik
-
-    if not hasattr(dhlab.ik, "solve"):
-        pytest.skip("dhlab.ik is not written yet")
-
-
-def test_scara_and_elbow_references_agree_with_dhlab_ik_when_it_exists():
-    _dhlab_ik_or_skip()
+def test_scara_and_elbow_references_agree_with_dhlab_ik():
     scara, arm = load_robot("scara"), load_robot("elbow_3r")
     compare4, compare3 = compare_solution_set([True, True, False, True]), compare_solution_set([True] * 3)
     for case in EXERCISES["ex05"].cases()["scara_ik"]:

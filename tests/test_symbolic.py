@@ -4,11 +4,10 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import sympy
 
 import dhlab
 from dhlab.symbolic import fk_symbolic, joint_symbols, link_matrix_symbolic, link_symbols
-
-sympy = pytest.importorskip("sympy")
 
 ROBOTS = sorted(p.stem for p in (Path(dhlab.__file__).resolve().parent.parent / "robots").glob("*.yaml"))
 
