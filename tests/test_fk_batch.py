@@ -1,6 +1,5 @@
 """Batched FK (dhlab.dh.fk_batch) equals per-configuration FK, for every robot and block size."""
 
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -9,7 +8,7 @@ import dhlab
 from dhlab import dh
 from dhlab.transforms import pose, random_rotation
 
-ROBOTS = sorted(p.stem for p in (Path(dhlab.__file__).resolve().parent.parent / "robots").glob("*.yaml"))
+from support import ROBOT_NAMES as ROBOTS
 CHUNK = 64  # a small block size, so the tests cross block boundaries
 
 

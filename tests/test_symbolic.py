@@ -1,6 +1,5 @@
 """Symbolic FK (dhlab.symbolic) agrees with numeric FK and gives the textbook forms."""
 
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -9,7 +8,7 @@ import sympy
 import dhlab
 from dhlab.symbolic import fk_symbolic, joint_symbols, link_matrix_symbolic, link_symbols
 
-ROBOTS = sorted(p.stem for p in (Path(dhlab.__file__).resolve().parent.parent / "robots").glob("*.yaml"))
+from support import ROBOT_NAMES as ROBOTS
 
 
 def _random_q(robot, rng, k=5):

@@ -8,11 +8,10 @@ import numpy as np
 import pytest
 
 import dhlab
-from dhlab.robot_file import ROBOTS_DIR
 from dhlab.sim import Simulation, pose_errors
 from dhlab.urdf import frame_link_indices
 
-ROBOTS = sorted(p.stem for p in ROBOTS_DIR.glob("*.yaml"))
+from support import ROBOT_NAMES as ROBOTS
 
 
 def random_q(robot, rng, size=None):
