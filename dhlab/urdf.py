@@ -50,7 +50,7 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
-from .transforms import rpy_from_matrix, rotx, rotz
+from .transforms import rotx, rotz, rpy_from_matrix, transl
 
 __all__ = ["to_urdf", "frame_link_indices", "write_temp_urdf"]
 
@@ -79,12 +79,6 @@ def has_tool(robot) -> bool:
     return not np.allclose(robot.tool, np.eye(4), rtol=0.0, atol=1e-15)
 
 
-def _translation(x=0.0, y=0.0, z=0.0):
-    T = np.eye(4)
-    T[:3, 3] = (x, y, z)
-    return T
-
-
 def _homogeneous(R):
     T = np.eye(4)
     T[:3, :3] = R
@@ -93,15 +87,15 @@ def _homogeneous(R):
 
 def _joint_origin(robot, i):
     """Constant transform from the parent link to joint i's frame (0-based i); see the module doc."""
-    T = _homogeneous(rotz(robot.theta[i])) @ _translation(z=robot.d[i])
+    T = _homogeneous(rotz(robot.theta[i])) @ transl(0.0, 0.0, robot.d[i])
     if robot.convention == "modified":
-        T = _homogeneous(rotx(robot.alpha[i])) @ _translation(x=robot.a[i]) @ T
+        T = _homogeneous(rotx(robot.alpha[i])) @ transl(robot.a[i], 0.0, 0.0) @ T
     return T
 
 
 def _after_joint(robot, i):
     """Standard DH: the fixed transform from link joint_i to DH frame i, :math:`T_x(a_i) R_x(\\alpha_i)`."""
-    return _translation(x=robot.a[i]) @ _homogeneous(rotx(robot.alpha[i]))
+    return transl(robot.a[i], 0.0, 0.0) @ _homogeneous(rotx(robot.alpha[i]))
 
 
 def arm_scale(robot) -> float:
@@ -241,7 +235,7 @@ def to_urdf(robot, path=None, *, radius=None, density=500.0, effort=None, veloci
 
     # the world link: a pedestal from the world origin to frame 0
     world = _Shapes()
-    world.cylinder(_translation(z=0.25 * rj), 2.0 * rj, 0.5 * rj, BASE_COLOUR)
+    world.cylinder(transl(0.0, 0.0, 0.25 * rj), 2.0 * rj, 0.5 * rj, BASE_COLOUR)
     world.segment(np.zeros(3), robot.base[:3, 3], r, BASE_COLOUR)
     links.append(("world", world))
     fixed("base", "world", "frame_0", robot.base)
@@ -255,25 +249,25 @@ def to_urdf(robot, path=None, *, radius=None, density=500.0, effort=None, veloci
             corner = _after_joint(robot, k - 1) if k > 0 else np.eye(4)
             nxt = corner @ (_joint_origin(robot, k) if k < n else robot.tool)
         else:
-            corner = _translation(x=robot.a[k]) if k < n else np.eye(4)
+            corner = transl(robot.a[k], 0.0, 0.0) if k < n else np.eye(4)
             nxt = _joint_origin(robot, k) if k < n else robot.tool
-        end = nxt @ _translation(z=robot.limits[k, 0]) if k < n and robot.is_prismatic[k] else nxt
+        end = nxt @ transl(0.0, 0.0, robot.limits[k, 0]) if k < n and robot.is_prismatic[k] else nxt
         bodies[k].polyline([np.zeros(3), corner[:3, 3], end[:3, 3]], r, colour)
         if k < n and robot.is_prismatic[k]:
             # a sleeve on this body around the next (prismatic) joint's axis
             lo, hi = robot.limits[k]
-            sleeve = nxt @ _translation(z=lo)
+            sleeve = nxt @ transl(0.0, 0.0, lo)
             bodies[k].cylinder(sleeve, 1.5 * rj, 0.3 * max(hi - lo, r), JOINT_COLOUR)
         if k >= 1:
             if robot.is_prismatic[k - 1]:
                 lo, hi = robot.limits[k - 1]
                 L = max(hi - lo, 2 * r)
-                bodies[k].cylinder(_translation(z=-L / 2), 0.8 * rj, L, colour)
+                bodies[k].cylinder(transl(0.0, 0.0, -L / 2), 0.8 * rj, L, colour)
             else:
                 bodies[k].cylinder(np.eye(4), rj, 2.2 * rj, JOINT_COLOUR)
     if tool:
         tshape = _Shapes()
-        tshape.cylinder(_translation(z=-0.5 * rj), 0.6 * r, rj, TOOL_COLOUR)
+        tshape.cylinder(transl(0.0, 0.0, -0.5 * rj), 0.6 * r, rj, TOOL_COLOUR)
 
     # inertials and effort: scale effort with the arm's weight so position control can hold it
     inertials = [b.inertial(r, density) for b in bodies]
