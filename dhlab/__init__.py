@@ -16,7 +16,8 @@ from . import transforms
 from .ik import IKSolution, IKSolutions, NoClosedForm, classify
 from .robot import Robot, load_robot
 from .robot_file import RobotFileError
+from .units import DegreesWarning
 
-__all__ = ["Robot", "load_robot", "RobotFileError", "NoClosedForm", "classify", "IKSolution",
+__all__ = ["Robot", "load_robot", "RobotFileError", "DegreesWarning", "NoClosedForm", "classify", "IKSolution",
            "IKSolutions", "transforms"]
 __version__ = "0.1.0"

@@ -24,6 +24,7 @@ import numpy as np
 from . import dh
 from .robot_file import ANGLE_UNITS, LENGTH_UNITS, RobotFileError, find_robot_file, parse_spec, read_spec, write_spec
 from .transforms import matrix_from_rpy, rotx
+from .units import check_joint_values
 
 __all__ = ["Robot", "load_robot"]
 
@@ -198,6 +199,7 @@ class Robot:
         if not np.isfinite(arr.sum()) and not np.all(np.isfinite(arr)):  # the sum is the cheap first test
             bad = np.argwhere(~np.isfinite(arr))[0]
             raise ValueError(f"{name} contains NaN or inf (at index {tuple(int(b) for b in bad)})")
+        check_joint_values(arr, self, name)  # degrees given as radians: a DegreesWarning
         return arr
 
     def within_limits(self, q, tol=1e-12):

@@ -24,6 +24,8 @@ import math
 import os
 from pathlib import Path
 
+from .units import check_spec
+
 __all__ = ["RobotFileError", "parse_spec", "read_spec", "write_spec", "ROBOTS_DIR", "find_robot_file"]
 
 ROBOTS_DIR = Path(__file__).resolve().parent.parent / "robots"
@@ -158,10 +160,17 @@ def parse_spec(data, where="<robot>") -> dict:
     if convention not in CONVENTIONS:
         raise RobotFileError(f"{where}: convention {convention!r} is unknown; "
                              "use 'standard' (Spong, Siciliano, Corke) or 'modified' (Craig)")
-    units = data.get("units", {"length": "m", "angle": "rad"})
+    units = data.get("units")
+    if units is None:
+        raise RobotFileError(f"{where}: field 'units' is missing; add a line such as "
+                             "units: {length: m, angle: deg} (dhlab does not guess: a table in degrees "
+                             "read as radians is a different robot)")
     if not isinstance(units, dict) or set(units) - {"length", "angle"}:
         raise RobotFileError(f"{where}: units must be a mapping {{length: m|mm, angle: deg|rad}}")
-    units = {"length": units.get("length", "m"), "angle": units.get("angle", "rad")}
+    for field in ("length", "angle"):
+        if field not in units:
+            raise RobotFileError(f"{where}: units.{field} is missing; write units: {{length: m|mm, angle: deg|rad}}")
+    units = {"length": units["length"], "angle": units["angle"]}
     if units["length"] not in LENGTH_UNITS:
         raise RobotFileError(f"{where}: units.length {units['length']!r} is unknown; use m or mm")
     if units["angle"] not in ANGLE_UNITS:
@@ -217,4 +226,5 @@ def parse_spec(data, where="<robot>") -> dict:
                                   for k, v in confs.items()}
     else:
         spec["configurations"] = None
+    check_spec(spec, where)  # angles that look like degrees in radians: a DegreesWarning
     return spec

@@ -7,6 +7,7 @@ import numpy as np
 
 from ..transforms import (cartesian_from_cylindrical, cartesian_from_spherical, check_rotation,
                           check_transform, check_vector, matrix_from_quaternion, matrix_from_rpy, matrix_from_zyz)
+from ..units import check_target_angles
 
 __all__ = ["parse_target"]
 
@@ -52,4 +53,5 @@ def parse_target(target=None, position=None, orientation=None, rpy=None, zyz=Non
         T[:3, :3] = matrix_from_zyz(check_vector(zyz, 3, "zyz"))
     elif quat is not None:
         T[:3, :3] = matrix_from_quaternion(check_vector(quat, 4, "quat"))
+    check_target_angles(position, coords, rpy, zyz)  # degrees given as radians: a DegreesWarning
     return T, bool(given)
