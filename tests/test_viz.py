@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -70,14 +71,40 @@ def _ranges(ax):
     return [np.ptp(ax.get_xlim()), np.ptp(ax.get_ylim()), np.ptp(ax.get_zlim())]
 
 
+def _label_names(ax):
+    """(axis, frame) for every frame named by the labels: "$z_{4,6}$" names z of frames 4 and 6."""
+    out = []
+    for t in ax.texts:
+        m = re.fullmatch(r"\$([xyz])_\{([0-9t,]+)\}\$", t.get_text())
+        if m:
+            out += [(m.group(1), f) for f in m.group(2).split(",")]
+    return out
+
+
+def _boxes(artists):
+    fig = artists[0].figure
+    renderer = fig.canvas.get_renderer()
+    return [a.get_window_extent(renderer) for a in artists if a.get_visible() and a.get_text()]
+
+
+def _overlapping(boxes):
+    return [(i, j) for i in range(len(boxes)) for j in range(i) if boxes[i].overlaps(boxes[j])]
+
+
+def _lines_of_color(ax, color):
+    from matplotlib.colors import to_hex
+
+    return [ln for ln in ax.lines if to_hex(ln.get_color()) == to_hex(color)]
+
+
 def test_plot_robot_draws_labelled_triads_and_equal_axes(tmp_path):
     from dhlab.viz import plot_robot
 
     robot = dhlab.load_robot("puma560")
     png = tmp_path / "puma.png"
     ax = plot_robot(robot, robot.configurations["qn"], path=png)
-    labels = {t.get_text() for t in ax.texts}
-    assert {f"${c}_{{{i}}}$" for c in "xyz" for i in range(robot.n + 1)} <= labels
+    named = _label_names(ax)
+    assert sorted(named) == sorted((c, str(i)) for c in "xyz" for i in range(robot.n + 1))  # each once
     assert np.allclose(_ranges(ax), _ranges(ax)[0])
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
@@ -431,3 +458,208 @@ def test_committed_notebooks_store_no_meshcat_page(nb):
     text = nb.read_text()
     assert "MeshCat.Viewer" not in text, f"{nb.name} stores a static meshcat page (~1 MB); clear it"
     json.loads(text)
+
+
+# ----------------------------------------------------- figure options (issue 11)
+def test_coincident_puma_wrist_axes_share_one_merged_label():
+    from dhlab.viz import plot_robot
+
+    robot = dhlab.load_robot("puma560")  # frames 4, 5 and 6 sit at the wrist centre
+    ax = plot_robot(robot, robot.configurations["qz"])
+    texts = [t.get_text() for t in ax.texts]
+    assert any("," in t for t in texts), texts  # e.g. "$z_{4,6}$": one label where axes coincide
+    assert len(texts) < 3 * (robot.n + 1)
+
+
+@pytest.mark.parametrize("name,qname,view", [("puma560", "qn", "3d"), ("puma560", "qz", "3d"),
+                                              ("irb140", None, "3d"), ("planar_3r", None, "top"),
+                                              ("scara", None, "top")])
+def test_frame_labels_do_not_overlap(name, qname, view):
+    from dhlab.viz import plot_robot
+
+    robot = dhlab.load_robot(name)
+    q = robot.configurations[qname] if qname else random_q(robot, np.random.default_rng(5))
+    ax = plot_robot(robot, q, view=view)
+    ax.figure.canvas.draw()
+    labels = [t for t in ax.texts if t.get_text().startswith("$")]
+    assert len(labels) >= 6
+    assert _overlapping(_boxes(labels)) == []
+
+
+def test_labels_are_placed_again_when_the_camera_moves():
+    from dhlab.viz import plot_robot
+
+    robot = dhlab.load_robot("puma560")
+    ax = plot_robot(robot, robot.configurations["qn"])
+    ax.figure.canvas.draw()
+    before = [t.get_position() for t in ax.texts]
+    ax.view_init(elev=5, azim=40)
+    ax.figure.canvas.draw()
+    labels = [t for t in ax.texts if t.get_text().startswith("$")]
+    assert [t.get_position() for t in ax.texts] != before
+    assert _overlapping(_boxes(labels)) == []
+
+
+def test_place_labels_separates_a_pile_of_boxes():
+    from dhlab.viz.matplotlib_plots import place_labels
+
+    rng = np.random.default_rng(3)
+    corner = rng.uniform(0, 20, (12, 2))
+    boxes = np.c_[corner, corner + [24, 12]]  # 12 labels piled into a 44 x 32 px patch
+    moved = boxes + np.tile(place_labels(boxes), 2)
+    from matplotlib.transforms import Bbox
+
+    assert _overlapping([Bbox.from_extents(*b) for b in moved]) == []
+    assert np.allclose(place_labels(boxes[:1]), 0)  # a lone label stays at its anchor
+
+
+@pytest.mark.parametrize("name", ["planar_3r", "scara", "planar_2r"])
+def test_top_view_is_a_2d_axes_with_equal_scale_and_readable_ticks(name, tmp_path):
+    from dhlab.viz import plot_robot
+
+    robot = dhlab.load_robot(name)
+    ax = plot_robot(robot, random_q(robot, np.random.default_rng(7)), view="top", path=tmp_path / "top.png")
+    assert ax.name == "rectilinear" and ax.get_aspect() == 1.0
+    ax.figure.canvas.draw()
+    from matplotlib.transforms import Bbox
+
+    for axis in (ax.xaxis, ax.yaxis):
+        lo, hi = sorted(axis.get_view_interval())
+        ticks = [t for t, at in zip(axis.get_majorticklabels(), axis.get_majorticklocs())
+                 if t.get_text() and lo <= at <= hi]  # the ones drawn
+        assert len(ticks) >= 3
+        assert _overlapping(_boxes(ticks)) == []
+        assert not axis.label.get_window_extent().overlaps(Bbox.union(_boxes(ticks)))  # the label clears them
+
+
+def test_top_view_draws_the_projection_and_marks_axes_along_the_line_of_sight():
+    from dhlab.viz import plot_robot
+    from dhlab.viz._geometry import skeleton
+
+    robot = dhlab.load_robot("planar_3r")
+    q = np.array([0.3, 0.9, -0.6])
+    ax = plot_robot(robot, q, view="top")
+    links = ax.lines[0]
+    assert np.allclose(np.c_[links.get_xdata(), links.get_ydata()], skeleton(robot, robot.frames(q), q)[:, :2])
+    names = {t.get_text() for t in ax.texts}
+    assert {"$z_{0}$", "$z_{3}$"} <= names  # the z axes point at the viewer: drawn as ⊙ and labelled
+
+
+def test_view_checks_its_axes_and_its_name():
+    import matplotlib.pyplot as plt
+
+    from dhlab.viz import plot_robot
+
+    robot = dhlab.load_robot("planar_2r")
+    with pytest.raises(ValueError, match="2-D axes"):
+        plot_robot(robot, [0, 0], ax=plt.figure().add_subplot(projection="3d"), view="top")
+    with pytest.raises(ValueError, match="3D axes"):
+        plot_robot(robot, [0, 0], ax=plt.figure().add_subplot())
+    with pytest.raises(ValueError, match="view must be one of '3d', 'top'"):
+        plot_robot(robot, [0, 0], view="side")
+
+
+def test_gripper_is_drawn_at_the_flange_by_default_where_there_is_a_wrist():
+    from dhlab.viz import plot_robot
+    from dhlab.viz.matplotlib_plots import TOOL_COLOR
+
+    puma = dhlab.load_robot("puma560")
+    q = puma.configurations["qn"]
+    jaws = _lines_of_color(plot_robot(puma, q), TOOL_COLOR)
+    assert len(jaws) == 4  # palm, bar, two fingers
+    start = np.array([jaws[0].get_data_3d()[k][0] for k in range(3)])
+    assert np.allclose(start, puma.fk(q)[:3, 3])
+    assert _lines_of_color(plot_robot(puma, q, tool=False), TOOL_COLOR) == []
+    arm = dhlab.load_robot("planar_3r")
+    assert _lines_of_color(plot_robot(arm, [0.1, 0.2, 0.3]), TOOL_COLOR) == []
+    assert len(_lines_of_color(plot_robot(arm, [0.1, 0.2, 0.3], tool=True, view="top"), TOOL_COLOR)) == 4
+
+
+def test_flip_and_noflip_wrists_are_drawn_differently():
+    from dhlab.viz import plot_robot
+    from dhlab.viz.matplotlib_plots import FIN_COLOR
+
+    puma = dhlab.load_robot("puma560")
+    sols = puma.ik(puma.fk([0.2, 0.3, -0.4, 0.5, 0.7, 0.1]), limits=False)
+    fins = {}
+    for s in sols:
+        (fin,) = _lines_of_color(plot_robot(puma, s.q, frames=False), FIN_COLOR)
+        xyz = np.array(fin.get_data_3d())
+        fins[(s.branch["shoulder"], s.branch["elbow"], s.branch["wrist"])] = xyz[:, 1] - xyz[:, 0]
+    for (sh, el, wr), d in fins.items():
+        if wr == "flip":
+            other = fins[(sh, el, "noflip")]
+            assert np.dot(d, other) < -0.99 * np.dot(d, d)  # the wrist link points the other way
+
+
+def test_frames_draws_a_subset_and_refuses_unknown_frames():
+    from dhlab.viz import plot_robot
+
+    puma = dhlab.load_robot("puma560")
+    q = puma.configurations["qn"]
+    ax = plot_robot(puma, q, frames=[0, 6])
+    assert sorted(_label_names(ax)) == sorted((c, f) for c in "xyz" for f in "06")
+    bare = plot_robot(puma, q, frames=False)
+    assert len(bare.texts) == 0
+    from dhlab.viz.matplotlib_plots import AXIS_COLORS
+
+    assert all(_lines_of_color(bare, c) == [] for c in AXIS_COLORS)
+    assert len(_lines_of_color(ax, AXIS_COLORS[0])) == 2  # x of frame 0 and x of frame 6
+    with pytest.raises(ValueError, match=r"frames: 7 is not a frame of Puma 560.*0\.\.6"):
+        plot_robot(puma, q, frames=[0, 7])
+
+
+def test_points_are_drawn_above_links_joints_and_frames():
+    from dhlab.viz import plot_robot
+
+    irb = dhlab.load_robot("irb140")
+    q = np.array([0.3, 0.2, 0.4, 0.6, 0.9, -0.5])
+    T = irb.fk(q)
+    pc = T[:3, 3] - irb.d[5] * T[:3, 2]
+    ax = plot_robot(irb, q, points={"wrist centre": pc})
+    (marker,) = [c for c in ax.collections if c.get_label() == "wrist centre"]
+    others = [a for a in list(ax.lines) + list(ax.collections) if a is not marker]
+    assert marker.get_zorder() > max(a.get_zorder() for a in others)
+    assert ax.computed_zorder is False  # drawn in zorder, not by depth
+    assert marker._depthshade is False
+    assert np.allclose(np.array(marker._offsets3d).ravel(), pc)
+    assert "wrist centre" in ax.get_legend_handles_labels()[1]
+    with pytest.raises(ValueError, match="points: p must be x, y, z"):
+        plot_robot(irb, q, points={"p": [1, 2]})
+
+
+def test_plot_solutions_draws_every_branch_with_shared_limits_and_branch_titles(tmp_path):
+    from dhlab.viz import plot_solutions
+
+    puma = dhlab.load_robot("puma560")
+    sols = puma.ik(puma.fk([0.2, 0.3, -0.4, 0.5, 0.7, 0.1]), limits=False)
+    fig = plot_solutions(puma, sols, path=tmp_path / "eight.png")
+    assert len(fig.axes) == len(sols) == 8
+    for k, (ax, s) in enumerate(zip(fig.axes, sols)):
+        assert ax.get_title().startswith(f"{k + 1}: ")
+        assert all(v in ax.get_title() for v in s.branch.values())
+        assert ("outside the limits" in ax.get_title()) == (not puma.within_limits(s.q))
+    for get in ("get_xlim", "get_ylim", "get_zlim"):
+        assert len({getattr(ax, get)() for ax in fig.axes}) == 1
+    assert (tmp_path / "eight.png").stat().st_size > 20_000
+    arm = dhlab.load_robot("planar_3r")
+    top = plot_solutions(arm, arm.ik(position=[1.2, 0.8, 0]), view="top", titles=["a", "b"])
+    assert [ax.get_title() for ax in top.axes] == ["a", "b"] and top.axes[0].name == "rectilinear"
+    assert top.axes[0].get_xlim() == top.axes[1].get_xlim() and top.axes[0].get_ylim() == top.axes[1].get_ylim()
+    with pytest.raises(ValueError, match="no configurations to draw"):
+        plot_solutions(arm, arm.ik(position=[9, 9, 0]))
+
+
+def test_share_limits_holds_what_every_panel_showed():
+    import matplotlib.pyplot as plt
+
+    from dhlab.viz import plot_robot, share_limits
+
+    arm = dhlab.load_robot("planar_2r")
+    fig, (a, b) = plt.subplots(1, 2)
+    plot_robot(arm, [0, 0], ax=a, view="top")
+    plot_robot(arm, [np.pi, 0], ax=b, view="top")
+    before = [a.get_xlim(), b.get_xlim()]
+    share_limits([a, b])
+    lo, hi = a.get_xlim()
+    assert a.get_xlim() == b.get_xlim() and lo <= min(before[0][0], before[1][0]) and hi >= max(before[0][1], before[1][1])

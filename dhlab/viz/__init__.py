@@ -1,7 +1,7 @@
 """Seeing the robot: matplotlib pictures, a live meshcat view, a self-contained HTML page.
 
-- :func:`plot_robot`, :func:`plot_workspace`, :func:`plot_path` draw static matplotlib
-  pictures (they always work, and are stored in notebooks);
+- :func:`plot_robot`, :func:`plot_solutions`, :func:`plot_workspace`, :func:`plot_path` draw
+  static matplotlib pictures (they always work, and are stored in notebooks);
 - :class:`View` draws the robot from its DH table in meshcat and follows ``view.show(q)``;
 - :func:`configure` picks how a View is displayed in a notebook (live IFrame or static page).
 
@@ -13,10 +13,12 @@ from __future__ import annotations
 
 import importlib
 
-__all__ = ["plot_robot", "plot_workspace", "plot_path", "draw_triad", "View", "configure", "display_mode"]
+__all__ = ["plot_robot", "plot_solutions", "share_limits", "plot_workspace", "plot_path", "draw_triad", "View", "configure", "display_mode"]
 
 _WHERE = {
     "plot_robot": "matplotlib_plots",
+    "plot_solutions": "matplotlib_plots",
+    "share_limits": "matplotlib_plots",
     "plot_workspace": "matplotlib_plots",
     "plot_path": "matplotlib_plots",
     "draw_triad": "matplotlib_plots",

@@ -19,13 +19,21 @@ import numpy as np
 
 from ._geometry import box_along, cylinder_along, joint_frames, robot_scale, skeleton
 
-__all__ = ["plot_robot", "plot_workspace", "plot_path"]
+__all__ = ["plot_robot", "plot_solutions", "share_limits", "plot_workspace", "plot_path", "draw_triad",
+           "place_labels", "has_wrist"]
 
 log = logging.getLogger(__name__)
 
 AXIS_COLORS = ("#d62728", "#2ca02c", "#1f77b4")  # x red, y green, z blue (RGB triads)
 LINK_COLOR = "#555555"
 JOINT_COLORS = {"R": "#f2a541", "P": "#7b9acc"}  # revolute cylinders, prismatic boxes
+FIN_COLOR = "#8c564b"  # the zero-length wrist links
+TOOL_COLOR = "#222222"  # the gripper
+POINT_COLORS = ("#e377c2", "#17becf", "#bcbd22", "#9467bd")
+LABEL_ZORDER = 5
+POINT_ZORDER = 10  # above links (1), joints (2), fins and gripper (2.5), triads (3) and labels (5)
+VIEWS = ("3d", "top")
+PANEL_ZOOM = 1.15  # 3D panels of plot_solutions: the cube fills more of its panel
 
 
 def _pyplot():
@@ -41,6 +49,15 @@ def _new_axes3d(ax, figsize=(6.4, 6.0)):
         return ax
     fig = _pyplot().figure(figsize=figsize)
     return fig.add_subplot(projection="3d")
+
+
+def _new_axes2d(ax, figsize=(5.6, 5.0)):
+    if ax is not None:
+        if getattr(ax, "name", "") == "3d":
+            raise ValueError("view='top' draws on 2-D axes: pass fig.add_subplot() without projection='3d'")
+        return ax
+    fig = _pyplot().figure(figsize=figsize)
+    return fig.add_subplot()
 
 
 def _set_equal(ax, points, margin=0.08):
@@ -67,16 +84,6 @@ def _save(fig, path):
         log.info("saved %s", path)
 
 
-def _triad_scales(origins, tol):
-    """Length factor of each triad: frames sharing an origin are drawn 1, 1.45, 1.9, ... long,
-    so their labels do not sit on top of each other (as textbook figures draw them)."""
-    scales = np.ones(len(origins))
-    for i in range(len(origins)):
-        same = np.linalg.norm(origins[:i] - origins[i], axis=1) < tol
-        scales[i] = 1.0 + 0.45 * int(np.count_nonzero(same))
-    return scales
-
-
 def draw_triad(ax, T, length, label=None, linewidth=1.8, fontsize=9):
     """Draw frame T as red/green/blue arrows x, y, z of the given length, labelled x_label etc."""
     T = np.asarray(T, dtype=float)
@@ -93,72 +100,386 @@ def draw_triad(ax, T, length, label=None, linewidth=1.8, fontsize=9):
     return np.array(tips)
 
 
-def plot_robot(robot, q, ax=None, frames=True, labels=True, path=None, title=None):
-    """Draw the robot at q: links, joints along their axes and every DH frame.
+# ------------------------------------------------------------------ labels that do not overlap
+def _overlap(a, b, pad):
+    """Area of the overlap of two display boxes (x0, y0, x1, y1), each grown by ``pad`` pixels."""
+    w = min(a[2], b[2]) - max(a[0], b[0]) + 2 * pad
+    h = min(a[3], b[3]) - max(a[1], b[1]) + 2 * pad
+    return w * h if w > 0 and h > 0 else 0.0
+
+
+def place_labels(boxes, pad=1.0, rings=8, spokes=12):
+    """Offsets (pixels) that move each box off the boxes placed before it, nearest first.
+
+    A greedy placement: box k stays where it is if it overlaps none of boxes 0..k-1 as
+    placed; otherwise it tries offsets on rings of growing radius (a fraction of its height)
+    around its anchor and takes the first free one (the least overlapping one if none is free).
+
+    Parameters
+    ----------
+    boxes : array-like, shape (m, 4)
+        Display boxes ``(x0, y0, x1, y1)`` of the labels at their anchors.
+
+    Returns
+    -------
+    offsets : ndarray, shape (m, 2)
+
+    >>> place_labels([[0, 0, 10, 10], [2, 2, 12, 12]]).round(1).tolist()
+    [[0.0, 0.0], [12.0, 0.0]]
+    """
+    B = np.asarray(boxes, dtype=float).reshape(-1, 4)
+    offsets = np.zeros((len(B), 2))
+    placed = []
+    for k, box in enumerate(B):
+        step = max(box[3] - box[1], 1.0)
+        tries = [(0.0, 0.0)] + [(r * step * np.cos(t), r * step * np.sin(t))
+                                for r in np.arange(1, rings + 1) * 1.2
+                                for t in np.linspace(0, 2 * np.pi, spokes, endpoint=False)]
+        best, best_cost = tries[0], np.inf
+        for dx, dy in tries:
+            moved = box + [dx, dy, dx, dy]
+            cost = sum(_overlap(moved, other, pad) for other in placed)
+            if cost < best_cost:
+                best, best_cost = (dx, dy), cost
+            if cost == 0:
+                break
+        offsets[k] = best
+        placed.append(box + [best[0], best[1], best[0], best[1]])
+    return offsets
+
+
+def _label_layout_artist():
+    """A matplotlib Artist that places its labels in display space at every draw (so the labels
+    stay apart after ``view_init``, a resize or a save at another dpi). Created lazily, since
+    matplotlib is imported only when a picture is drawn."""
+    from matplotlib.artist import Artist
+    from matplotlib.transforms import IdentityTransform
+
+    class LabelLayout(Artist):
+        def __init__(self, ax, three_d):
+            super().__init__()
+            self.ax, self.three_d, self.items = ax, three_d, []
+            self.set_zorder(LABEL_ZORDER - 0.5)  # drawn (placing the labels) just before them
+
+        def add(self, anchor, text, color, fontsize):
+            make = self.ax.text2D if self.three_d else self.ax.text
+            t = make(0.0, 0.0, text, color=color, fontsize=fontsize, ha="center", va="center",
+                     transform=IdentityTransform(), zorder=LABEL_ZORDER)
+            t.set_in_layout(False)  # placed at draw time: tight_layout must not see the (0, 0) start
+            self.items.append((np.asarray(anchor, dtype=float), t))
+            return t
+
+        def anchors_display(self):
+            A = np.array([a for a, _ in self.items]).reshape(-1, 3 if self.three_d else 2)
+            if self.three_d:
+                from mpl_toolkits.mplot3d import proj3d
+
+                M = self.ax.M if getattr(self.ax, "M", None) is not None else self.ax.get_proj()
+                x, y, _ = proj3d.proj_transform(A[:, 0], A[:, 1], A[:, 2], M)
+                A = np.c_[x, y]
+            return self.ax.transData.transform(A)
+
+        def draw(self, renderer):
+            if not self.items:
+                return
+            P = self.anchors_display()
+            boxes = []
+            for (_, t), p in zip(self.items, P):
+                t.set_position(p)
+                e = t.get_window_extent(renderer)
+                boxes.append([e.x0, e.y0, e.x1, e.y1])
+            for (_, t), p, d in zip(self.items, P, place_labels(boxes)):
+                t.set_position(p + d)
+
+    return LabelLayout
+
+
+# ------------------------------------------------------------------------ drawing in 3D or top
+class _Pen:
+    """Draws 3-D geometry on a 3D axes (view "3d") or its x-y projection on a 2-D axes (view "top").
+
+    Keeps every point drawn, so the limits can be fitted to the picture afterwards.
+    """
+
+    def __init__(self, ax, view):
+        self.ax, self.top, self.drawn = ax, view == "top", []
+        self.layout = _label_layout_artist()(ax, three_d=not self.top)
+        ax.add_artist(self.layout)
+
+    def flat(self, P):
+        P = np.asarray(P, dtype=float).reshape(-1, 3)
+        return P[:, :2] if self.top else P
+
+    def line(self, P, **kw):
+        P = np.asarray(P, dtype=float).reshape(-1, 3)
+        self.drawn.append(P)
+        return self.ax.plot(*self.flat(P).T, **kw)[0]
+
+    def scatter(self, P, **kw):
+        P = np.asarray(P, dtype=float).reshape(-1, 3)
+        self.drawn.append(P)
+        if self.top:
+            kw.pop("depthshade", None)
+        return self.ax.scatter(*self.flat(P).T, **kw)
+
+    def polys(self, quads, color, zorder):
+        quads = np.asarray(quads, dtype=float)
+        self.drawn.append(quads.reshape(-1, 3))
+        if self.top:
+            from matplotlib.collections import PolyCollection
+
+            c = PolyCollection(quads[..., :2], facecolor=color, edgecolor="none", alpha=0.55, zorder=zorder)
+            self.ax.add_collection(c)
+        else:
+            from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+            c = Poly3DCollection(quads, facecolor=color, edgecolor="none", alpha=0.55, zorder=zorder)
+            self.ax.add_collection3d(c)
+        return c
+
+    def disc(self, centre, radius, color, zorder):
+        """A joint seen along its axis (top view): a disc in the x-y plane."""
+        from matplotlib.patches import Circle
+
+        self.ax.add_patch(Circle(tuple(np.asarray(centre, dtype=float)[:2]), radius, facecolor=color,
+                                 edgecolor="none", alpha=0.55, zorder=zorder))
+
+    def finish(self, limits=None):
+        if limits is not None:
+            box = np.array(limits, dtype=float).T  # corners (2, 2 or 3)
+            if box.shape[1] == 2:
+                box = np.c_[box, np.zeros(2)]
+            _set_equal_top(self.ax, box, margin=0.0) if self.top else _set_equal(self.ax, box, margin=0.0)
+        elif self.top:
+            _set_equal_top(self.ax, np.concatenate(self.drawn))
+        else:
+            _set_equal(self.ax, np.concatenate(self.drawn))
+
+
+def _set_equal_top(ax, points, margin=0.08):
+    """Equal scale on a 2-D top view: the x-y box of all points plus a margin, few ticks."""
+    from matplotlib.ticker import MaxNLocator
+
+    P = np.asarray(points, dtype=float).reshape(-1, 3)[:, :2]
+    P = P[np.all(np.isfinite(P), axis=1)]
+    lo, hi = P.min(axis=0), P.max(axis=0)
+    pad = max(float(np.max(hi - lo)) * margin / 2, 1e-3)
+    ax.set_xlim(lo[0] - pad, hi[0] + pad)
+    ax.set_ylim(lo[1] - pad, hi[1] + pad)
+    ax.set_aspect("equal", adjustable="box")
+    for axis in (ax.xaxis, ax.yaxis):
+        axis.set_major_locator(MaxNLocator(nbins=5, steps=[1, 2, 2.5, 5, 10]))
+    ax.tick_params(labelsize=8)
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.grid(True, alpha=0.25)
+
+
+def share_limits(axes):
+    """Give every axes the same limits: the smallest cube (3D) or square (top view) that holds
+    what each of them shows, so that side-by-side panels compare at one scale.
+
+    >>> import dhlab, matplotlib.pyplot as plt
+    >>> arm = dhlab.load_robot("planar_2r")
+    >>> fig, (a, b) = plt.subplots(1, 2)
+    >>> _ = plot_robot(arm, [0, 0], ax=a, view="top"); _ = plot_robot(arm, [1.5, 1], ax=b, view="top")
+    >>> share_limits([a, b]); a.get_xlim() == b.get_xlim()
+    True
+    """
+    axes = list(axes)
+    if not axes:
+        return
+    three_d = [getattr(ax, "name", "") == "3d" for ax in axes]
+    if any(three_d) and not all(three_d):
+        raise ValueError("share_limits takes axes of one kind: all 3D or all 2-D (view='top')")
+    getters = ("get_xlim", "get_ylim", "get_zlim") if all(three_d) else ("get_xlim", "get_ylim")
+    lim = np.array([[getattr(ax, g)() for g in getters] for ax in axes])  # (k, dims, 2)
+    box = np.c_[lim[:, :, 0].min(axis=0), lim[:, :, 1].max(axis=0)].T  # (2, dims)
+    if box.shape[1] == 2:
+        box = np.c_[box, np.zeros(2)]
+    for ax in axes:
+        (_set_equal if all(three_d) else _set_equal_top)(ax, box, margin=0.0)
+
+
+def _frame_names(robot, with_tool):
+    names = [str(i) for i in range(robot.n + 1)]
+    return names + ["t"] if with_tool else names
+
+
+def _chosen_frames(robot, frames, with_tool):
+    """Indices of the frames to draw: ``True`` all, ``False``/``None`` none, or a list of 0..n
+    (and ``"t"`` or n + 1 for the tool frame)."""
+    count = robot.n + 1 + int(with_tool)
+    if frames is True:
+        return list(range(count))
+    if frames is False or frames is None:
+        return []
+    chosen = []
+    for f in np.atleast_1d(np.asarray(frames, dtype=object)).tolist():
+        k = count - 1 if f in ("t", "tool") and with_tool else f
+        if isinstance(k, bool) or not isinstance(k, (int, np.integer)) or not 0 <= k < count:
+            top = f"{robot.n}" + (" or 't' (the tool)" if with_tool else "")
+            raise ValueError(f"frames: {f!r} is not a frame of {robot.name}; give True, False or a list "
+                             f"of frame numbers 0..{top}, e.g. frames=[0, {robot.n}]")
+        chosen.append(int(k))
+    return sorted(set(chosen))
+
+
+def has_wrist(robot):
+    """True when the robot orients its tool with a last revolute joint and has at least 4 joints
+    (SCARA, 5R/6R arms): then :func:`plot_robot` draws a gripper by default."""
+    return robot.n >= 4 and robot.joint_types[-1] == "R"
+
+
+def _gripper(T, size):
+    """Polylines of a parallel gripper at frame T: palm along z (approach), jaws apart along y
+    (the sliding direction; Spong et al. 2020 sec. 3.3 names the hand axes n, s, a = x, y, z)."""
+    o, y, z = T[:3, 3], T[:3, 1], T[:3, 2]
+    palm = o + 0.45 * size * z
+    w = 0.35 * size
+    return [np.array([o, palm]),
+            np.array([palm - w * y, palm + w * y]),
+            np.array([palm - w * y, palm - w * y + 0.55 * size * z]),
+            np.array([palm + w * y, palm + w * y + 0.55 * size * z])]
+
+
+def _zero_links(robot):
+    """Indices i of the revolute links i + 1 of zero length (a = d = 0 in their DH row, so
+    :math:`o_i = o_{i+1}`): the skeleton alone does not show how they turn."""
+    return [i for i in range(robot.n) if not robot.is_prismatic[i] and robot.a[i] == 0 and robot.d[i] == 0]
+
+
+def _draw_joints(pen, robot, F, L):
+    """Revolute joints as cylinders, prismatic joints as boxes along their axes; returns the radius."""
+    radius, half_len = 0.022 * L, 0.045 * L
+    for J, kind in zip(joint_frames(robot, F), robot.joint_types):
+        o, z = J[:3, 3], J[:3, 2]
+        if kind == "R":
+            pen.polys(cylinder_along(o - half_len * z, o + half_len * z, radius), JOINT_COLORS[kind], 2)
+            if pen.top and abs(z[2]) > 0.9:
+                pen.disc(o, radius, JOINT_COLORS[kind], 2)
+        else:
+            pen.polys(box_along(J, (0.8 * radius, 0.8 * radius, 1.3 * half_len)), JOINT_COLORS[kind], 2)
+    return radius
+
+
+def _draw_hand(pen, robot, F, T_tool, L, radius, gripper, with_tool):
+    """Fins on the zero-length links (which way the wrist links turn) and the gripper."""
+    for i in _zero_links(robot):
+        if gripper and i == robot.n - 1:
+            continue  # the gripper shows how the last link turns
+        o, x = F[i + 1, :3, 3], F[i + 1, :3, 0]
+        pen.line([o, o + 4 * radius * x], color=FIN_COLOR, linewidth=6, solid_capstyle="butt", zorder=2.5)
+    if gripper:
+        size = 0.1 * L
+        G = T_tool.copy()
+        if with_tool:  # the jaws end at the tool point
+            G[:3, 3] -= size * G[:3, 2]
+        for seg in _gripper(G, size):
+            pen.line(seg, color=TOOL_COLOR, linewidth=2.5, solid_capstyle="round", zorder=2.6)
+
+
+def _draw_frames(pen, T_all, names, chosen, length, labels):
+    """RGB triads of the chosen frames; one label per group of coinciding axes ("$z_{4,6}$").
+
+    In the top view an axis along the line of sight is a ⊙ (towards the viewer) or a ⊗ (away),
+    labelled on the side opposite the frame's other two arrows.
+    """
+    merged = {}  # (axis, label anchor in units of 1e-6 length) -> (anchor, colour, frame names)
+    for k in chosen:
+        T, o = T_all[k], T_all[k][:3, 3]
+        for a, (axis, color) in enumerate(zip("xyz", AXIS_COLORS)):
+            u = T[:3, a]
+            if pen.top and abs(u[2]) > 0.95:
+                pen.scatter(o, s=70, facecolors="white", edgecolors=color, linewidths=1.3, zorder=3)
+                pen.scatter(o, s=14 if u[2] > 0 else 40, color=color, marker="." if u[2] > 0 else "x",
+                            linewidths=1.3, zorder=3.1)
+                away = u - T[:3, :3].sum(axis=1)
+                at = o + 0.45 * length * away / max(np.linalg.norm(away[:2]), 1e-9)
+            else:
+                pen.line([o, o + length * u], color=color, linewidth=1.8, solid_capstyle="round", zorder=3)
+                at = o + 1.15 * length * u
+            key = (axis, tuple(np.round(pen.flat(at)[0] / (1e-5 * length)).astype(np.int64)))
+            merged.setdefault(key, (at, color, []))[2].append(names[k])
+    if labels:
+        for (axis, _), (at, color, who) in merged.items():
+            pen.layout.add(pen.flat(at)[0], f"${axis}_{{{','.join(who)}}}$", color, 9)
+
+
+def plot_robot(robot, q, ax=None, frames=True, labels=True, path=None, title=None, *, view="3d",
+               tool=None, points=None, limits=None):
+    """Draw the robot at q: links, joints along their axes, a gripper and the DH frames.
 
     Links are segments through the frame origins and the link "elbows" (see
     :func:`dhlab.viz._geometry.skeleton`); revolute joints are cylinders and prismatic
     joints boxes along the joint axis (:math:`z_{i-1}` in standard DH, Spong et al. 2020
     sec. 3.2; :math:`z_i` in modified DH, Craig 2005 sec. 3.4); frame i is an RGB triad
-    labelled :math:`x_i, y_i, z_i`. Frames that share an origin are drawn with longer
-    triads so that their labels stay readable. The axes have equal scale.
+    labelled :math:`x_i, y_i, z_i`. A link of zero length (the middle links of a spherical
+    wrist) is drawn as a short fin along its :math:`x_i`, so that the two wrist branches
+    (flip / no flip) look different. Labels of axes that coincide are merged
+    (:math:`z_{4,6}`); the others are moved apart on the screen at every draw. The axes have
+    equal scale.
 
     Parameters
     ----------
     robot : Robot
     q : array-like, shape (n,)
         Joint values in radians (revolute) and metres (prismatic).
-    ax : matplotlib 3D axes, optional
-    frames : bool
-        Draw the DH frames 0..n (and the tool frame when the robot has a tool).
+    ax : matplotlib axes, optional
+        3D axes (``fig.add_subplot(projection="3d")``) for ``view="3d"``, a 2-D axes for
+        ``view="top"``.
+    frames : bool or list of int
+        Draw all DH frames 0..n (and the tool frame ``"t"`` when the robot has a tool),
+        none, or a subset such as ``frames=[0, 6]``.
     labels : bool
         Label the frame axes.
     path : str or Path, optional
         Save the figure as a PNG there.
     title : str, optional (default: robot name and q)
+    view : ``"3d"`` or ``"top"``
+        ``"top"`` draws the x-y projection seen from above on 2-D axes (planar arms and
+        SCARA); axes along the line of sight show as ⊙ (towards you) or ⊗ (away).
+    tool : bool, optional
+        Draw a gripper at the tool frame (default: when :func:`has_wrist`).
+    points : dict of label -> array-like (3,), or array-like (k, 3), optional
+        Points to mark (a target, the wrist centre), drawn above everything else.
+    limits : array-like, shape (3, 2) or (2, 2), optional
+        Axis limits ``[(x0, x1), (y0, y1), (z0, z1)]`` instead of fitting the robot (see
+        also :func:`share_limits` and :func:`plot_solutions`).
 
     Returns
     -------
-    ax : matplotlib 3D axes
+    ax : matplotlib axes (3D, or 2-D for ``view="top"``)
+
+    >>> import dhlab
+    >>> arm = dhlab.load_robot("planar_3r")
+    >>> ax = plot_robot(arm, [0.3, 0.6, -0.4], view="top", frames=[0, 3])
+    >>> ax.name, sorted(t.get_text() for t in ax.texts)
+    ('rectilinear', ['$x_{0}$', '$x_{3}$', '$y_{0}$', '$y_{3}$', '$z_{0}$', '$z_{3}$'])
     """
     q = robot.check_q(q, "q")
     if q.ndim != 1:
         raise ValueError(f"plot_robot draws one configuration, q of shape ({robot.n},); got {q.shape}")
-    ax = _new_axes3d(ax)
-    ax.computed_zorder = False  # frames and labels always on top of the joint bodies
+    if view not in VIEWS:
+        raise ValueError(f"view must be one of {', '.join(map(repr, VIEWS))}; got {view!r}")
+    with_tool = not np.allclose(robot.tool, np.eye(4))
+    chosen = _chosen_frames(robot, frames, with_tool)
+    ax = _new_axes3d(ax) if view == "3d" else _new_axes2d(ax)
+    if view == "3d":
+        ax.computed_zorder = False  # frames, labels and points always on top of the joint bodies
+    pen = _Pen(ax, view)
     F = robot.frames(q)
     L = robot_scale(robot)
-    pts = skeleton(robot, F, q)
-    drawn = [pts]
+    T_tool = F[-1] @ robot.tool
 
-    ax.plot(*pts.T, color=LINK_COLOR, linewidth=4, solid_capstyle="round", zorder=1)
-    ax.scatter(*pts[0], color="black", s=30, marker="s")  # the base
-
-    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
-
-    radius, half_len = 0.022 * L, 0.045 * L
-    for i, (J, kind) in enumerate(zip(joint_frames(robot, F), robot.joint_types)):
-        o, z = J[:3, 3], J[:3, 2]
-        if kind == "R":
-            quads = cylinder_along(o - half_len * z, o + half_len * z, radius)
-        else:
-            quads = box_along(J, (0.8 * radius, 0.8 * radius, 1.3 * half_len))
-        ax.add_collection3d(Poly3DCollection(quads, facecolor=JOINT_COLORS[kind], edgecolor="none",
-                                             alpha=0.55, zorder=2))
-        drawn.append(quads.reshape(-1, 3))
-
-    if frames:
-        T_all = list(F)
-        names = [str(i) for i in range(robot.n + 1)]
-        if not np.allclose(robot.tool, np.eye(4)):
-            T_all.append(F[-1] @ robot.tool)
-            names.append("t")
-        T_all = np.array(T_all)
-        scales = _triad_scales(T_all[:, :3, 3], 1e-6 * L)
-        for T, name, s in zip(T_all, names, scales):
-            drawn.append(draw_triad(ax, T, 0.09 * L * s, name if labels else None))
-
-    _set_equal(ax, np.concatenate(drawn))
+    pen.line(skeleton(robot, F, q), color=LINK_COLOR, linewidth=4, solid_capstyle="round", zorder=1)
+    pen.scatter(F[0, :3, 3], color="black", s=30, marker="s", zorder=1)  # the base
+    radius = _draw_joints(pen, robot, F, L)
+    _draw_hand(pen, robot, F, T_tool, L, radius, has_wrist(robot) if tool is None else bool(tool), with_tool)
+    T_all = np.concatenate([F, T_tool[None]]) if with_tool else F
+    _draw_frames(pen, T_all, _frame_names(robot, with_tool), chosen, 0.09 * L, labels)
+    _mark_points(pen, points)
+    pen.finish(limits)
     deg = np.where(robot.is_prismatic, q, np.degrees(q))
     units = ["m" if p else "°" for p in robot.is_prismatic]
     ax.set_title(title if title is not None else
@@ -166,6 +487,97 @@ def plot_robot(robot, q, ax=None, frames=True, labels=True, path=None, title=Non
                  fontsize=10)
     _save(ax.figure, path)
     return ax
+
+
+def _mark_points(pen, points):
+    """Markers drawn last, above the links and joints, at full colour (no depth shading)."""
+    if points is None:
+        return
+    items = list(points.items()) if isinstance(points, dict) else [(None, p) for p in
+                                                                  np.asarray(points, dtype=float).reshape(-1, 3)]
+    for k, (name, p) in enumerate(items):
+        p = np.asarray(p, dtype=float)
+        if p.shape != (3,):
+            raise ValueError(f"points: {name if name is not None else k} must be x, y, z (3 numbers); got shape {p.shape}")
+        pen.scatter(p, s=110, color=POINT_COLORS[k % len(POINT_COLORS)], edgecolors="white", linewidths=1.5,
+                    marker="o", depthshade=False, zorder=POINT_ZORDER, label=name)
+    if any(name is not None for name, _ in items):
+        pen.ax.legend(loc="upper left", fontsize=8)
+
+
+def _branch_title(robot, k, solution):
+    branch = getattr(solution, "branch", None)
+    words = ", ".join(str(v) for v in branch.values()) if branch else ""
+    title = f"{k + 1}: {words}" if words else f"{k + 1}"
+    if not robot.within_limits(getattr(solution, "q", solution)):
+        title += "\n(outside the limits)"
+    return title
+
+
+def plot_solutions(robot, solutions, titles=None, *, view="3d", ncols=4, frames=False, labels=False,
+                   tool=None, points=None, panel=3.4, elev=None, azim=None, path=None):
+    """Draw several configurations side by side with the same axis limits: the IK branches.
+
+    Parameters
+    ----------
+    robot : Robot
+    solutions : IKSolutions, or a sequence of IKSolution or of q arrays, shape (n,)
+    titles : list of str, optional
+        Default: the number and branch names of each solution (``"3: left, up, noflip"``),
+        with "(outside the limits)" where it is.
+    view, frames, labels, tool, points
+        As in :func:`plot_robot`, for every panel.
+    ncols : int
+        Panels per row.
+    panel : float
+        Size of one panel in inches.
+    elev, azim : float, optional
+        Camera angles in degrees (``Axes3D.view_init``), the same for every panel.
+    path : str or Path, optional
+        Save the figure as a PNG there.
+
+    Returns
+    -------
+    fig : matplotlib Figure; ``fig.axes`` are the panels, all with the same limits.
+
+    >>> import dhlab
+    >>> arm = dhlab.load_robot("planar_2r")
+    >>> fig = plot_solutions(arm, arm.ik(position=[1, 1, 0]), view="top")
+    >>> [ax.get_title() for ax in fig.axes]
+    ['1: down', '2: up']
+    """
+    from matplotlib.ticker import MaxNLocator
+
+    items = list(solutions)
+    if not items:
+        reason = getattr(solutions, "reason", None)
+        raise ValueError("plot_solutions: no configurations to draw" + (f" ({reason})" if reason else ""))
+    if titles is None:
+        titles = [_branch_title(robot, k, s) for k, s in enumerate(items)]
+    elif len(titles) != len(items):
+        raise ValueError(f"titles: {len(titles)} titles for {len(items)} configurations; give one per panel")
+    ncols = max(1, min(int(ncols), len(items)))
+    nrows = -(-len(items) // ncols)
+    fig = _pyplot().figure(figsize=(panel * ncols, (panel + 0.5) * nrows))
+    axes = []
+    for k, s in enumerate(items):
+        ax = fig.add_subplot(nrows, ncols, k + 1, **({"projection": "3d"} if view == "3d" else {}))
+        plot_robot(robot, getattr(s, "q", s), ax=ax, frames=frames, labels=labels, title=titles[k],
+                   view=view, tool=tool, points=points)
+        if view == "3d" and (elev is not None or azim is not None):
+            ax.view_init(elev=elev, azim=azim)
+        axes.append(ax)
+    share_limits(axes)
+    for ax in axes if view == "3d" else ():
+        ax.set_box_aspect((1, 1, 1), zoom=PANEL_ZOOM)  # less empty margin around the cube
+        for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+            axis.set_major_locator(MaxNLocator(nbins=3))
+            axis.label.set_fontsize(8)
+            axis.labelpad = -4
+        ax.tick_params(labelsize=7, pad=-2)
+    fig.tight_layout()
+    _save(fig, path)
+    return fig
 
 
 def workspace_points(robot, samples=20000, rng=0):
