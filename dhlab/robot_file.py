@@ -5,7 +5,7 @@ Format (``robots/*.yaml``)::
     name: Puma 560
     convention: standard          # standard (Spong, Siciliano, Corke) or modified (Craig)
     source: where the numbers come from
-    units: {length: m, angle: deg}
+    units: {length: m, angle: deg}   # required: m or mm, deg or rad
     joints:
       - {type: revolute,  a: 0, alpha: 90, d: 0.6718, theta: 0, limits: [-160, 160]}
       - {type: prismatic, a: 0, alpha: 0,  d: 0,      theta: -90, limits: [0.30, 1.27]}
