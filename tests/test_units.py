@@ -9,21 +9,12 @@ import numpy as np
 import pytest
 
 import dhlab
-from dhlab.units import DegreesWarning
-
 from dhlab.robot_file import find_robot_file
+from dhlab.units import DegreesWarning
 from support import ROBOT_NAMES
+from test_robot import GOOD  # the two-joint robot file of the malformed-file tests
 
 HINT = r"radians expected; did you mean np\.radians\("
-GOOD = """\
-name: test
-convention: standard
-source: a test
-units: {length: m, angle: deg}
-joints:
-  - {type: revolute, a: 1, alpha: 0, d: 0, theta: 0, limits: [-90, 90]}
-  - {type: prismatic, a: 0, alpha: 0, d: 0, theta: 0, limits: [0, 1]}
-"""
 
 
 @pytest.fixture
