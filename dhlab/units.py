@@ -111,7 +111,7 @@ def check_angles(values, name):
     >>> check_angles([3.14, 0, -1.57], "rpy")  # quiet
     """
     arr = np.asarray(values, dtype=float)
-    if arr.size and np.max(np.abs(arr)) > ONE_TURN:
+    if arr.size and max(map(abs, arr.ravel().tolist())) > ONE_TURN:  # a short list: faster than numpy
         worst = arr.ravel()[int(np.argmax(np.abs(arr)))]
         _warn(f"{name} = {_fmt(arr)}: {worst:g} is more than one turn (2 pi = 6.283): "
               + HINT.format(_fmt(arr)))
