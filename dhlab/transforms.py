@@ -273,14 +273,29 @@ def axis_angle_from_matrix(R):
 
 
 def rotation_error(R1, R2):
-    """Angle in radians of the rotation :math:`R_1^T R_2`, accurate for tiny angles.
+    """Angle in radians (in [0, pi]) of the rotation :math:`M = R_1^T R_2`, accurate at every angle.
 
-    Works on (..., 3, 3) stacks. Uses :math:`2\\,\\mathrm{asin}(\\|R_2 - R_1\\|_F / \\sqrt{8})`,
-    which keeps full precision near zero where ``acos((tr - 1)/2)`` loses half the digits.
+    Works on (..., 3, 3) stacks. With :math:`M - M^T = 2 \\sin\\varphi\\,[k]_\\times` and
+    :math:`\\operatorname{tr} M = 1 + 2\\cos\\varphi` (Rodrigues' formula, Lynch & Park,
+    *Modern Robotics*, 2017, sec. 3.2.3.3),
+
+    .. math:: \\varphi = \\operatorname{atan2}\\big(\\|M - M^T\\|_F / (2\\sqrt 2),\\;
+              (\\operatorname{tr} M - 1) / 2\\big),
+
+    which keeps full (absolute) precision near 0, where ``acos((tr - 1)/2)`` loses half the
+    digits, and near pi, where ``asin`` of a chord does.
+
+    >>> round(float(rotation_error(np.eye(3), rotz(0.3))), 15)
+    0.3
+    >>> bool(abs(rotation_error(np.eye(3), rotz(math.pi - 1e-9)) - (math.pi - 1e-9)) < 1e-15)
+    True
     """
-    D = np.asarray(R2, dtype=float) - np.asarray(R1, dtype=float)
-    f = np.sqrt(np.sum(D * D, axis=(-1, -2))) / math.sqrt(8.0)
-    return 2.0 * np.arcsin(np.clip(f, 0.0, 1.0))
+    R1 = np.asarray(R1, dtype=float)
+    M = np.swapaxes(R1, -1, -2) @ np.asarray(R2, dtype=float)
+    A = M - np.swapaxes(M, -1, -2)
+    s = np.sqrt(np.sum(A * A, axis=(-1, -2))) / (2.0 * math.sqrt(2.0))
+    c = (np.trace(M, axis1=-2, axis2=-1) - 1.0) / 2.0
+    return np.arctan2(s, c)
 
 
 def random_rotation(rng):

@@ -8,6 +8,7 @@ import pytest
 import dhlab
 from dhlab import transforms as tf
 
+from oracle import assert_solves, residual
 from support import PUMA_QN_SOLUTIONS, ROBOT_NAMES, joint_distance, random_q
 
 PI = math.pi
@@ -40,9 +41,8 @@ def test_library_round_trip_through_robot_ik(name, rng):
         T = robot.fk(q)
         sols = robot.ik(T)
         assert len(sols) >= 1, (name, q, sols.reason)
-        for s in sols:
-            assert s.error["position"] < 1e-9 and s.error["orientation"] < 1e-9, (name, q, s.q, s.error)
-            assert robot.within_limits(s.q)
+        assert_solves(robot, sols, T)
+        assert all(robot.within_limits(s.q) for s in sols)
         assert min(joint_distance(s.q, q, robot.is_prismatic) for s in sols) < 1e-7, (name, q, sols)
 
 
@@ -60,7 +60,7 @@ def test_classification_ignores_base_tool_and_alpha_signs():
     T = arm.fk([0.4, -0.9])
     sols = arm.ik(T)
     assert any(joint_distance(s.q, [0.4, -0.9], arm.is_prismatic) < 1e-9 for s in sols)
-    assert all(s.error["position"] < 1e-9 for s in sols)
+    assert_solves(arm, sols, T)
 
 
 def test_position_only_target_with_tool_offset_asks_for_a_pose():
@@ -152,7 +152,9 @@ def test_limits_reason_names_the_joint():
     assert len(arm.ik(position=[1.0, 1.0, 0])) == 1
     out = arm.ik(position=[1.999, 0, 0])
     assert len(out) == 0 and "joint 2" in out.reason, out.reason
-    assert len(sols) <= 2
+    # near the stretched arm: the elbows are q2 = +-0.238; only the positive one is inside [0.1, 2]
+    assert len(sols) == 1 and 0.1 <= sols[0].q[1] <= 2.0
+    assert len(arm.ik(position=[2.0 * math.cos(0.3), 2.0 * math.sin(0.3) - 0.05, 0], limits=False)) == 2
 
 
 def test_revolute_angles_are_shifted_into_limits():
@@ -160,7 +162,7 @@ def test_revolute_angles_are_shifted_into_limits():
     sols = arm.ik(position=[-1.0, -1.0, 0])
     assert len(sols) == 2
     assert all(0 <= s.q[0] <= 2 * PI for s in sols)
-    assert all(s.error["position"] < 1e-12 for s in sols)
+    assert all(residual(arm, s.q, tf.pose([-1.0, -1.0, 0]))[0] < 1e-12 for s in sols)
 
 
 def test_solutions_table_and_repr():

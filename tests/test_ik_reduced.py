@@ -15,15 +15,11 @@ from hypothesis import strategies as st
 import dhlab
 from dhlab import transforms as tf
 
+from oracle import residual
 from support import joint_distance, random_q
 
 PI = math.pi
 REDUCED = ["planar_2r", "planar_3r", "cartesian_ppp", "cylindrical_rpp", "scara", "scara_rrp"]
-
-
-def controlled_error(sol):
-    e = sol.error
-    return max(e["position"], e["orientation"])
 
 
 def assert_round_trip(robot, q, limits=True):
@@ -32,7 +28,8 @@ def assert_round_trip(robot, q, limits=True):
     sols = robot.ik(T, limits=limits)
     assert len(sols) >= 1, f"{robot.name}: no solution for q = {q}: {sols.reason}"
     for s in sols:
-        assert controlled_error(s) < 1e-9, (robot.name, q, s, s.error)
+        err, _ = residual(robot, s.q, T)
+        assert err < 1e-9, (robot.name, q, s, err)
         if limits:
             assert robot.within_limits(s.q)
     assert min(joint_distance(s.q, q, robot.is_prismatic) for s in sols) < 1e-8, (robot.name, q, sols)
@@ -79,7 +76,7 @@ def test_planar_2r_unreachable_and_boundaries():
     stretched = arm.ik(position=[2.0, 0, 0])
     assert len(stretched) == 1 and stretched[0].singular and "stretched" in stretched[0].singular
     near = arm.ik(position=[2.0 - 1e-7, 0, 0])
-    assert len(near) == 2 and max(controlled_error(s) for s in near) < 1e-9
+    assert len(near) == 2 and max(residual(arm, s.q, tf.pose([2.0 - 1e-7, 0, 0]))[0] for s in near) < 1e-9
     folded = arm.ik(position=[0, 0, 0])
     assert len(folded) == 1 and "free" in folded[0].singular
 
@@ -113,8 +110,9 @@ def test_scara_4x4_with_tilt_is_solved_for_yaw_and_reports_ignored_residual():
     sols = cobra.ik(T)
     assert len(sols) == 2
     for s in sols:
-        assert s.error["position"] < 1e-9 and s.error["orientation"] < 1e-9
-        assert s.error["ignored_orientation"] == pytest.approx(0.01, rel=1e-6)
+        err, ignored = residual(cobra, s.q, T)
+        assert err < 1e-9
+        assert ignored["orientation"] == pytest.approx(0.01, rel=1e-6)
 
 
 def test_cylindrical_spong_closed_form_and_coordinates():

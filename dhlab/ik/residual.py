@@ -7,8 +7,12 @@
 * ``"xy"``: x, y in the base plane (planar 2R);
 * ``"xy-phi"``: x, y and the angle phi about the base z axis (planar 3R);
 * ``"xyz-yaw"``: position and the rotation about the base z axis (SCARA RRPR);
-* ``"angle"``: the rotation about the joint axis (a single R joint);
+* ``"angle"``: the rotation about the joint axis (a single R joint): the azimuth of the frame
+  origin about z_0, or, for an origin on the axis, the rotation about z_0;
 * ``"distance"``: the extension along the joint axis (a single P joint).
+
+The controlled errors are ``position`` (m) and ``orientation`` (rad); the parts of the target a
+reduced class cannot reach are reported as ``ignored_position`` and ``ignored_orientation``.
 
 Errors are measured in the chain frame (base and tool folded out), where the planes and axes
 of the reduced classes are defined.
@@ -21,6 +25,8 @@ import math
 import numpy as np
 
 from ..transforms import rotation_error
+
+_ON_AXIS = 1e-9  # m: a frame origin this close to z_0 has no azimuth
 
 
 def _yaw_error(R1, R2):
@@ -55,4 +61,17 @@ def residual(geometry, robot, q, target):
     if part == "xyz-yaw":
         yaw = _yaw_error(Tc[:3, :3], Tt[:3, :3])
         return {"position": full["position"], "orientation": yaw, "ignored_orientation": rot}
-    return {"position": full["position"], "orientation": rot}
+    if part == "distance":  # a single P joint: the extension along z_0
+        return {"position": abs(float(dp[2])), "orientation": 0.0,
+                "ignored_position": float(math.hypot(dp[0], dp[1])), "ignored_orientation": rot}
+    if part == "angle":  # a single R joint: the azimuth of the origin about z_0, or (on the axis) the yaw
+        rc, rt = math.hypot(Tc[0, 3], Tc[1, 3]), math.hypot(Tt[0, 3], Tt[1, 3])
+        if rc > _ON_AXIS and rt > _ON_AXIS:
+            cross = Tc[0, 3] * Tt[1, 3] - Tc[1, 3] * Tt[0, 3]
+            dot = Tc[0, 3] * Tt[0, 3] + Tc[1, 3] * Tt[1, 3]
+            angle = abs(math.atan2(cross, dot))
+        else:
+            angle = _yaw_error(Tc[:3, :3], Tt[:3, :3])
+        return {"position": 0.0, "orientation": angle,
+                "ignored_position": full["position"], "ignored_orientation": rot}
+    raise ValueError(f"residual: unknown controlled part {part!r}; add it to dhlab/ik/residual.py")
