@@ -16,8 +16,9 @@ from typing import Any, Callable
 
 import numpy as np
 
-__all__ = ["Case", "Task", "Exercise", "Wrong", "fmt", "as_array", "compare_array", "compare_scalar",
-           "compare_solution_set", "compare_optional_solution", "unique_solutions", "compare_label", "wrap"]
+__all__ = ["Case", "Task", "Exercise", "ROBOT_MODULES", "Wrong", "fmt", "as_array", "compare_array",
+           "compare_scalar", "compare_solution_set", "compare_optional_solution", "unique_solutions",
+           "compare_label", "wrap", "where_off", "joint_names"]
 
 
 class Wrong(ValueError):
@@ -52,7 +53,13 @@ class Case:
 
 @dataclass
 class Task:
-    """One student function, its points, its cases and its comparison."""
+    """One student function, its points, its cases and its comparison.
+
+    ``make_cases(rng)`` returns the list of :class:`Case`; ``compare(got, case)`` returns None
+    when ``got`` is right, else a sentence saying what is wrong (or raises :class:`Wrong`).
+    ``got`` is always plain data: floats, lists, tuples, dicts, str, None and float64 arrays
+    (sympy numbers and matrices, ints and float32 arrays were converted once, in the sandbox).
+    """
 
     function: str
     points: float
@@ -62,20 +69,39 @@ class Task:
     hint: str = ""
 
 
+#: The dhlab modules every exercise that uses robots may show to the student's code.
+ROBOT_MODULES = ("transforms", "dh", "robot", "robot_file", "robots", "symbolic")
+
+
 @dataclass
 class Exercise:
-    """An exercise notebook: ``exercises/<notebook>.ipynb`` and its tasks.
+    """An exercise notebook ``exercises/<notebook>.ipynb``: its tasks and what its sandbox sees.
 
-    ``disable`` names the parts of dhlab the student's code may not use while it is graded
-    (see :mod:`dhlab.grading._disable`).
+    This is the whole format of an exercise module ``dhlab/grading/exercises/exNN_name.py``:
+    it defines ``EXERCISE = Exercise(...)`` and is listed in ``exercises/__init__.py``.
+
+    Attributes
+    ----------
+    id, title, notebook : str
+        ``"ex04"``, a title, and the notebook's file stem ``"ex04_planar_2r"``.
+    tasks : list of Task
+        One per student function.
+    dhlab_modules : tuple of str
+        The allow-list of dhlab modules (``"transforms"``, ``"robot"``, a subpackage such as
+        ``"ik"``; ``"robots"`` for the robot files) that exist in the sandbox. Anything not
+        listed, and always the grader's reference code, is absent there (see
+        :mod:`dhlab.grading._view`). :data:`ROBOT_MODULES` is the usual set without any solver.
+    hidden_functions : tuple of str
+        ``"module.function"`` cut out of an allowed module's copy (``"transforms.zyz_from_matrix"``).
     """
 
     id: str
     title: str
     notebook: str
     tasks: list
-    disable: tuple = ()
-    _cases: dict = field(default=None, repr=False)
+    dhlab_modules: tuple = ()
+    hidden_functions: tuple = ()
+    _cases: dict = field(default_factory=dict, repr=False)
 
     @property
     def max_score(self) -> float:
@@ -84,14 +110,21 @@ class Exercise:
     def task(self, function: str) -> Task:
         return next(t for t in self.tasks if t.function == function)
 
-    def cases(self) -> dict:
-        """The seeded cases of every task, ``{function: [Case, ...]}`` (computed once)."""
-        if self._cases is None:
-            self._cases = {}
+    def cases(self, seed: int | None = None) -> dict:
+        """The cases of every task, ``{function: [Case, ...]}`` (computed once per seed).
+
+        ``seed=None`` gives the practice cases that :func:`dhlab.grading.check` shows in the
+        notebook; the grader draws its cases from the instructor's seed instead, so a table of
+        the practice answers earns nothing.
+        """
+        if seed not in self._cases:
+            out = {}
             for t in self.tasks:
-                seed = zlib.crc32(f"{self.id}:{t.function}".encode())
-                self._cases[t.function] = list(t.make_cases(np.random.default_rng(seed)))
-        return self._cases
+                key = zlib.crc32(f"{self.id}:{t.function}".encode())
+                ss = np.random.SeedSequence(key if seed is None else [int(seed) & 0xFFFFFFFF, int(seed) >> 32, key, 1])
+                out[t.function] = list(t.make_cases(np.random.default_rng(ss)))
+            self._cases[seed] = out
+        return self._cases[seed]
 
 
 # --------------------------------------------------------------------------- formatting
@@ -155,26 +188,52 @@ def as_array(got, shape, what="the result") -> np.ndarray:
 
 
 # -------------------------------------------------------------------------- comparisons
+def where_off(got, expected, tol, names=None, unit="") -> str:
+    """Which entries are off: ``"q2 matches, q1 is off by 0.52 rad"`` or ``"entry [1, 3] is off by 0.2"``."""
+    d = np.abs(np.asarray(got, dtype=float) - np.asarray(expected, dtype=float))
+    unit = f" {unit}" if unit else ""
+    if d.ndim == 1 and names is not None:
+        ok = [names[i] for i in range(d.size) if d[i] <= tol]
+        bad = [f"{names[i]} is off by {d[i]:.3g}{unit}" for i in range(d.size) if d[i] > tol]
+        return (", ".join(ok) + (" match" if len(ok) > 1 else " matches") + ", " if ok else "") + ", ".join(bad)
+    idx = np.unravel_index(int(np.argmax(d)), d.shape)
+    n_bad = int(np.sum(d > tol))
+    where = f"entry {list(map(int, idx))}" if d.ndim else "the value"
+    return f"{n_bad} of {d.size} entries differ; the largest, {where}, is off by {float(d[idx]):.3g}{unit}"
+
+
+def _transform_parts(arr, exp, tol) -> str:
+    """For 4x4 transforms: is it the rotation, the translation or the last row that is off."""
+    parts = []
+    for what, sl in (("the rotation R", np.s_[:3, :3]), ("the translation p", np.s_[:3, 3]), ("the last row", np.s_[3])):
+        err = float(np.max(np.abs(arr[sl] - exp[sl])))
+        parts.append(f"{what} matches" if err <= tol else f"{what} is off by {err:.3g}")
+    return ", ".join(parts)
+
+
 def compare_array(shape, tol=1e-9):
-    """Comparison of an array of fixed shape, to ``tol`` (absolute, per entry)."""
+    """Comparison of an array of fixed shape: accepted when every entry is within ``tol`` (absolute)."""
     def compare(got, case):
         arr = as_array(got, shape)
-        err = np.max(np.abs(arr - np.asarray(case.expected, dtype=float)))
-        if err > tol:
-            return f"largest difference {err:.3g} (tolerance {tol:g})"
-        return None
+        exp = np.asarray(case.expected, dtype=float)
+        err = float(np.max(np.abs(arr - exp)))
+        if err <= tol:
+            return None
+        detail = _transform_parts(arr, exp, tol) if tuple(shape) == (4, 4) else where_off(arr, exp, tol)
+        return f"{detail} (accepted: every entry within {tol:g})"
     return compare
 
 
 def compare_scalar(tol=1e-9):
+    """One number, accepted within ``tol`` (absolute)."""
     def compare(got, case):
         if isinstance(got, (list, tuple, np.ndarray)) and np.size(got) == 1:
             got = np.asarray(got, dtype=float).ravel()[0]
-        if got is None or isinstance(got, (str, bool, dict, list, tuple)):
+        if got is None or isinstance(got, (str, bool, dict, list, tuple, np.ndarray)):
             raise Wrong(f"expected one number, got {_describe(got)}")
         err = abs(float(got) - float(case.expected))
         if not err <= tol:
-            return f"off by {err:.3g} (tolerance {tol:g})"
+            return f"off by {err:.3g} (accepted: within {tol:g})"
         return None
     return compare
 
@@ -222,13 +281,30 @@ def as_solutions(got, n) -> list:
     return list(arr)
 
 
-def compare_solution_set(revolute, tol=1e-6, name=None):
+def joint_names(n) -> list:
+    return [f"q{i + 1}" for i in range(n)]
+
+
+def _closest(g_list, e, revolute):
+    return min(g_list, key=lambda g: _distance(g, e, revolute)) if g_list else None
+
+
+def compare_solution_set(revolute, tol=1e-6, name=None, residual=None, family=None):
     """Comparison of solution sets: order-independent, revolute joints modulo 2 pi, duplicates ignored.
 
-    ``name(q)`` (optional) names a solution's branch in the feedback, e.g. ``"elbow up"``.
+    Accepted when every expected solution is returned (each joint within ``tol``; revolute
+    joints modulo 2 pi) and nothing else is.
+
+    ``name(q)`` (optional) names a solution's branch in the feedback, e.g. ``"elbow up"``;
+    ``residual(q, case)`` says how far a returned vector misses the target (e.g. ``"FK of your
+    answer lands 0.8 m from the target"``) or None when it reaches it; ``family(case)`` is True
+    at a singular pose where the solutions form a free family: there any set of distinct vectors
+    that all pass ``residual`` (FK or rotation equivalence), as many as the expected branches,
+    is accepted, whichever members it picks.
     """
     revolute = np.asarray(revolute, dtype=bool)
     n = revolute.size
+    names = joint_names(n)
 
     def label(q):
         return f"{fmt(q)}" + (f" ({name(q)})" if name else "")
@@ -236,25 +312,44 @@ def compare_solution_set(revolute, tol=1e-6, name=None):
     def compare(got, case):
         G = _unique(as_solutions(got, n), revolute, tol)
         E = _unique([np.asarray(e, dtype=float) for e in case.expected], revolute, tol)
+        if not E:
+            return None if not G else f"there is no solution here, but {len(G)} came back: return []"
+        if family is not None and family(case) and residual is not None:
+            off = [(g, residual(g, case)) for g in G]
+            bad = [(g, r) for g, r in off if r]
+            if not G:
+                return f"a singular pose with a family of solutions, but nothing came back: return one member, e.g. q = {label(E[0])}"
+            if bad:
+                return f"{len(bad)} returned vector(s) are not solutions, e.g. q = {fmt(bad[0][0])}: {bad[0][1]}"
+            if len(G) < len(E):
+                return (f"{len(E)} distinct solutions expected here (one per branch), {len(G)} came back, e.g. "
+                        f"q = {label(E[0])} is missing (any member of its family is accepted)")
+            return None
         missing = [e for e in E if all(_distance(e, g, revolute) > tol for g in G)]
         extra = [g for g in G if all(_distance(g, e, revolute) > tol for e in E)]
         if not missing and not extra:
             return None
         parts = []
-        if not E:
-            return f"there is no solution here, but {len(G)} came back: return []"
         if missing:
-            parts.append(f"{len(missing)} of the {len(E)} expected solution(s) missing, e.g. q = "
-                         + label(missing[0]))
+            text = f"{len(missing)} of the {len(E)} expected solution(s) missing, e.g. q = " + label(missing[0])
+            near = _closest(extra, missing[0], revolute)
+            if near is not None:
+                d = np.abs(np.where(revolute, wrap(near - missing[0]), near - missing[0]))
+                text += (f"; your closest, q = {fmt(near)}: "
+                         + where_off(d, np.zeros(n), tol, names, unit=""))
+            parts.append(text)
         if extra:
-            parts.append(f"{len(extra)} returned vector(s) are not solutions, e.g. q = {fmt(extra[0])}")
-        return "; ".join(parts)
+            text = f"{len(extra)} returned vector(s) are not solutions, e.g. q = {fmt(extra[0])}"
+            why = residual(extra[0], case) if residual is not None else None
+            parts.append(text + (f": {why}" if why else ""))
+        return "; ".join(parts) + f" (accepted: each joint within {tol:g}, angles modulo 2 pi)"
     return compare
 
 
 def compare_optional_solution(revolute, tol=1e-6):
-    """One joint vector, or None where the task says there is none."""
+    """One joint vector, or None where the task says there is none; joints within ``tol``, angles modulo 2 pi."""
     revolute = np.asarray(revolute, dtype=bool)
+    names = joint_names(revolute.size)
 
     def compare(got, case):
         if case.expected is None:
@@ -263,7 +358,12 @@ def compare_optional_solution(revolute, tol=1e-6):
             return "a solution exists, but None came back"
         q = as_array(got, (revolute.size,))
         err = _distance(q, case.expected, revolute)
-        return None if err <= tol else f"off by {err:.3g} (angles compared modulo 2 pi)"
+        if err <= tol:
+            return None
+        diff = q - np.asarray(case.expected, dtype=float)
+        d = np.abs(np.where(revolute, wrap(diff), diff))
+        return where_off(d, np.zeros_like(d), tol, names, unit="rad" if revolute.all() else "") + \
+            " (angles compared modulo 2 pi)"
     return compare
 
 

@@ -1,30 +1,42 @@
 """Grade a notebook, a folder of notebooks, or the functions in a live notebook.
 
-The reference answers are computed here, in the grader's process, with dhlab itself; the
-student's code runs in :mod:`dhlab.grading._sandbox` with the exercise's ``disable`` list
-switched off. A task scores ``points * passed / cases``.
+The grader's process holds the reference answers and the case generators; each notebook runs
+in its own sandbox (:mod:`dhlab.grading._sandbox`) that receives the cases' inputs and sends
+back plain values, which are judged here. A task scores ``points * passed / cases``.
+
+The graded cases come from the instructor's seed (``seed=``, ``dhlab grade --seed`` or the
+environment variable :data:`SEED_VARIABLE`); :func:`check` in the notebook shows the practice
+cases (seed None), which are not the graded ones.
 """
 
 from __future__ import annotations
 
 import logging
 import os
-from concurrent.futures import ThreadPoolExecutor
+import re
+import secrets
+import sys
+from concurrent.futures import ThreadPoolExecutor, as_completed
 from pathlib import Path
 
 from . import _sandbox
-from ._disable import disabled
+from ._child import call_cases, decode, encode, plain
 from ._exercise import Wrong, fmt
-from ._notebook import NotebookError, exercise_id, graded_cells, read_notebook
-from .exercises import get_exercise
+from ._notebook import NotebookError, exercise_ids, graded_cells, read_notebook, student_of
+from ._sandbox import Limits
+from ._view import build_view
+from .exercises import EXERCISES, get_exercise
 
-__all__ = ["GradeReport", "check", "grade_notebook", "grade_path"]
+__all__ = ["GradeReport", "check", "grade_notebook", "grade_path", "graded_seed", "SEED_VARIABLE", "Limits"]
 
 log = logging.getLogger(__name__)
 
+SEED_VARIABLE = "DHLAB_GRADING_SEED"
 SHOWN_FAILURES = 3
 NOT_WRITTEN = ("`{f}` is not written yet: replace `raise NotImplementedError` under `# YOUR CODE HERE` "
                "with your code, run the cell, then run the check again")
+NOT_ISOLATED = ("not isolated: bubblewrap (bwrap) is not available, so this notebook ran as a plain "
+                "subprocess that could read or change the grader's files")
 
 
 class GradeReport:
@@ -34,15 +46,18 @@ class GradeReport:
     :meth:`to_dict` is what ``dhlab grade --json`` prints.
     """
 
-    def __init__(self, notebook, exercise, title, tasks, problems, output_chars=0):
+    def __init__(self, notebook, exercise, title, tasks, problems, output_chars=0, student=None,
+                 isolated=None, seed=None):
         self.notebook, self.exercise, self.title = notebook, exercise, title
         self.tasks, self.problems, self.output_chars = tasks, problems, output_chars
+        self.student, self.isolated, self.seed = student, isolated, seed
         self.score = round(sum(t["score"] for t in tasks), 2)
-        self.max_score = float(sum(t["points"] for t in tasks))
+        ex = EXERCISES.get(exercise) if exercise else None
+        self.max_score = float(sum(t["points"] for t in tasks)) if tasks else (ex.max_score if ex else 0.0)
 
     def to_dict(self) -> dict:
-        return {"notebook": self.notebook, "exercise": self.exercise, "title": self.title,
-                "score": self.score, "max_score": self.max_score, "tasks": self.tasks,
+        return {"notebook": self.notebook, "student": self.student, "exercise": self.exercise, "title": self.title,
+                "score": self.score, "max_score": self.max_score, "isolated": self.isolated, "tasks": self.tasks,
                 "problems": self.problems}
 
     def table(self) -> str:
@@ -76,6 +91,20 @@ class GradeReport:
 
 
 # ------------------------------------------------------------------------ scoring
+_NO_MODULE = re.compile(r"No module named '(dhlab[\w.]*)'")
+
+
+def _explain_error(text: str, ex) -> str:
+    """A missing dhlab module in the sandbox is the exercise's rule, not a bug: say so."""
+    m = _NO_MODULE.search(text)
+    if m:
+        return (f"{text}: {m.group(1)} is not available while {ex.id} is graded (the exercise asks you to "
+                "write this part yourself)")
+    if "has no attribute" in text and any(h.rpartition(".")[2] in text for h in ex.hidden_functions):
+        return f"{text}: that function is not available while {ex.id} is graded: write it yourself"
+    return text
+
+
 def _failure(i, n, case, got_text, problem, hint):
     lines = [f"case {i + 1} of {n}" + (f" ({case.label})" if case.label else "") + f": {case.show or fmt(case.args)}",
              f"  expected: {case.show_expected or fmt(case.expected)}",
@@ -86,36 +115,41 @@ def _failure(i, n, case, got_text, problem, hint):
     return lines
 
 
-def _score_task(task, cases, records, stop_note):
-    """Score one task from its records; returns the task's result dict."""
+def _score_task(ex, task, cases, records, stop_note):
+    """Score one task from its records (the first record of each case counts); the task's result dict."""
     result = {"task": task.function, "summary": task.summary, "points": float(task.points),
               "score": 0.0, "passed": 0, "cases": len(cases), "feedback": []}
     missing = next((r for r in records if "missing" in r), None)
     if missing:
-        result["feedback"].append(missing["missing"])
+        result["feedback"].append(str(missing["missing"])[:300])
         return result
-    by_i = {r["i"]: r for r in records if "i" in r}
+    by_i = {}
+    for r in records:
+        if isinstance(r.get("i"), int) and 0 <= r["i"] < len(cases):
+            by_i.setdefault(r["i"], r)
     if by_i and all(r.get("type") == "NotImplementedError" for r in by_i.values()):
         result["feedback"].append(NOT_WRITTEN.format(f=task.function))
         return result
-    failures, labels_shown, not_run = [], set(), 0
-    timeout_at = next((r for r in by_i.values() if "timeout" in r), None)
+    failures, not_run, skipped, low_precision_cost = [], 0, 0, 0
     for i, case in enumerate(cases):
         rec = by_i.get(i)
         if rec is None:
             not_run += 1
             continue
+        if "skipped" in rec:
+            skipped += 1
+            continue
         if "timeout" in rec:
             failures.append((case.label, [f"case {i + 1} of {len(cases)}: {case.show or fmt(case.args)}",
                                           f"  did not finish within {rec['timeout']:g} s: an endless loop, "
-                                          "or far too slow? The other cases of this task were not run."]))
+                                          "or far too slow? (this case fails; the others still ran)"]))
             continue
         if "error" in rec:
             where = f" ({rec['where']})" if rec.get("where") else ""
-            failures.append((case.label, _failure(i, len(cases), case, "an error", rec["error"] + where,
-                                                  case.hint or task.hint)))
+            failures.append((case.label, _failure(i, len(cases), case, "an error",
+                                                  _explain_error(str(rec["error"]), ex) + where, case.hint or task.hint)))
             continue
-        got = rec["value"]
+        got = decode(rec.get("value"))
         try:
             problem = task.compare(got, case)
         except Wrong as exc:
@@ -125,11 +159,14 @@ def _score_task(task, cases, records, stop_note):
         if problem is None:
             result["passed"] += 1
         else:
+            if rec.get("low_precision"):
+                low_precision_cost += 1
+                problem += (f"; your values are {rec['low_precision']} (about 7 significant digits), which is not "
+                            "accurate enough: use float64")
             failures.append((case.label, _failure(i, len(cases), case, fmt(got), problem, case.hint or task.hint)))
     result["score"] = round(task.points * result["passed"] / max(len(cases), 1), 2)
-    # show failures of different kinds first (e.g. one "unreachable" and one "singular")
-    shown = []
-    for label, lines in failures:
+    shown, labels_shown = [], set()
+    for label, lines in failures:  # failures of different kinds first
         if label not in labels_shown and len(shown) < SHOWN_FAILURES:
             labels_shown.add(label)
             shown.append(lines)
@@ -139,117 +176,183 @@ def _score_task(task, cases, records, stop_note):
         if lines not in shown:
             shown.append(lines)
     fb = result["feedback"]
-    if failures or not_run:
+    if failures or not_run or skipped:
         fb.append(f"passed {result['passed']} of {len(cases)} cases"
                   + (f"; {len(failures) - len(shown)} more failing case(s) not shown" if len(failures) > len(shown) else ""))
+        if low_precision_cost:
+            fb.append(f"float32 is not accurate enough: {low_precision_cost} case(s) failed with float32 values; "
+                      "use float64 (numpy's default)")
         for lines in shown:
             fb += lines
-    if not_run and not timeout_at:
+    if skipped:
+        fb.append(f"{skipped} case(s) not run: the task used up its time ({task.function} took too long in all)")
+    if not_run:
         fb.append(f"{not_run} case(s) not run: {stop_note or 'the grading process stopped'}")
     return result
 
 
-def _report(ex, path, records, problem):
+def _report(ex, path, records, problem, cases, student=None, isolated=None, seed=None, extra=()):
     """Turn the sandbox's records into a GradeReport."""
-    cases = ex.cases()
-    problems = []
+    problems = list(extra)
     for r in records:
-        if "cell" in r:
+        if "cell" in r and isinstance(r.get("cell"), int):
             if "timeout" in r:
                 problems.append(f"cell {r['cell']} did not finish within {r['timeout']:g} s (an endless loop?); "
                                 "the cells after it were not run")
-            else:
+            elif "error" in r:
                 where = f" ({r['where']})" if r.get("where") else ""
-                problems.append(f"cell {r['cell']} raised {r['error']}{where}; the rest of the notebook still ran")
-    done = next((r for r in records if r.get("done")), None)
-    if done and done["output_chars"] > 10_000:
-        problems.append(f"the notebook printed {done['output_chars']:,} characters; the grader kept the first 10,000 "
+                problems.append(f"cell {r['cell']} raised {_explain_error(str(r['error']), ex)}{where}; "
+                                "the rest of the notebook still ran")
+    done = next((r for r in records if r.get("done") is True), None)
+    chars = int(done.get("output_chars", 0)) if done and isinstance(done.get("output_chars"), int) else 0
+    if chars > 10_000:
+        problems.append(f"the notebook printed {chars:,} characters; the grader kept the first 10,000 "
                         "and ignored the rest (printing is not needed for grading)")
     if problem:
         problems.append(problem)
-    tasks = [_score_task(t, cases[t.function], [r for r in records if r.get("task") == t.function], problem)
+    tasks = [_score_task(ex, t, cases[t.function], [r for r in records if r.get("task") == t.function], problem)
              for t in ex.tasks]
-    return GradeReport(str(path) if path else None, ex.id, ex.title, tasks, problems,
-                       done["output_chars"] if done else 0)
+    if isolated is False:
+        problems.append(NOT_ISOLATED)
+    return GradeReport(str(path) if path else None, ex.id, ex.title, tasks, problems, chars, student, isolated, seed)
 
 
-def _jobs(ex):
-    return [{"function": t.function, "cases": [_sandbox.encode(c.args) for c in ex.cases()[t.function]]}
-            for t in ex.tasks]
+def _jobs(ex, cases):
+    return [{"function": t.function, "cases": [encode(c.args) for c in cases[t.function]]} for t in ex.tasks]
+
+
+def graded_seed(seed=None) -> int:
+    """The seed of the graded cases: ``seed``, else ``$DHLAB_GRADING_SEED``, else a fresh random one."""
+    if seed is None:
+        seed = os.environ.get(SEED_VARIABLE)
+    if seed is None or seed == "":
+        return secrets.randbits(48)
+    try:
+        return int(seed)
+    except (TypeError, ValueError):
+        raise ValueError(f"the grading seed must be an integer, got {seed!r} (--seed or ${SEED_VARIABLE})") from None
 
 
 # ------------------------------------------------------------------------- public
 def check(exercise: str, namespace: dict, case_timeout: float = 5.0):
-    """Check the functions defined in a notebook against the exercise's cases; returns the feedback.
+    """Check the functions defined in a notebook against the exercise's practice cases; returns the feedback.
 
     Run it as the last cell of an exercise: ``dhlab.grading.check("ex04", globals())``. It
-    calls your functions in this kernel, with the same cases and the same disabled parts of
-    dhlab as the grader. The grader (``dhlab grade``) runs the saved notebook from the top in
-    a fresh process, so restart the kernel and run all cells before you submit.
+    calls your functions in this kernel on the practice cases. The grader (``dhlab grade``)
+    runs the saved notebook from the top in a sandbox, on other (hidden) cases, where the
+    parts of dhlab the exercise asks you to write do not exist; so restart the kernel and run
+    all cells before you submit.
 
     Returns a :class:`GradeReport`; Jupyter shows it as the feedback text. Returns None inside
-    the grader's own process.
+    the grader's sandbox.
     """
     if os.environ.get("DHLAB_GRADING") == "1":
         return None
     ex = get_exercise(exercise)
+    cases = ex.cases()
     records = []
-    with disabled(ex.disable):
-        _sandbox.call_cases(namespace, _jobs(ex), case_timeout, records.append)
-    for r in records:
-        if "value" in r:
-            r["value"] = _sandbox._decode_value(r["value"])
-    return _report(ex, None, records, None)
+    call_cases(namespace, _jobs(ex, cases), case_timeout, records.append)
+    return _report(ex, None, records, None, cases)
 
 
-def grade_notebook(path, case_timeout=2.0, notebook_timeout=30.0, total_timeout=180.0) -> GradeReport:
-    """Grade one saved exercise notebook in a sandboxed subprocess.
+def _unreadable(path, student, problem, exercise=None, isolated=None):
+    ex = EXERCISES.get(exercise) if exercise else None
+    return GradeReport(str(path), exercise, ex.title if ex else "(not graded)", [], [problem], student=student,
+                       isolated=isolated)
 
-    Raises FileNotFoundError or :class:`NotebookError` (a ValueError) when the file cannot
-    be graded at all (missing, not a notebook, not a dhlab exercise). Anything the student's
-    code does becomes feedback in the report.
+
+def grade_notebook(path, seed=None, sandbox=True, limits: Limits | None = None, root=None, case_timeout=None,
+                   notebook_timeout=None, total_timeout=None) -> GradeReport:
+    """Grade one saved exercise notebook in its own sandbox.
+
+    A file that cannot be graded (not a notebook, unreadable, no exercise, its name and its
+    metadata naming different exercises) gets a report with score 0 and the problem; a missing
+    file raises FileNotFoundError. Anything the student's code does becomes feedback.
     """
     path = Path(path)
-    nb = read_notebook(path)
-    ex_id = exercise_id(nb, path)
+    limits = limits or Limits()
+    overrides = {k: v for k, v in (("case_timeout", case_timeout), ("notebook_timeout", notebook_timeout),
+                                   ("total_timeout", total_timeout)) if v is not None}
+    if overrides:
+        limits = Limits(**{**limits.__dict__, **overrides})
+    seed = graded_seed(seed)
+    if not path.exists():
+        raise FileNotFoundError(f"{path}: no such file or folder")
+    try:
+        nb = read_notebook(path)
+    except NotebookError as exc:
+        return _unreadable(path, student_of(path, None, root), str(exc), exercise_ids(None, path)[1])
+    student = student_of(path, nb, root)
+    meta, named = exercise_ids(nb, path)
+    if meta and named and meta != named:
+        return _unreadable(path, student, f"the file name says {named} but the notebook is {meta} (its metadata "
+                           f"dhlab_exercise): not graded; hand in the {named} notebook, or rename the file", named)
+    ex_id = meta or named
     if ex_id is None:
-        raise NotebookError(f"{path}: not a dhlab exercise (no `dhlab_exercise` in the notebook metadata and "
-                            "no exNN in the file name)")
-    ex = get_exercise(ex_id)
+        return _unreadable(path, student, f"{path}: not a dhlab exercise (no `dhlab_exercise` in the notebook "
+                           "metadata and no exNN in the file name)")
+    if ex_id not in EXERCISES:
+        return _unreadable(path, student, f"unknown exercise {ex_id!r}: the exercises are {', '.join(EXERCISES)}")
+    ex = EXERCISES[ex_id]
+    cases = ex.cases(seed)
+    view = build_view(ex.dhlab_modules, ex.hidden_functions)
+    cells = graded_cells(nb, [t.function for t in ex.tasks])
     log.info("grading %s as %s", path, ex.id)
-    records, problem = _sandbox.run_notebook(graded_cells(nb), ex.disable, _jobs(ex), case_timeout=case_timeout,
-                                             notebook_timeout=notebook_timeout, total_timeout=total_timeout)
-    return _report(ex, path, records, problem)
+    extra = []
+    res = _sandbox.run(cells, _jobs(ex, cases), view, limits, notebook=path, sandbox=sandbox)
+    if res.machine_kill:  # not the student's doing: grade again, and say so
+        first = res.problem
+        res = _sandbox.run(cells, _jobs(ex, cases), view, limits, notebook=path, sandbox=sandbox)
+        extra.append(f"graded a second time: the first run was {first}")
+    return _report(ex, path, res.records, res.problem, cases, student, res.isolated, seed, extra)
 
 
-def _find_notebooks(folder: Path) -> list:
-    return sorted(p for p in folder.rglob("*.ipynb") if ".ipynb_checkpoints" not in p.parts)
+def _find_files(folder: Path) -> list:
+    out = []
+    for p in sorted(folder.rglob("*")):
+        rel = p.relative_to(folder).parts
+        if p.is_file() and not any(part.startswith(".") for part in rel) and "__pycache__" not in rel:
+            out.append(p)
+    return out
 
 
-def grade_path(path, jobs=None, **limits) -> list:
-    """Grade one notebook, or every notebook under a folder (in parallel); returns a list of reports.
+def grade_path(path, jobs=None, seed=None, sandbox=True, progress=None, **limits) -> list:
+    """Grade one notebook, or every file under a folder (in parallel); returns a list of reports.
 
-    In a folder, a notebook that cannot be graded gets a report with score 0 that says why.
+    In a folder every file gets a report: a file that is not a notebook, or cannot be graded,
+    gets score 0 and says why. ``progress(done, total)`` is called after each file.
     """
     path = Path(path)
     if not path.exists():
         raise FileNotFoundError(f"{path}: no such file or folder")
+    seed = graded_seed(seed)
     if path.is_file():
-        return [grade_notebook(path, **limits)]
-    notebooks = _find_notebooks(path)
-    if not notebooks:
-        raise FileNotFoundError(f"{path}: no .ipynb notebooks in this folder")
+        return [grade_notebook(path, seed=seed, sandbox=sandbox, root=path.parent, **limits)]
+    files = _find_files(path)
+    if not files:
+        raise FileNotFoundError(f"{path}: no files in this folder")
+    for ex_id in {exercise_ids(None, f)[1] for f in files} | {None}:  # cases once, before the threads start
+        if ex_id in EXERCISES:
+            EXERCISES[ex_id].cases(seed)
+    if not jobs:
+        jobs = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    results = [None] * len(files)
+    with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
+        futures = {pool.submit(grade_notebook, f, seed, sandbox, None, path, **limits): i for i, f in enumerate(files)}
+        for n, fut in enumerate(as_completed(futures), 1):
+            results[futures[fut]] = fut.result()
+            if progress:
+                progress(n, len(files))
+    return results
 
-    def one(nb_path):
-        try:
-            return grade_notebook(nb_path, **limits)
-        except (ValueError, OSError) as exc:
-            return GradeReport(str(nb_path), None, "(not graded)", [], [str(exc)])
 
-    for nb_path in notebooks:  # compute each exercise's cases once, before the threads start
-        try:
-            get_exercise(exercise_id(read_notebook(nb_path), nb_path) or "").cases()
-        except (ValueError, OSError):
-            pass
-    with ThreadPoolExecutor(max_workers=jobs or os.cpu_count() or 1) as pool:
-        return list(pool.map(one, notebooks))
+def progress_bar(stream=sys.stderr):
+    """A ``progress(done, total)`` that draws a one-line bar on ``stream``."""
+    def show(done, total):
+        width = 30
+        filled = int(width * done / max(total, 1))
+        stream.write(f"\rgrading [{'#' * filled}{'.' * (width - filled)}] {done}/{total}")
+        if done == total:
+            stream.write("\n")
+        stream.flush()
+    return show

@@ -1,306 +1,361 @@
-"""Run a student's notebook code in a separate Python process, safely.
+"""Run a student's notebook in a bubblewrap sandbox, and read back plain JSON.
 
-The parent (:func:`run_notebook`) sends a job as JSON on stdin; the child
-(``python -m dhlab.grading._sandbox``) answers with one JSON line per event on its stdout.
-In the child:
+:func:`run` starts ``bwrap`` (Debian's ``bubblewrap``) around ``python _child.py`` (see
+:mod:`dhlab.grading._child`), sends the job as JSON on stdin and reads one JSON record per
+line from its stdout. The sandbox
 
-* the memory is bounded (``resource.setrlimit(RLIMIT_AS)``) and so is the size of any file
-  it writes;
-* the student's prints go to a buffer that keeps the first ``output_limit`` characters and
-  only counts the rest; file descriptors 1 and 2 point at ``/dev/null``, so output from C code
-  is dropped too, and the results travel on a private copy of the original stdout;
-* the parts of dhlab the exercise disables are switched off before any student code runs;
-* the cells run under one time limit, and each call of a student function under another
-  (``signal.setitimer``); the timeout is a ``BaseException``, so ``except Exception`` in the
-  student's code does not swallow it. After a timeout the rest of that task is skipped.
+* sees the system (``/usr``), the Python installation and the virtualenv read-only;
+* sees the exercise's view of dhlab (:mod:`dhlab.grading._view`) where dhlab is installed,
+  so the grader's reference code, the solutions and the forbidden modules are not there;
+* has a private, empty home (holding a read-only copy of its own notebook) and ``/tmp``, both
+  small tmpfs, no network (``--unshare-net``), its own pid namespace (``--unshare-pid``: it
+  cannot see or signal another process, and everything it forks dies with it) and dies with
+  the grader (``--die-with-parent``);
+* runs under rlimits on memory, CPU time, file size and processes; when the grader runs as
+  root (where ``RLIMIT_NPROC`` does not apply) it also gets its own ``pids`` and ``memory``
+  cgroup when ``/sys/fs/cgroup`` allows it;
+* has its output capped: the student's prints are counted, not kept, and the parent reads at
+  most :data:`READ_LIMIT` bytes.
 
-The parent also kills the child after ``total_timeout`` seconds and keeps the lines that
-arrived. Whatever happens in the child becomes feedback; the parent never raises because
-of student code.
+Without bubblewrap (macOS, Windows, a kernel without user namespaces) :func:`run` starts the
+same child as a plain subprocess with the view on ``PYTHONPATH``: the feedback is the same,
+but nothing is isolated, and the result says so (``isolated=False``).
+
+Why a sandbox can die of signal 9, and how the result tells the cases apart
+(:func:`explain_exit`): the grader's own time limit (it kills the sandbox and says so); the
+CPU limit (the kernel sends SIGXCPU, then SIGKILL; the rusage shows the CPU time); the
+sandbox's memory cgroup (its ``oom_kill`` count); the machine's out-of-memory killer
+(``/proc/vmstat`` ``oom_kill`` grew while it ran); or the student's own code (the child's
+audit hook saw ``os.kill``, a subprocess or ctypes). ``RLIMIT_AS`` never sends a signal: an
+allocation past it fails with ``MemoryError``.
 """
 
 from __future__ import annotations
 
-import io
 import json
-import linecache
 import logging
 import os
+import shutil
 import signal
 import subprocess
 import sys
 import tempfile
 import threading
 import time
-import traceback
+import uuid
+from dataclasses import dataclass, field
 from pathlib import Path
 
-import numpy as np
+from ._view import package_dir, robots_dir
 
-__all__ = ["encode", "decode", "plain", "run_notebook", "call_cases"]
+__all__ = ["Limits", "SandboxResult", "bwrap_available", "run", "explain_exit"]
 
 log = logging.getLogger(__name__)
 
-VALUE_LIMIT = 200_000  # characters of JSON per returned value
+READ_LIMIT = 20_000_000   # bytes read from the sandbox's stdout in all
+LINE_LIMIT = 1_000_000    # a longer line is not a record
+SANDBOX_HOME = "/home/student"
 
 
-# ------------------------------------------------------------------ (de)serialisation
-def encode(x):
-    """Arguments to JSON-able data: arrays and tuples are marked so they come back as such."""
-    if isinstance(x, np.ndarray):
-        return {"__nd__": x.tolist()}
-    if isinstance(x, tuple):
-        return {"__tuple__": [encode(v) for v in x]}
-    if isinstance(x, list):
-        return [encode(v) for v in x]
-    if isinstance(x, dict):
-        return {str(k): encode(v) for k, v in x.items()}
-    if isinstance(x, (np.floating, np.integer, np.bool_)):
-        return x.item()
-    return x
+@dataclass(frozen=True)
+class Limits:
+    """The limits of one sandbox run (seconds, MiB, counts)."""
+
+    case_timeout: float = 2.0       # one call of a student function
+    task_timeout: float = 30.0      # all the calls of one task
+    notebook_timeout: float = 30.0  # running the notebook's cells
+    total_timeout: float = 180.0    # the whole sandbox, wall clock; then it is killed
+    memory_mb: int = 2048           # RLIMIT_AS (and the memory cgroup when there is one)
+    cpu_seconds: int = 120          # RLIMIT_CPU
+    file_mb: int = 20               # RLIMIT_FSIZE, and the size of the tmpfs home and /tmp
+    processes: int = 64             # RLIMIT_NPROC (pids.max of the cgroup)
+    output_limit: int = 10_000      # characters of the student's prints kept (the rest is counted)
 
 
-def decode(x):
-    if isinstance(x, dict):
-        if "__nd__" in x:
-            return np.array(x["__nd__"], dtype=float)
-        if "__tuple__" in x:
-            return tuple(decode(v) for v in x["__tuple__"])
-        return {k: decode(v) for k, v in x.items()}
-    if isinstance(x, list):
-        return [decode(v) for v in x]
-    return x
+@dataclass
+class SandboxResult:
+    records: list
+    problem: str | None = None
+    isolated: bool = True
+    signal: int | None = None
+    machine_kill: bool = False
+    notes: list = field(default_factory=list)
 
 
-def plain(x, depth=0):
-    """A student's return value as JSON-able data; anything exotic becomes a description."""
-    if depth > 20:
-        return {"__repr__": "a value nested more than 20 levels deep"}
-    if x is None or isinstance(x, (bool, str)):
-        return x
-    if isinstance(x, (int, float)):
-        return float(x) if isinstance(x, float) or abs(x) < 2**53 else {"__repr__": f"int {x}"}
-    if isinstance(x, (np.floating, np.integer)):
-        return float(x)
-    if isinstance(x, np.bool_):
-        return bool(x)
-    if isinstance(x, np.ndarray):
-        if x.dtype.kind in "fiub" and x.size <= 100_000:
-            return {"__nd__": x.astype(float).tolist()}
-        return {"__repr__": f"an array of shape {x.shape} and dtype {x.dtype}"}
-    if isinstance(x, tuple):
-        return {"__tuple__": [plain(v, depth + 1) for v in x[:10_000]]}
-    if isinstance(x, list):
-        return [plain(v, depth + 1) for v in x[:10_000]]
-    if isinstance(x, dict):
-        return {str(k): plain(v, depth + 1) for k, v in list(x.items())[:1000]}
-    try:
-        text = repr(x)[:200]
-    except Exception:  # noqa: BLE001 - a student's __repr__ may raise anything
-        text = "?"
-    return {"__repr__": f"a {type(x).__name__} object ({text})"}
+# ---------------------------------------------------------------------- availability
+_bwrap_ok: dict = {}
 
 
-def _decode_value(x):
-    if isinstance(x, dict) and "__repr__" in x:
-        return x
-    return decode(x)
-
-
-# -------------------------------------------------------------------------- calling
-class _Timeout(BaseException):
-    """Raised by the timer in the student's code; a BaseException so `except Exception` lets it pass."""
-
-
-def _on_alarm(signum, frame):
-    raise _Timeout()
-
-
-def _where(exc) -> str:
-    """'line 7 of ik_2r: c2 = ...' for the innermost frame of student code."""
-    frames = traceback.extract_tb(exc.__traceback__)
-    here = str(Path(__file__).parent)
-    student = [f for f in frames if not f.filename.startswith(here)]
-    if not student:
-        return ""
-    f = student[-1]
-    where = f.filename if f.filename.startswith("<cell") else f"function {f.name}"
-    line = f" `{f.line.strip()}`" if f.line else ""
-    return f"{where}, line {f.lineno}{line}"
-
-
-def _error(exc) -> dict:
-    msg = f"{type(exc).__name__}: {exc}"
-    return {"error": msg[:1000], "type": type(exc).__name__, "where": _where(exc)[:300]}
-
-
-class _Timer:
-    """``with _Timer(seconds):`` raises _Timeout in this thread after ``seconds`` (main thread only)."""
-
-    def __init__(self, seconds):
-        self.seconds = seconds
-        self.active = threading.current_thread() is threading.main_thread() and seconds
-
-    def __enter__(self):
-        if self.active:
-            self.old = signal.signal(signal.SIGALRM, _on_alarm)
-            signal.setitimer(signal.ITIMER_REAL, self.seconds)
-        return self
-
-    def __exit__(self, *exc):
-        if self.active:
-            signal.setitimer(signal.ITIMER_REAL, 0)
-            signal.signal(signal.SIGALRM, self.old)
+def bwrap_available() -> bool:
+    """True when ``bwrap`` is installed and can create the namespaces here (tested once)."""
+    exe = shutil.which("bwrap")
+    if exe is None:
         return False
+    if exe not in _bwrap_ok:
+        try:
+            p = subprocess.run([exe, "--unshare-all", "--die-with-parent", "--ro-bind", "/", "/", "true"],
+                               capture_output=True, timeout=20)
+            _bwrap_ok[exe] = p.returncode == 0
+            if p.returncode:
+                log.warning("bwrap cannot create a sandbox here: %s", p.stderr.decode(errors="replace").strip())
+        except (OSError, subprocess.TimeoutExpired):
+            _bwrap_ok[exe] = False
+    return _bwrap_ok[exe]
 
 
-def call_cases(functions: dict, tasks: list, case_timeout: float, emit) -> None:
-    """Call each task's student function on its cases and ``emit`` one record per call.
+# ------------------------------------------------------------------------- commands
+def _system_binds() -> list:
+    args = []
+    for d in ("/usr", "/lib", "/lib64", "/lib32", "/bin", "/sbin"):
+        p = Path(d)
+        if p.is_symlink():
+            args += ["--symlink", os.readlink(p), d]
+        elif p.is_dir():
+            args += ["--ro-bind", d, d]
+    for f in ("/etc/ld.so.cache", "/etc/ld.so.conf", "/etc/ld.so.conf.d", "/etc/localtime", "/etc/fonts",
+              "/etc/alternatives", "/etc/mime.types"):
+        args += ["--ro-bind-try", f, f]
+    return args
 
-    ``tasks`` is ``[{"function": name, "cases": [encoded args, ...]}, ...]``; records are
-    ``{"task", "i", "value"}``, ``{"task", "i", "error", "type", "where"}``,
-    ``{"task", "i", "timeout": seconds}`` or ``{"task", "missing": why}``.
-    """
-    for job in tasks:
-        name = job["function"]
-        fn = functions.get(name)
-        if fn is None:
-            emit({"task": name, "missing": f"there is no function named `{name}`: run its cell, "
-                                           "and keep the name and the arguments of the stub"})
+
+def _python_binds() -> list:
+    """The Python installation, the virtualenv and its site-packages, read-only."""
+    import site
+
+    roots = {Path(sys.base_prefix).resolve(), Path(sys.prefix).resolve(), Path(sys.prefix)}
+    roots |= {Path(p) for p in site.getsitepackages() if Path(p).is_dir()}
+    exe = Path(sys.executable)
+    roots |= {exe.parent, exe.resolve().parent.parent}
+    args = []
+    for r in sorted(roots, key=lambda p: len(str(p))):
+        if str(r).startswith(("/usr/", "/lib")) or r == Path("/usr") or str(r) == "/":
             continue
-        if not callable(fn):
-            emit({"task": name, "missing": f"`{name}` is a {type(fn).__name__}, not a function"})
-            continue
-        for i, args in enumerate(job["cases"]):
-            args = decode(args)
+        args += ["--ro-bind", str(r), str(r)]
+    return args
+
+
+def _bwrap_command(view: Path, notebook: Path | None, limits: Limits) -> list:
+    size = str(limits.file_mb * 2**20)
+    cmd = [shutil.which("bwrap"), "--unshare-all", "--die-with-parent", "--new-session",
+           "--hostname", "grader", *_system_binds(), *_python_binds(),
+           "--ro-bind", str(view / "dhlab"), str(package_dir())]
+    if (view / "robots").is_dir() and robots_dir() is not None:
+        cmd += ["--ro-bind", str(view / "robots"), str(robots_dir())]
+    cmd += ["--ro-bind", str(view / "_grader"), "/grader",
+            "--proc", "/proc", "--dev", "/dev",
+            "--size", size, "--tmpfs", "/tmp", "--size", size, "--tmpfs", SANDBOX_HOME]
+    if notebook is not None:
+        cmd += ["--ro-bind", str(notebook), f"{SANDBOX_HOME}/{notebook.name}"]
+    cmd += ["--chdir", SANDBOX_HOME, "--clearenv"]
+    for k, v in _environment(limits).items():
+        cmd += ["--setenv", k, v]
+    cmd += ["--", sys.executable, "-I", "-B", "/grader/_child.py"]
+    return cmd
+
+
+def _environment(limits: Limits) -> dict:
+    return {"HOME": SANDBOX_HOME, "TMPDIR": "/tmp", "PATH": "/usr/local/bin:/usr/bin:/bin", "LANG": "C.UTF-8",
+            "DHLAB_GRADING": "1", "MPLBACKEND": "Agg", "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1",
+            "MKL_NUM_THREADS": "1", "PYTHONIOENCODING": "utf-8", "PYTHONHASHSEED": "0"}
+
+
+# ---------------------------------------------------------------------- cgroups (root)
+class _Cgroups:
+    """Per-sandbox ``pids`` and ``memory`` cgroups (v1 or v2) when the grader may make them."""
+
+    def __init__(self, limits: Limits):
+        self.dirs, self.procs = [], []
+        if os.geteuid() != 0:
+            return
+        name = f"dhlab-grade-{uuid.uuid4().hex[:12]}"
+        base = Path("/sys/fs/cgroup")
+        wanted = {"pids": ("pids.max", str(limits.processes)),
+                  "memory": ("memory.limit_in_bytes", str(limits.memory_mb * 2**20))}
+        for ctl, (knob, value) in wanted.items():
+            d = base / ctl / name
             try:
-                with _Timer(case_timeout):
-                    value = fn(*args)
-                rec = {"task": name, "i": i, "value": plain(value)}
-                if len(json.dumps(rec)) > VALUE_LIMIT:
-                    rec = {"task": name, "i": i, "value": {"__repr__": "a value too large to grade "
-                                                           f"(more than {VALUE_LIMIT} characters)"}}
-            except _Timeout:
-                emit({"task": name, "i": i, "timeout": case_timeout})
-                break
-            except BaseException as exc:  # noqa: BLE001 - any student error is feedback
-                rec = {"task": name, "i": i, **_error(exc)}
-            emit(rec)
+                d.mkdir()
+                (d / knob).write_text(value)
+                self.dirs.append(d)
+                self.procs.append(str(d / "cgroup.procs"))
+            except OSError:
+                if d.is_dir():
+                    d.rmdir()
+
+    def wrap(self, cmd: list) -> list:
+        """``cmd`` started by a shell that first moves itself into the cgroups."""
+        if not self.procs:
+            return cmd
+        script = 'for f; do [ "$f" = -- ] && break; echo $$ > "$f" || exit 125; shift; done; shift; exec "$@"'
+        return ["/bin/sh", "-c", script, "sh", *self.procs, "--", *cmd]
+
+    def memory_oom_kills(self) -> int:
+        for d in self.dirs:
+            f = d / "memory.oom_control"
+            if f.exists():
+                for line in f.read_text().splitlines():
+                    if line.startswith("oom_kill "):
+                        return int(line.split()[1])
+        return 0
+
+    def remove(self) -> None:
+        for d in self.dirs:
+            for _ in range(50):
+                try:
+                    d.rmdir()
+                    break
+                except OSError:
+                    time.sleep(0.05)
 
 
-# ---------------------------------------------------------------------------- child
-class _BoundedText(io.TextIOBase):
-    """A text stream that keeps the first ``limit`` characters and counts the rest."""
-
-    def __init__(self, limit):
-        self.limit, self.count, self.parts = limit, 0, []
-
-    def writable(self):
-        return True
-
-    def write(self, s):
-        s = str(s)
-        kept = sum(len(p) for p in self.parts)
-        if kept < self.limit:
-            self.parts.append(s[: self.limit - kept])
-        self.count += len(s)
-        return len(s)
-
-    def text(self):
-        return "".join(self.parts)
-
-
-def _child_main() -> None:
-    job = json.loads(sys.stdin.read())
-    results = os.fdopen(os.dup(1), "w", buffering=1, encoding="utf-8")
-    null = os.open(os.devnull, os.O_WRONLY)
-    os.dup2(null, 1)
-    os.dup2(null, 2)
-    captured = _BoundedText(job["output_limit"])
-    sys.stdout = sys.stderr = captured
-    sys.stdin = io.StringIO("")
+def machine_oom_kills() -> int:
+    """How many processes the kernel's out-of-memory killer has killed since boot (-1 if unknown)."""
     try:
-        import resource
-
-        limit = job["memory_mb"] * 2**20
-        resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
-        resource.setrlimit(resource.RLIMIT_FSIZE, (50 * 2**20, 50 * 2**20))
-        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
-    except (ImportError, ValueError, OSError):  # pragma: no cover - not on every platform
+        for line in Path("/proc/vmstat").read_text().splitlines():
+            if line.startswith("oom_kill "):
+                return int(line.split()[1])
+    except OSError:
         pass
+    return -1
 
-    def emit(rec):
-        results.write(json.dumps(rec) + "\n")
 
-    from ._disable import disabled
-
-    global _DISABLED  # keep a reference: a collected generator would run its `finally` and re-enable dhlab
-    _DISABLED = disabled(job["disable"])
-    _DISABLED.__enter__()  # never left: the process ends after grading
-    namespace = {"__name__": "__main__", "__builtins__": __builtins__}
-    start = time.monotonic()
-    for number, source in job["cells"]:
-        remaining = job["notebook_timeout"] - (time.monotonic() - start)
-        filename = f"<cell {number}>"
-        linecache.cache[filename] = (len(source), None, source.splitlines(True), filename)
-        try:
-            with _Timer(max(remaining, 0.01)):
-                exec(compile(source, filename, "exec"), namespace)
-        except _Timeout:
-            emit({"cell": number, "timeout": job["notebook_timeout"]})
+# ---------------------------------------------------------------------------- running
+def _reader(stream, out: list, limit: int):
+    total = 0
+    while True:
+        chunk = stream.read(65536)
+        if not chunk:
             break
-        except BaseException as exc:  # noqa: BLE001
-            emit({"cell": number, **_error(exc)})
-    functions = {k: v for k, v in namespace.items()}
-    call_cases(functions, job["tasks"], job["case_timeout"], emit)
-    emit({"done": True, "output_chars": captured.count, "output_head": captured.text()[:2000]})
-    results.close()
-    os._exit(0)  # skip interpreter shutdown: student objects may misbehave in __del__
+        if total < limit:
+            out.append(chunk[: limit - total])
+        total += len(chunk)
 
 
-# --------------------------------------------------------------------------- parent
-def run_notebook(cells, disable, tasks, case_timeout=2.0, notebook_timeout=20.0, total_timeout=120.0,
-                 output_limit=10_000, memory_mb=2048) -> tuple[list, str | None]:
-    """Run the cells and the task calls in a child process; returns ``(records, problem)``.
-
-    ``problem`` is ``None`` when the child finished, else why it did not (killed after the
-    time limit, crashed, ran out of memory).
-    """
-    job = json.dumps({"cells": cells, "disable": list(disable), "tasks": tasks, "case_timeout": case_timeout,
-                      "notebook_timeout": notebook_timeout, "output_limit": output_limit,
-                      "memory_mb": memory_mb})
-    env = dict(os.environ, DHLAB_GRADING="1", MPLBACKEND="Agg", OPENBLAS_NUM_THREADS="1",
-               OMP_NUM_THREADS="1", MKL_NUM_THREADS="1", PYTHONIOENCODING="utf-8")
-    root = str(Path(__file__).resolve().parents[2])
-    env["PYTHONPATH"] = root + os.pathsep + env.get("PYTHONPATH", "") if env.get("PYTHONPATH") else root
-    problem = None
-    with tempfile.TemporaryDirectory(prefix="dhlab-grade-") as cwd:
-        try:
-            proc = subprocess.run([sys.executable, "-m", "dhlab.grading._sandbox"], input=job.encode(),
-                                  capture_output=True, timeout=total_timeout, cwd=cwd, env=env)
-            out, err, code = proc.stdout, proc.stderr, proc.returncode
-        except subprocess.TimeoutExpired as exc:
-            out, err, code = exc.stdout or b"", exc.stderr or b"", None
-            problem = (f"grading stopped after {total_timeout:g} s (the notebook's code kept running); "
-                       "the results so far are kept")
+def _parse(data: bytes) -> list:
     records = []
-    for line in out.decode("utf-8", "replace").splitlines():
+    for line in data.split(b"\n"):
+        if not line or len(line) > LINE_LIMIT:
+            continue
         try:
             rec = json.loads(line)
-        except json.JSONDecodeError:
+        except (json.JSONDecodeError, UnicodeDecodeError):
             continue
-        if "value" in rec:
-            rec["value"] = _decode_value(rec["value"])
-        records.append(rec)
-    if problem is None and not any(r.get("done") for r in records):
-        tail = err.decode("utf-8", "replace").strip().splitlines()[-3:]
-        how = f"exit code {code}" if code is None or code >= 0 else f"signal {-code}"
-        problem = (f"the grading process ended early ({how}: the notebook's code crashed Python, "
-                   "ran out of memory or called exit)") + (": " + " | ".join(tail) if tail else "")
-    if problem:
-        log.warning("%s", problem)
-    return records, problem
+        if isinstance(rec, dict):
+            records.append(rec)
+    return records
 
 
-if __name__ == "__main__":
-    _child_main()
+def run(cells, tasks, view: Path, limits: Limits = Limits(), notebook: Path | None = None,
+        sandbox: bool = True) -> SandboxResult:
+    """Run the cells and the task calls in a sandbox; the records and why it stopped, if it did."""
+    job = json.dumps({"cells": cells, "tasks": tasks, "case_timeout": limits.case_timeout,
+                      "task_timeout": limits.task_timeout, "notebook_timeout": limits.notebook_timeout,
+                      "output_limit": limits.output_limit,
+                      "limits": {"memory_mb": limits.memory_mb, "cpu_seconds": limits.cpu_seconds,
+                                 "file_mb": limits.file_mb, "processes": limits.processes}}).encode()
+    isolated = sandbox and bwrap_available()
+    groups = _Cgroups(limits) if isolated else None
+    with tempfile.TemporaryDirectory(prefix="dhlab-grade-") as tmp:
+        nb_copy = None
+        if notebook is not None:
+            nb_copy = Path(tmp) / Path(notebook).name
+            shutil.copyfile(notebook, nb_copy)
+            nb_copy.chmod(0o444)
+        if isolated:
+            cmd, env, cwd = groups.wrap(_bwrap_command(view, nb_copy, limits)), {}, tmp
+        else:
+            env = dict(_environment(limits), PYTHONPATH=str(view), PATH=os.environ.get("PATH", ""))
+            if "SYSTEMROOT" in os.environ:  # pragma: no cover - Windows
+                env["SYSTEMROOT"] = os.environ["SYSTEMROOT"]
+            cmd, cwd = [sys.executable, "-s", "-B", str(view / "_grader" / "_child.py")], tmp
+        oom_before = machine_oom_kills()
+        start = time.monotonic()
+        proc = subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                cwd=cwd, env=env, start_new_session=True)
+        out, err = [], []
+        readers = [threading.Thread(target=_reader, args=(proc.stdout, out, READ_LIMIT), daemon=True),
+                   threading.Thread(target=_reader, args=(proc.stderr, err, 20_000), daemon=True)]
+        for t in readers:
+            t.start()
+        try:
+            proc.stdin.write(job)
+            proc.stdin.close()
+        except OSError:
+            pass
+        killed = False
+        status, usage = None, None
+        while status is None:
+            pid, st, ru = os.wait4(proc.pid, os.WNOHANG)
+            if pid:
+                status, usage = st, ru
+                break
+            if time.monotonic() - start > limits.total_timeout:
+                killed = True
+                _kill(proc)
+                _, status, usage = os.wait4(proc.pid, 0)
+                break
+            time.sleep(0.02)
+        proc.returncode = os.waitstatus_to_exitcode(status)
+        if not isolated:
+            _kill(proc)  # whatever the notebook left in its session
+        for t in readers:
+            t.join(timeout=2.0)
+        for s in (proc.stdout, proc.stderr):
+            try:
+                s.close()
+            except OSError:
+                pass
+        cg_oom = groups.memory_oom_kills() if groups else 0
+        if groups:
+            groups.remove()
+    records = _parse(b"".join(out))
+    res = SandboxResult(records, isolated=isolated)
+    if killed:
+        res.problem = (f"grading stopped after {limits.total_timeout:g} s (the notebook's code kept running); "
+                       "the results so far are kept")
+    elif not any(r.get("done") is True for r in records):
+        res.problem, res.signal, res.machine_kill = explain_exit(
+            proc.returncode, usage, isolated, records, limits, cg_oom, oom_before, machine_oom_kills(),
+            b"".join(err).decode("utf-8", "replace"))
+    if res.problem:
+        log.warning("%s", res.problem)
+    return res
+
+
+def _kill(proc):
+    try:
+        os.killpg(proc.pid, signal.SIGKILL)
+    except (ProcessLookupError, PermissionError):
+        pass
+
+
+def explain_exit(code, usage, isolated, records, limits, cgroup_oom=0, oom_before=-1, oom_after=-1, stderr=""):
+    """Why a sandbox ended without finishing: ``(problem, signal or None, killed by the machine)``."""
+    sig = None
+    if code is not None and code < 0:
+        sig = -code
+    elif isolated and code is not None and code > 128:  # bwrap reports a child's signal as 128 + N
+        sig = code - 128
+    own = sorted({r["event"] for r in records if isinstance(r.get("event"), str)})
+    cpu = (usage.ru_utime + usage.ru_stime) if usage is not None else 0.0
+    tail = " | ".join(stderr.strip().splitlines()[-3:])[:500]
+    if sig is None:
+        return (f"the grading process ended early (exit code {code}): the notebook's code called exit() or "
+                "os._exit(), or crashed Python" + (f": {tail}" if tail else ""), None, False)
+    name = signal.Signals(sig).name if sig in signal.Signals._value2member_map_ else f"signal {sig}"
+    if sig == signal.SIGXCPU or (sig == signal.SIGKILL and cpu >= limits.cpu_seconds - 0.5):
+        return (f"the notebook's code used more than {limits.cpu_seconds} s of CPU time (the limit) and was "
+                f"stopped ({name})", sig, False)
+    if sig == signal.SIGKILL and cgroup_oom > 0:
+        return (f"the notebook's code used more than {limits.memory_mb} MiB of memory (the limit) and was "
+                "stopped (signal 9)", sig, False)
+    if sig == signal.SIGKILL and oom_before >= 0 and oom_after > oom_before:
+        return ("killed by the machine (out of memory: the kernel's OOM killer ran while this notebook was "
+                "graded), not by your code", sig, True)
+    if own:
+        return (f"your code ended with signal {sig} ({name}); it used {', '.join(own)}", sig, False)
+    if sig == signal.SIGKILL:
+        return ("killed by the machine (out of memory?): signal 9 came from outside the sandbox, nothing in "
+                "your code sent it", sig, True)
+    return (f"your code ended with signal {sig} ({name}): it crashed Python" + (f": {tail}" if tail else ""),
+            sig, False)

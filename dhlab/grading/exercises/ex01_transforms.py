@@ -68,7 +68,7 @@ def _compare_points(got, case):
 
 
 EXERCISE = Exercise(
-    id="ex01", title="Homogeneous transforms", notebook=NAME, disable=("transforms",),
+    id="ex01", title="Homogeneous transforms", notebook=NAME, dhlab_modules=(),
     tasks=[
         Task("rot_z", 2, "the elementary rotation R_z(theta)", _rot_z_cases, compare_array((3, 3)),
              hint="R_z = [[cos, -sin, 0], [sin, cos, 0], [0, 0, 1]]; the angle is in radians"),

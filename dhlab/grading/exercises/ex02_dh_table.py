@@ -85,7 +85,7 @@ def _compare(hidden):
 
 
 EXERCISE = Exercise(
-    id="ex02", title="The DH table of a drawn robot", notebook=NAME, disable=(),
+    id="ex02", title="The DH table of a drawn robot", notebook=NAME, dhlab_modules=(),
     tasks=[
         Task("dh_table_scara", 5, "the DH table of the drawn SCARA (RRP)",
              _cases(SCARA, lambda rng: np.r_[rng.uniform(-PI, PI, 2), rng.uniform(0, 0.3)]), _compare(SCARA),

@@ -56,7 +56,7 @@ def _compare_link(got, case):
 
 
 EXERCISE = Exercise(
-    id="ex03", title="Forward kinematics of a 3-joint arm", notebook=NAME, disable=("fk",),
+    id="ex03", title="Forward kinematics of a 3-joint arm", notebook=NAME, dhlab_modules=("transforms",),
     tasks=[
         Task("dh_matrix", 3, "the standard DH link transform A_i", _link_cases, _compare_link,
              hint="A = Rz(theta) Tz(d) Tx(a) Rx(alpha); the last column is (a cos theta, a sin theta, d)"),

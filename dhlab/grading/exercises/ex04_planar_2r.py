@@ -16,7 +16,7 @@ import math
 
 import numpy as np
 
-from .._exercise import (Case, Exercise, Task, compare_optional_solution, compare_scalar,
+from .._exercise import (ROBOT_MODULES, Case, Exercise, Task, compare_optional_solution, compare_scalar,
                          compare_solution_set, unique_solutions)
 
 NAME = "ex04_planar_2r"
@@ -48,6 +48,12 @@ def elbow(q) -> str:
 def fk(q):
     return np.array([A1 * math.cos(q[0]) + A2 * math.cos(q[0] + q[1]),
                      A1 * math.sin(q[0]) + A2 * math.sin(q[0] + q[1])])
+
+
+def lands(q, case):
+    """How far FK of ``q`` lands from the target (x, y); None when it reaches it."""
+    miss = float(np.hypot(*(fk(q) - np.asarray(case.args[:2], dtype=float))))
+    return None if miss <= 1e-6 else f"FK of your answer lands {miss:.3g} m from the target"
 
 
 def _targets(rng):
@@ -97,12 +103,12 @@ def _branch_cases(rng):
 
 
 EXERCISE = Exercise(
-    id="ex04", title="Planar 2R inverse kinematics, both elbows", notebook=NAME, disable=("ik",),
+    id="ex04", title="Planar 2R inverse kinematics, both elbows", notebook=NAME, dhlab_modules=ROBOT_MODULES,
     tasks=[
         Task("cos_q2", 2, "the law of cosines for c2", _cos_cases, compare_scalar(1e-9),
              hint="c2 = (x^2 + y^2 - a1^2 - a2^2) / (2 a1 a2), with a1 = 1.0, a2 = 0.7"),
         Task("ik_2r", 6, "every solution, [] when out of reach", _ik_cases,
-             compare_solution_set([True, True], name=lambda q: f"elbow {elbow(q)}")),
+             compare_solution_set([True, True], name=lambda q: f"elbow {elbow(q)}", residual=lands)),
         Task("ik_2r_elbow", 2, "the solution of one elbow, None when out of reach", _branch_cases,
              compare_optional_solution([True, True])),
     ])

@@ -14,7 +14,7 @@ import numpy as np
 
 from ... import transforms as tf
 from ...robot import load_robot
-from .._exercise import Case, Exercise, Task, compare_scalar, compare_solution_set, fmt, unique_solutions, wrap
+from .._exercise import ROBOT_MODULES, Case, Exercise, Task, compare_scalar, compare_solution_set, fmt, unique_solutions, wrap
 
 NAME = "ex05_scara"
 REVOLUTE = [True, True, False, True]
@@ -92,7 +92,7 @@ def _compare_angle(got, case):
 
 
 EXERCISE = Exercise(
-    id="ex05", title="SCARA inverse kinematics", notebook=NAME, disable=("ik",),
+    id="ex05", title="SCARA inverse kinematics", notebook=NAME, dhlab_modules=ROBOT_MODULES,
     tasks=[
         Task("scara_ik", 7, "every solution (q1, q2, d3, q4), [] when out of reach", _ik_cases,
              compare_solution_set(REVOLUTE)),

@@ -16,7 +16,7 @@ import math
 import numpy as np
 
 from ...robot import load_robot
-from .._exercise import Case, Exercise, Task, compare_label, compare_solution_set, fmt, unique_solutions, wrap
+from .._exercise import ROBOT_MODULES, Case, Exercise, Task, compare_label, compare_solution_set, fmt, unique_solutions, wrap
 
 NAME = "ex06_elbow_3r"
 
@@ -79,6 +79,12 @@ def _ik_cases(rng):
     return [Case((p,), ik_elbow(p), label=lab, show=f"p = {fmt(p)}", hint=hints[lab[:2]]) for p, lab in _targets(rng)]
 
 
+def lands(q, case):
+    """How far FK of ``q`` lands from the target p; None when it reaches it."""
+    miss = float(np.linalg.norm(load_robot("elbow_3r").fk(np.asarray(q, dtype=float))[:3, 3] - case.args[0]))
+    return None if miss <= 1e-6 else f"FK of your answer lands {miss:.3g} m from the target"
+
+
 def _branch_cases(rng):
     d1, a2, a3 = _dims()
     cases = []
@@ -91,10 +97,11 @@ def _branch_cases(rng):
 
 
 EXERCISE = Exercise(
-    id="ex06", title="Elbow 3R inverse kinematics, all four solutions", notebook=NAME, disable=("ik",),
+    id="ex06", title="Elbow 3R inverse kinematics, all four solutions", notebook=NAME, dhlab_modules=ROBOT_MODULES,
     tasks=[
         Task("ik_elbow", 8, "every solution (q1, q2, q3), [] when out of reach", _ik_cases,
-             compare_solution_set([True] * 3, name=lambda q: "shoulder %s, elbow %s" % arm_branch(q))),
+             compare_solution_set([True] * 3, name=lambda q: "shoulder %s, elbow %s" % arm_branch(q), residual=lands,
+                                  family=lambda case: "on axis 1" in case.label)),
         Task("arm_branch", 2, "name the branch (shoulder, elbow) of a joint vector", _branch_cases,
              compare_label(("front", "back", "up", "down")),
              hint="shoulder 'front' when r = a2 cos q2 + a3 cos(q2 + q3) >= 0; the elbow is 'up' when it is "

@@ -20,20 +20,25 @@ import numpy as np
 
 from ... import transforms as tf
 from ...robot import load_robot
-from .._exercise import Case, Exercise, Task, compare_array, compare_solution_set, fmt
+from .._exercise import ROBOT_MODULES, Case, Exercise, Task, compare_array, compare_solution_set, fmt
 
 NAME = "ex07_spherical_wrist"
 SINGULAR = 1e-9
 
 
 def zyz_angles(R):
-    """Both ZYZ solutions ``[[phi, theta, psi], ...]``; one (psi = 0) when sin theta = 0."""
+    """Both ZYZ solutions ``[[phi, theta, psi], ...]``; one when sin theta = 0.
+
+    At the singularity only phi + psi (theta = 0) or phi - psi (theta = pi) is defined; the
+    representative is phi = 0, the convention of dhlab's wrist solver (theta4 = 0) and of
+    notebook 08. The grader accepts any member of the family (its rotation is compared).
+    """
     R = np.asarray(R, dtype=float)
     st = math.hypot(R[0, 2], R[1, 2])
     if st < SINGULAR:
-        if R[2, 2] > 0:
-            return [[math.atan2(R[1, 0], R[0, 0]), 0.0, 0.0]]
-        return [[math.atan2(-R[0, 1], -R[0, 0]), math.pi, 0.0]]
+        if R[2, 2] > 0:  # R = Rz(phi + psi)
+            return [[0.0, 0.0, math.atan2(R[1, 0], R[0, 0])]]
+        return [[0.0, math.pi, math.atan2(R[0, 1], -R[0, 0])]]  # R = Rz(phi - psi) Ry(pi)
     return [[math.atan2(R[1, 2], R[0, 2]), math.atan2(st, R[2, 2]), math.atan2(R[2, 1], -R[2, 0])],
             [math.atan2(-R[1, 2], -R[0, 2]), math.atan2(-st, R[2, 2]), math.atan2(-R[2, 1], R[2, 0])]]
 
@@ -43,6 +48,24 @@ def puma_wrist(R, q123):
     puma = load_robot("puma560")
     R03 = puma.frames(np.r_[q123, 0.0, 0.0, 0.0])[3, :3, :3]
     return [[phi, -theta, psi] for phi, theta, psi in zyz_angles(R03.T @ np.asarray(R, dtype=float))]
+
+
+def same_rotation(q, case):
+    """None when the ZYZ angles ``q`` give the case's rotation R, else how far they are off."""
+    err = float(np.max(np.abs(tf.matrix_from_zyz(np.asarray(q, dtype=float)) - np.asarray(case.args[0]))))
+    return None if err <= 1e-6 else f"Rz(phi) Ry(theta) Rz(psi) of your angles is off from R by {err:.3g}"
+
+
+def same_wrist(q, case):
+    """None when the Puma's FK with wrist joints ``q`` gives the case's orientation R."""
+    R, q123 = case.args
+    got = load_robot("puma560").fk(np.r_[np.asarray(q123, dtype=float), np.asarray(q, dtype=float)])[:3, :3]
+    err = float(np.max(np.abs(got - np.asarray(R))))
+    return None if err <= 1e-6 else f"FK of your wrist joints gives an orientation off from R by {err:.3g}"
+
+
+def _singular(case):
+    return "singular)" in case.label  # "(singular)", "(wrist singular)"; not "not singular"
 
 
 def _wc_cases(rng):
@@ -57,13 +80,14 @@ def _wc_cases(rng):
 
 def _zyz_cases(rng):
     Rs = [(tf.random_rotation(rng), "") for _ in range(25)]
-    Rs += [(tf.rotz(rng.uniform(-math.pi, math.pi)), "theta = 0 (singular): one solution, psi = 0")
+    Rs += [(tf.rotz(rng.uniform(-math.pi, math.pi)), "theta = 0 (singular): one solution, e.g. phi = 0")
            for _ in range(2)]
-    Rs += [(tf.rotz(rng.uniform(-math.pi, math.pi)) @ tf.roty(math.pi), "theta = pi (singular): one solution, psi = 0")
+    Rs += [(tf.rotz(rng.uniform(-math.pi, math.pi)) @ tf.roty(math.pi), "theta = pi (singular): one solution, e.g. phi = 0")
            for _ in range(2)]
     Rs += [(tf.matrix_from_zyz([0.3, 1e-3, -0.5]), "theta small but not singular: two solutions")]
     hints = {False: "two solutions: theta in (0, pi) and its mirror with -sqrt(r13^2 + r23^2); use atan2 everywhere",
-             True: "when sqrt(r13^2 + r23^2) < 1e-9 only phi +- psi is defined: set psi = 0 and return one solution"}
+             True: "when sqrt(r13^2 + r23^2) < 1e-9 only phi +- psi is defined: set phi = 0 (any member of the "
+                   "family is accepted) and return one solution"}
     return [Case((R,), zyz_angles(R), label=lab, show=f"R = {fmt(R)}", hint=hints["(singular)" in lab])
             for R, lab in Rs]
 
@@ -84,10 +108,13 @@ def _wrist_cases(rng):
 
 
 EXERCISE = Exercise(
-    id="ex07", title="The spherical wrist: ZYZ angles and the wrist centre", notebook=NAME, disable=("ik", "zyz"),
+    id="ex07", title="The spherical wrist: ZYZ angles and the wrist centre", notebook=NAME, dhlab_modules=ROBOT_MODULES,
+    hidden_functions=("transforms.zyz_from_matrix",),
     tasks=[
         Task("wrist_center", 3, "the wrist centre p_c = p - d6 R z", _wc_cases, compare_array((3,)),
              hint="the approach vector z is the third column of R"),
-        Task("zyz_angles", 4, "both ZYZ Euler-angle solutions", _zyz_cases, compare_solution_set([True] * 3)),
-        Task("puma_wrist", 3, "the Puma 560 wrist joints q4, q5, q6", _wrist_cases, compare_solution_set([True] * 3)),
+        Task("zyz_angles", 4, "both ZYZ Euler-angle solutions", _zyz_cases,
+             compare_solution_set([True] * 3, residual=same_rotation, family=_singular)),
+        Task("puma_wrist", 3, "the Puma 560 wrist joints q4, q5, q6", _wrist_cases,
+             compare_solution_set([True] * 3, residual=same_wrist, family=_singular)),
     ])

@@ -18,7 +18,7 @@ import math
 
 import numpy as np
 
-from .._exercise import Case, Exercise, Task, as_array, compare_array, compare_scalar, fmt
+from .._exercise import ROBOT_MODULES, Case, Exercise, Task, as_array, compare_array, compare_scalar, fmt
 
 NAME = "ex08_quintic"
 
@@ -102,7 +102,7 @@ def _duration_cases(rng):
 
 
 EXERCISE = Exercise(
-    id="ex08", title="A quintic trajectory", notebook=NAME, disable=("trajectory",),
+    id="ex08", title="A quintic trajectory", notebook=NAME, dhlab_modules=ROBOT_MODULES,
     tasks=[
         Task("quintic_coefficients", 3, "the six coefficients from the boundary conditions", _coef_cases,
              compare_array((6,), 1e-8), hint="write q, q' and q'' at t = 0 and t = T as six linear equations "

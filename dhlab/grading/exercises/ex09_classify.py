@@ -21,7 +21,7 @@ import numpy as np
 
 from ...robot import load_robot
 from ...robot_file import find_robot_file
-from .._exercise import Case, Exercise, Task, compare_label
+from .._exercise import ROBOT_MODULES, Case, Exercise, Task, compare_label
 
 NAME = "ex09_classify"
 TOL = 1e-9
@@ -195,7 +195,7 @@ def _relation_cases(rng):
 
 
 EXERCISE = Exercise(
-    id="ex09", title="Classify DH tables", notebook=NAME, disable=("ik", "classify"),
+    id="ex09", title="Classify DH tables", notebook=NAME, dhlab_modules=ROBOT_MODULES,
     tasks=[
         Task("axis_relation", 3, "how two neighbouring joint axes relate", _relation_cases, compare_label(RELATIONS),
              hint="parallel when |sin alpha| < 1e-9 (alpha = pi is parallel too); they meet when a = 0"),
