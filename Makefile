@@ -11,7 +11,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
 
-.PHONY: lab test bench notebooks browser-deps clean-venv
+.PHONY: lab test bench notebooks browser-deps sandbox-deps clean-venv
 
 $(STAMP): pyproject.toml
 	@command -v $(PYTHON) >/dev/null || { echo "dhlab needs $(PYTHON) (PyBullet has wheels up to CPython 3.11). Install Python 3.11, or use conda: conda env create -f environment.yml"; exit 1; }
@@ -31,7 +31,15 @@ browser-deps:
 	    || (sudo -n apt-get update -qq && sudo -n DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null) ) \
 	  || echo "!!!!! WARNING: could not install chromium; the browser tests in tests/browser will be SKIPPED !!!!!"; }
 
-test: $(STAMP) browser-deps
+# bubblewrap (Debian's package) isolates each graded notebook (dhlab grade); install it when it is missing.
+sandbox-deps:
+	@command -v bwrap >/dev/null 2>&1 || { \
+	  echo "bwrap not found: installing Debian's bubblewrap package for the grading sandbox"; \
+	  ( (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq bubblewrap >/dev/null) \
+	    || (sudo -n apt-get update -qq && sudo -n DEBIAN_FRONTEND=noninteractive apt-get install -y -qq bubblewrap >/dev/null) ) \
+	  || echo "!!!!! WARNING: could not install bubblewrap; the grading isolation tests will FAIL !!!!!"; }
+
+test: $(STAMP) browser-deps sandbox-deps
 	MPLBACKEND=Agg $(BIN)/python -m pytest -q --doctest-modules dhlab tests $(wildcard notebooks/*.ipynb) --nbval-lax
 
 bench: $(STAMP)

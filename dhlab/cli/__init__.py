@@ -18,7 +18,7 @@ MODULES = {
     "ik_commands": "classification and inverse kinematics (classify, ik)",
     "sim_commands": "URDF and PyBullet (urdf, simulate)",
     "trajectory_commands": "trajectories (traj, line)",
-    "grade_commands": "grading exercises (grade)",
+    "grade_commands": "grading exercises (grade, autograder, release)",
 }
 
 

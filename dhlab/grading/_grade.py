@@ -262,12 +262,13 @@ def _unreadable(path, student, problem, exercise=None, isolated=None):
 
 
 def grade_notebook(path, seed=None, sandbox=True, limits: Limits | None = None, root=None, case_timeout=None,
-                   notebook_timeout=None, total_timeout=None) -> GradeReport:
+                   notebook_timeout=None, total_timeout=None, exercise=None) -> GradeReport:
     """Grade one saved exercise notebook in its own sandbox.
 
     A file that cannot be graded (not a notebook, unreadable, no exercise, its name and its
-    metadata naming different exercises) gets a report with score 0 and the problem; a missing
-    file raises FileNotFoundError. Anything the student's code does becomes feedback.
+    metadata naming different exercises, or another exercise than ``exercise``) gets a report
+    with score 0 and the problem; a missing file raises FileNotFoundError. Anything the
+    student's code does becomes feedback.
     """
     path = Path(path)
     limits = limits or Limits()
@@ -288,6 +289,11 @@ def grade_notebook(path, seed=None, sandbox=True, limits: Limits | None = None, 
         return _unreadable(path, student, f"the file name says {named} but the notebook is {meta} (its metadata "
                            f"dhlab_exercise): not graded; hand in the {named} notebook, or rename the file", named)
     ex_id = meta or named
+    if exercise is not None:
+        if ex_id is not None and ex_id != exercise:
+            return _unreadable(path, student, f"this notebook is {ex_id}, not {exercise}: not graded; hand in the "
+                               f"{exercise} notebook", exercise)
+        ex_id = exercise
     if ex_id is None:
         return _unreadable(path, student, f"{path}: not a dhlab exercise (no `dhlab_exercise` in the notebook "
                            "metadata and no exNN in the file name)")
