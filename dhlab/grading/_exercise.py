@@ -177,6 +177,8 @@ def as_array(got, shape, what="the result") -> np.ndarray:
         arr = np.asarray(got, dtype=float)
     except (TypeError, ValueError):
         raise Wrong(f"expected numbers with shape {shape}, got {_describe(got)}") from None
+    if arr.shape != tuple(shape) and len(shape) == 1 and arr.size == shape[0] and max(arr.shape) == arr.size:
+        arr = arr.reshape(shape)  # a column or row vector (a sympy Matrix) is a vector
     if arr.shape != tuple(shape):
         if arr.size == math.prod(shape):
             raise Wrong(f"expected shape {tuple(shape)}, got shape {arr.shape} (the right number "
@@ -270,6 +272,8 @@ def as_solutions(got, n) -> list:
         arr = np.asarray(got, dtype=float)
     except (TypeError, ValueError):
         raise Wrong(f"expected a list of joint vectors of {n} numbers each, got {_describe(got)}") from None
+    if arr.ndim == 3 and len(arr) and arr[0].size == n and max(arr.shape[1:]) == n:
+        arr = arr.reshape(len(arr), n)  # a list of column or row vectors (sympy matrices)
     if arr.ndim == 1 and arr.size == n:
         raise Wrong(f"expected a list of solutions, got one joint vector: wrap it as [q], "
                     "since the task asks for every solution")
