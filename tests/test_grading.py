@@ -1,9 +1,16 @@
-"""The grader: sandboxing, time limits, disabled solvers, comparisons, feedback and the CLI."""
+"""The grader: sandboxing, time limits, missing solvers, comparisons, feedback and the CLI.
 
-import importlib
+The adversarial submissions and the honest styles are in tests/grading/.
+"""
+
 import json
+import os
+import resource
+import signal
+import subprocess
 import sys
 import time
+import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -11,9 +18,10 @@ import pytest
 
 import dhlab
 from dhlab.cli import main
-from dhlab.grading import GradeReport, NotebookError, SolverDisabled, check, grade_notebook, grade_path
-from dhlab.grading._disable import disabled
+from dhlab.grading import GradeReport, check, grade_notebook, grade_path
+from dhlab.grading import _sandbox
 from dhlab.grading._exercise import Case, compare_solution_set
+from dhlab.grading._notebook import graded_cells, python_source, without_check_calls
 from dhlab.grading.exercises import ex02_dh_table
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -65,10 +73,11 @@ def test_a_notebook_that_loops_forever_is_stopped(tmp_path):
     looping = "def ik_2r(x, y):\n    while True:\n        try:\n            pass\n        except Exception:\n            pass"
     path = notebook(tmp_path / "loops.ipynb", *cells, looping, "while True:\n    pass")
     start = time.monotonic()
-    r = grade_notebook(path, case_timeout=0.3, notebook_timeout=1.0)
+    r = grade_notebook(path, limits=_sandbox.Limits(case_timeout=0.3, task_timeout=1.5, notebook_timeout=1.0))
     assert time.monotonic() - start < 15
     assert any("did not finish within 1 s" in p for p in r.problems), r.problems
     assert "did not finish within 0.3 s" in feedback(r, "ik_2r")
+    assert "case(s) not run: the task used up its time" in feedback(r, "ik_2r")  # the cap on a task's time
     scores = {t["task"]: t["score"] for t in r.tasks}
     assert scores == {"cos_q2": 2.0, "ik_2r": 0.0, "ik_2r_elbow": 0.0}  # ik_2r_elbow calls the looping ik_2r
 
@@ -105,32 +114,31 @@ def test_a_notebook_that_exits_or_eats_memory_is_graded(tmp_path):
     assert "not run" in feedback(r, "ik_2r_elbow")
 
 
-# ---------------------------------------------------------------- disabled solvers
-def test_dhlab_solvers_are_disabled_while_the_student_code_is_graded(tmp_path):
+# ------------------------------------------------------------------ missing solvers
+def test_dhlab_solvers_are_not_in_the_sandbox(tmp_path):
     cheat = ("import numpy as np\nimport dhlab\n"
              "def ik_2r(x, y):\n    return dhlab.load_robot('planar_2r').ik(position=[x, y, 0]).q\n"
              "def cos_q2(x, y):\n    from dhlab.ik import planar\n    return 0.0\n"
              "def ik_2r_elbow(x, y, elbow):\n    return dhlab.classify(dhlab.load_robot('planar_2r'))")
     r = grade_notebook(notebook(tmp_path / "cheat.ipynb", cheat))
     assert r.score == 0
-    for task in ("ik_2r", "cos_q2", "ik_2r_elbow"):
-        assert "disabled while grading this task: write it yourself" in feedback(r, task), feedback(r, task)
+    for task in ("ik_2r", "cos_q2"):
+        assert "dhlab.ik is not available while ex04 is graded" in feedback(r, task), feedback(r, task)
+    assert "has no attribute 'classify'" in feedback(r, "ik_2r_elbow")
 
 
-def test_the_disabled_block_restores_dhlab_afterwards():
-    robot_ik, classify, ik_module = dhlab.Robot.ik, dhlab.classify, sys.modules["dhlab.ik"]
-    arm = dhlab.load_robot("elbow_3r")
-    with disabled(["ik", "trajectory", "fk"]):
-        with pytest.raises(SolverDisabled, match="write it yourself"):
-            arm.ik(np.eye(4))
-        with pytest.raises(SolverDisabled):
-            arm.fk([0, 0, 0])
-        with pytest.raises(SolverDisabled):
-            importlib.import_module("dhlab.trajectory").joint_trajectory
-        with pytest.raises(SolverDisabled):
-            from dhlab.ik import solve  # noqa: F401
-    assert dhlab.Robot.ik is robot_ik and dhlab.classify is classify and sys.modules["dhlab.ik"] is ik_module
-    assert np.allclose(arm.fk([0, 0, 0])[:3, 3], [0.9, 0, 0.3])
+def test_the_sandbox_view_keeps_only_the_allowed_modules():
+    from dhlab.grading._view import build_view
+
+    view = build_view(("transforms",), ("transforms.zyz_from_matrix",))
+    names = sorted(p.relative_to(view / "dhlab").as_posix() for p in (view / "dhlab").rglob("*.py"))
+    assert names == ["__init__.py", "grading/__init__.py", "transforms.py"]
+    assert "def zyz_from_matrix" not in (view / "dhlab" / "transforms.py").read_text()
+    assert "def matrix_from_zyz" in (view / "dhlab" / "transforms.py").read_text()
+    out = subprocess.run([sys.executable, "-c", "import dhlab, dhlab.grading; print(dhlab.grading.check('ex04', {}), "
+                          "hasattr(dhlab, 'load_robot'))"], env=dict(os.environ, PYTHONPATH=str(view)),
+                         capture_output=True, text=True, cwd=view)
+    assert out.stdout.split() == ["None", "False"], out.stderr
 
 
 # ------------------------------------------------------------------- comparisons
@@ -179,7 +187,7 @@ def test_check_in_the_notebook_gives_feedback_a_student_can_act_on():
     text = str(r)
     for needed in ("case 1 of 34", "expected:", "got:", "problem:", "hint:", "unreachable", "return []"):
         assert needed in text, needed
-    assert dhlab.Robot.ik.__name__ == "ik"  # check() restored dhlab
+    assert dhlab.Robot.ik.__name__ == "ik"  # check() changes nothing in the kernel
 
 
 def test_check_inside_the_grader_does_nothing(monkeypatch):
@@ -203,28 +211,157 @@ def test_cli_grades_a_folder_into_a_table_and_a_gradebook(tmp_path, capsys):
     (sub / "bob" / "ex01_transforms.ipynb").write_text((ROOT / "exercises" / "ex01_transforms.ipynb").read_text())
     (sub / "bob" / "notes.ipynb").write_text("{not json")
     gradebook = tmp_path / "grades.csv"
-    assert main(["grade", str(sub), "--csv", str(gradebook)]) == 0
+    assert main(["grade", str(sub), "--csv", str(gradebook), "--seed", "1"]) == 1  # notes.ipynb is a problem
     out = capsys.readouterr().out
     assert "rot_z" in out and "10 / 10" in out and "0 / 10" in out and "not a readable notebook" in out
     rows = gradebook.read_text().splitlines()
-    assert rows[0].startswith("notebook,exercise,score,max_score,ex01:rot_z")
-    assert len(rows) == 4
-    assert main(["grade", str(sub), "--json"]) == 0
+    assert rows[0] == "student,ex01,total,max_total,isolated,problems"
+    assert rows[1].startswith("alice,10.0,10.0,10.0,True,")
+    assert rows[2].startswith("bob,0.0,0.0,10.0,True,") and "notes.ipynb: " in rows[2]
+    assert len(rows) == 3
+    assert main(["grade", str(sub), "--json", "--seed", "1"]) == 1
     data = json.loads(capsys.readouterr().out)
     assert isinstance(data, list) and [d["score"] for d in data] == [10.0, 0.0, 0.0]
+    assert [d["student"] for d in data] == ["alice", "bob", "bob"]
+    assert [d["isolated"] for d in data] == [True, True, None]  # notes.ipynb never ran
 
 
-def test_cli_fails_only_when_it_cannot_run(tmp_path, capsys):
-    assert main(["grade", str(tmp_path / "missing.ipynb")]) == 1
+def test_cli_exit_status_is_2_on_bad_usage_and_1_on_problems(tmp_path, capsys):
+    assert main(["grade", str(tmp_path / "missing.ipynb")]) == 2
     assert "no such file or folder" in capsys.readouterr().err
     (tmp_path / "essay.txt").write_text("hello")
-    assert main(["grade", str(tmp_path / "essay.txt")]) == 1
-    assert "not a notebook" in capsys.readouterr().err
-    with pytest.raises(NotebookError, match="not a dhlab exercise"):
-        grade_path(notebook(tmp_path / "x.ipynb", "1", exercise=None) if False else _anonymous(tmp_path))
+    assert main(["grade", str(tmp_path / "essay.txt"), "--seed", "1"]) == 1
+    assert "not a notebook" in capsys.readouterr().out
+    assert main(["grade", str(_anonymous(tmp_path)), "--seed", "1"]) == 1
+    assert "not a dhlab exercise" in capsys.readouterr().out
+    assert main(["grade", str(SOLUTIONS / "ex08_quintic.ipynb"), "--seed", "1"]) == 0
+
+
+def test_a_file_named_for_one_exercise_holding_another_is_reported_not_regraded(tmp_path):
+    p = tmp_path / "carol_ex05.ipynb"
+    p.write_text((SOLUTIONS / "ex04_planar_2r.ipynb").read_text())
+    r = grade_notebook(p, seed=1)
+    assert r.score == 0 and r.exercise == "ex05" and r.student == "carol"
+    assert "the file name says ex05 but the notebook is ex04" in r.problems[0]
 
 
 def _anonymous(tmp_path):
     p = tmp_path / "homework.ipynb"
     p.write_text(json.dumps({"cells": [], "metadata": {}, "nbformat": 4, "nbformat_minor": 5}))
     return p
+
+
+# ------------------------------------------------------------- cells as IPython reads them
+def test_cells_are_read_the_way_ipython_reads_them():
+    src = "x = (10\n% 3)\n%matplotlib inline\n!ls\ndef f():\n    return x"
+    code = python_source(src)
+    compile(code, "<cell>", "exec")
+    assert "% 3)" in code and "run_line_magic('matplotlib', 'inline')" in code and "system('ls')" in code
+
+
+def test_only_the_check_call_is_removed_from_a_cell():
+    src = "def f(x):\n    return x\n\ndhlab.grading.check('ex04',\n                    globals())\ny = f(2)  # kept\ncheck('ex04', globals())"
+    out = without_check_calls(src)
+    assert "check(" not in out and "def f(x)" in out and "y = f(2)  # kept" in out
+    assert out.count("\n") == src.count("\n")  # line numbers in tracebacks stay right
+    nb = {"cells": [{"cell_type": "code", "metadata": {"tags": ["demo"]}, "source": "def cos_q2(x, y):\n    return 0"},
+                    {"cell_type": "code", "metadata": {"tags": ["demo"]}, "source": "show(robot)"}]}
+    assert [n for n, _ in graded_cells(nb, ["cos_q2"])] == [1]  # a demo cell that defines a task function runs
+
+
+# --------------------------------------------------------------- signals and isolation
+def test_rlimit_as_gives_memory_error_not_sigkill():
+    code = ("import resource, numpy as np\nresource.setrlimit(resource.RLIMIT_AS, (2**31, 2**31))\n"
+            "try:\n    a = np.ones(2**29)\nexcept MemoryError:\n    print('MemoryError')")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert out.returncode == 0 and out.stdout.strip() == "MemoryError"
+
+
+def test_a_kill_from_outside_is_told_apart_from_the_students_own(tmp_path):
+    limits = _sandbox.Limits()
+    usage = resource.struct_rusage((0.5, 0.1) + (0,) * 14)
+    text, sig, machine = _sandbox.explain_exit(128 + 9, usage, True, [], limits)
+    assert sig == 9 and machine and text.startswith("killed by the machine (out of memory?)")
+    text, sig, machine = _sandbox.explain_exit(128 + 9, usage, True, [{"event": "os.kill"}], limits)
+    assert not machine and text.startswith("your code ended with signal 9")
+    text, _, machine = _sandbox.explain_exit(128 + 9, usage, True, [], limits, oom_before=3, oom_after=4)
+    assert machine and "OOM killer ran" in text
+    text, _, machine = _sandbox.explain_exit(128 + 9, usage, True, [], limits, cgroup_oom=1)
+    assert not machine and "MiB of memory" in text
+    cpu = resource.struct_rusage((float(limits.cpu_seconds), 0.0) + (0,) * 14)
+    assert "CPU time" in _sandbox.explain_exit(128 + 9, cpu, True, [], limits)[0]
+    # for real: a notebook that kills itself
+    cells = solution_cells("ex04_planar_2r")
+    r = grade_notebook(notebook(tmp_path / "suicide.ipynb", *cells, "import os, signal\nos.kill(os.getpid(), signal.SIGKILL)"))
+    assert any(p.startswith("your code ended with signal 9") for p in r.problems), r.problems
+
+
+def test_without_the_sandbox_the_run_says_not_isolated(tmp_path):
+    r = grade_notebook(SOLUTIONS / "ex04_planar_2r.ipynb", seed=1, sandbox=False)
+    assert r.score == 10 and r.isolated is False and any("not isolated" in p for p in r.problems)
+
+
+def test_no_gradebook_without_isolation_unless_asked(tmp_path, monkeypatch, capsys):
+    monkeypatch.setattr(_sandbox, "bwrap_available", lambda: False)
+    monkeypatch.setattr("dhlab.grading.bwrap_available", lambda: False)
+    book = tmp_path / "grades.csv"
+    args = ["grade", str(SOLUTIONS / "ex04_planar_2r.ipynb"), "--seed", "1", "--csv", str(book)]
+    assert main(args) == 1
+    err = capsys.readouterr().err
+    assert not book.exists() and "no gradebook written" in err and "--no-sandbox" in err
+    assert main(args + ["--no-sandbox"]) == 1  # written, and the not-isolated problem counts
+    assert book.read_text().splitlines()[1].startswith("ex04_planar_2r,10.0,10.0,10.0,False,")
+
+
+# ----------------------------------------------------------------- records and Gradescope
+def test_long_csv_feedback_files_and_gradescope_results(tmp_path):
+    sub = tmp_path / "sub"
+    sub.mkdir()
+    (sub / "ann_ex04.ipynb").write_text((SOLUTIONS / "ex04_planar_2r.ipynb").read_text())
+    (sub / "ann_ex08.ipynb").write_text((ROOT / "exercises" / "ex08_quintic.ipynb").read_text())
+    (sub / "ben_ex04.py").write_text("print('my ik')")
+    args = ["grade", str(sub), "--seed", "2", "--long-csv", str(tmp_path / "long.csv"), "--feedback-dir",
+            str(tmp_path / "fb"), "--gradescope", str(tmp_path / "results.json")]
+    assert main(args) == 1
+    rows = (tmp_path / "long.csv").read_text().splitlines()
+    assert rows[0].startswith("student,exercise,notebook,task,score,points,passed,cases")
+    assert sum(r.startswith("ann,ex04,") for r in rows) == 3 and sum(r.startswith("ann,ex08,") for r in rows) == 3
+    assert any(r.startswith("ben,ex04,") and "not a notebook" in r for r in rows)
+    ann = (tmp_path / "fb" / "ann.md").read_text()
+    assert "## ex04" in ann and "## ex08" in ann and "not written yet" in ann
+    assert "not a notebook" in (tmp_path / "fb" / "ben.md").read_text()
+    res = json.loads((tmp_path / "results.json").read_text())
+    assert res["score"] == 10.0 and len(res["tests"]) == 7
+    for t in res["tests"]:
+        assert set(t) >= {"name", "score", "max_score", "output", "visibility"}
+    assert sum(t["max_score"] for t in res["tests"]) == 30
+
+
+def test_release_strips_the_solutions_into_the_student_notebooks(tmp_path):
+    assert main(["release", str(SOLUTIONS), "-o", str(tmp_path)]) == 0
+    for p in sorted(SOLUTIONS.glob("*.ipynb")):
+        released = json.loads((tmp_path / p.name).read_text())
+        student = json.loads((ROOT / "exercises" / p.name).read_text())
+        assert [c["source"] if isinstance(c["source"], str) else "".join(c["source"]) for c in released["cells"]] == \
+               ["".join(c["source"]) for c in student["cells"]], p.name
+
+
+def test_the_autograder_zip_runs_a_submission_into_gradescope_results(tmp_path):
+    out = tmp_path / "autograder.zip"
+    assert main(["autograder", "ex04", "-o", str(out), "--seed", "5"]) == 0
+    with zipfile.ZipFile(out) as z:
+        names = z.namelist()
+        assert {"setup.sh", "run_autograder", "seed"} <= set(names)
+        assert any(n.startswith("wheels/dhlab-") and n.endswith(".whl") for n in names)
+        assert z.getinfo("run_autograder").external_attr >> 16 & 0o111
+        z.extractall(tmp_path / "autograder" / "source")
+    root = tmp_path / "autograder"
+    (root / "submission").mkdir()
+    (root / "submission" / "my_work.ipynb").write_text((SOLUTIONS / "ex04_planar_2r.ipynb").read_text())
+    run = root / "source" / "run_autograder"
+    run.chmod(0o755)
+    proc = subprocess.run([str(run)], env=dict(os.environ, AUTOGRADER_ROOT=str(root), PYTHON=sys.executable),
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    res = json.loads((root / "results" / "results.json").read_text())
+    assert res["score"] == 10.0 and [t["score"] for t in res["tests"]] == [2.0, 6.0, 2.0]

@@ -18,6 +18,7 @@ from __future__ import annotations
 import ast
 import json
 import secrets
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -120,9 +121,19 @@ def _wheel(dest: Path) -> Path:
     """Build dhlab's wheel into ``dest`` (from the source tree this dhlab was imported from)."""
     root = Path(__file__).resolve().parents[2]
     if not (root / "pyproject.toml").exists():
-        raise FileNotFoundError(f"{root}: no pyproject.toml: build the autograder from a dhlab clone")
-    subprocess.run([sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps", "--no-build-isolation",
-                    "-w", str(dest), str(root)], check=True, capture_output=True)
+        raise FileNotFoundError(f"{root}: no pyproject.toml: build the autograder from a dhlab clone, or pass wheel=")
+    src = dest / "src"  # a copy, so the build leaves nothing (build/, *.egg-info) in the clone
+    ignore = shutil.ignore_patterns("__pycache__", "*.pyc", "*.egg-info")
+    for name in ("pyproject.toml", "README.md", "LICENSE", "dhlab", "robots"):
+        if (root / name).is_dir():
+            shutil.copytree(root / name, src / name, ignore=ignore)
+        elif (root / name).exists():
+            src.mkdir(exist_ok=True)
+            shutil.copy(root / name, src / name)
+    proc = subprocess.run([sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps", "-w", str(dest), str(src)],
+                          capture_output=True, text=True)
+    if proc.returncode:
+        raise RuntimeError(f"could not build dhlab's wheel: {proc.stderr.strip()[-500:]}")
     wheels = sorted(dest.glob("dhlab-*.whl"))
     if not wheels:
         raise FileNotFoundError("pip built no dhlab wheel")

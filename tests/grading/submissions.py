@@ -145,9 +145,9 @@ HONEST = {
     "tuples_everywhere": ("ex04", [SETUP, COS_Q2,
         IK_2R.replace("out.append([", "out.append((").replace("np.arctan2(s2, c2)])", "np.arctan2(s2, c2)))")
         .replace("return out", "return tuple(out)"), IK_2R_ELBOW.replace("return q", "return tuple(q)")]),
-    "sympy_numbers": ("ex04", [SETUP, "import sympy as sp\n" + COS_Q2.replace(
-        "return (", "return sp.Float(").replace(") / (2 * A1 * A2)", ") / (2 * A1 * A2), 30)"),
-        IK_2R.replace("out.append([", "out.append(sp.Matrix([").replace("np.arctan2(s2, c2)])", "np.arctan2(s2, c2)]).T)"),
+    "sympy_numbers": ("ex04", [SETUP, "import sympy as sp\n"
+        "def cos_q2(x, y):\n    return sp.Float((x * x + y * y - A1 * A1 - A2 * A2) / (2 * A1 * A2), 30)",
+        IK_2R.replace("c2 = cos_q2(x, y)", "c2 = float(cos_q2(x, y))").replace("out.append([", "out.append(sp.Matrix([").replace("np.arctan2(s2, c2)])", "np.arctan2(s2, c2)]).T)"),
         IK_2R_ELBOW.replace("for q in ik_2r(x, y):", "for q in ik_2r(x, y):\n        q = [float(v) for v in q]")]),
     "unwrapped_angles": ("ex04", [SETUP, COS_Q2,
         IK_2R.replace("return out", "return [[q1 + 2 * np.pi, q2 - 4 * np.pi] for q1, q2 in out]"), IK_2R_ELBOW]),
