@@ -106,9 +106,11 @@ def test_zyz_and_puma_wrist_references_rebuild_the_rotation():
         assert len(case.expected) == (1 if "(singular)" in case.label else 2)
         for zyz in case.expected:
             assert np.allclose(matrix_from_zyz(zyz), case.args[0], atol=1e-9)
-        # dhlab's own conversion finds one of the grader's solutions
-        compare = compare_solution_set([True] * 3)
+        # dhlab's own conversion (psi = 0 at the singularity) is a member of the grader's family
+        compare = EXERCISES["ex07"].task("zyz_angles").compare
         assert compare([zyz_from_matrix(case.args[0])], case) is None or len(case.expected) == 2
+        if "(singular)" in case.label:
+            assert case.expected[0][0] == 0.0  # the representative: phi = 0, as the wrist solver's theta4 = 0
     puma = load_robot("puma560")
     for case in EXERCISES["ex07"].cases()["puma_wrist"]:
         R, q123 = case.args
