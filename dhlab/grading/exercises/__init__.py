@@ -1,4 +1,25 @@
-"""The course's graded exercises, one module per exercise notebook ``exercises/exNN_name.ipynb``."""
+"""The course's graded exercises, one module per exercise notebook ``exercises/exNN_name.ipynb``.
+
+Adding an exercise (the whole format is :class:`~dhlab.grading._exercise.Exercise` and
+:class:`~dhlab.grading._exercise.Task`):
+
+1. ``dhlab/grading/exercises/exNN_name.py`` defines the reference answers (the grader's own,
+   independent of the dhlab code the students may not use), one case generator per task
+   (``make_cases(rng) -> [Case(args, expected, label=, show=, hint=)]``) and
+   ``EXERCISE = Exercise(id="exNN", title=..., notebook="exNN_name", tasks=[Task(function,
+   points, summary, make_cases, compare, hint=)], dhlab_modules=ROBOT_MODULES)``;
+   ``dhlab_modules`` is the allow-list of dhlab modules the sandbox sees (leave out the
+   solver the exercise asks for), ``hidden_functions`` cuts single functions;
+2. the module is listed below;
+3. ``exercises/exNN_name.ipynb`` (cells tagged ``setup``, ``student``, ``check``; metadata
+   ``dhlab_exercise``) and ``exercises/solutions/exNN_name.ipynb``; ``dhlab release`` makes the
+   first from the second. ``tests/test_exercises.py`` then checks that the solution scores full
+   marks and the untouched notebook 0.
+
+Comparisons (``compare_array``, ``compare_scalar``, ``compare_solution_set`` with
+``residual=``/``family=``, ``compare_optional_solution``, ``compare_label``) live in
+:mod:`dhlab.grading._exercise`; they receive plain data (floats, lists, tuples, float64 arrays).
+"""
 
 from . import (ex01_transforms, ex02_dh_table, ex03_fk, ex04_planar_2r, ex05_scara, ex06_elbow_3r,
                ex07_spherical_wrist, ex08_quintic, ex09_classify)
