@@ -57,8 +57,8 @@ def register(subparsers):
     a.set_defaults(func=run_autograder)
 
     r = subparsers.add_parser("release", help="write the student notebooks without solution cells",
-                              description="Copy exercise notebooks, replacing the body of every cell tagged "
-                                          "`solution` by the stub `raise NotImplementedError()`, and dropping "
+                              description="Copy exercise notebooks, replacing the function bodies of every cell tagged "
+                                          "`student` or `solution` by the stub `raise NotImplementedError()`, and dropping "
                                           "outputs.")
     r.add_argument("folder", help="a folder of exercise notebooks, or one notebook")
     r.add_argument("-o", "--output", required=True, help="the folder to write the released notebooks to")

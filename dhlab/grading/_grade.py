@@ -51,6 +51,7 @@ class GradeReport:
         self.notebook, self.exercise, self.title = notebook, exercise, title
         self.tasks, self.problems, self.output_chars = tasks, problems, output_chars
         self.student, self.isolated, self.seed = student, isolated, seed
+        self.notes = []
         self.score = round(sum(t["score"] for t in tasks), 2)
         ex = EXERCISES.get(exercise) if exercise else None
         self.max_score = float(sum(t["points"] for t in tasks)) if tasks else (ex.max_score if ex else 0.0)
@@ -76,6 +77,7 @@ class GradeReport:
             head += f"  ({self.notebook})"
         lines = [head]
         lines += [f"  ! {p}" for p in self.problems]
+        lines += [f"  ({n})" for n in self.notes]
         if self.tasks:
             lines.append(self.table())
         for t in self.tasks:
@@ -252,7 +254,11 @@ def check(exercise: str, namespace: dict, case_timeout: float = 5.0):
     cases = ex.cases()
     records = []
     call_cases(namespace, _jobs(ex, cases), case_timeout, records.append)
-    return _report(ex, None, records, None, cases)
+    report = _report(ex, None, records, None, cases)
+    allowed = ", ".join(f"dhlab.{m}" for m in ex.dhlab_modules if m != "robots") or "none of dhlab"
+    report.notes.append(f"these are the practice cases, run in this kernel; the grader runs your saved notebook on "
+                        f"hidden cases in a sandbox that has only {allowed}")
+    return report
 
 
 def _unreadable(path, student, problem, exercise=None, isolated=None):

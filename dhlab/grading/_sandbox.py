@@ -339,6 +339,9 @@ def explain_exit(code, usage, isolated, records, limits, cgroup_oom=0, oom_befor
     own = sorted({r["event"] for r in records if isinstance(r.get("event"), str)})
     cpu = (usage.ru_utime + usage.ru_stime) if usage is not None else 0.0
     tail = " | ".join(stderr.strip().splitlines()[-3:])[:500]
+    if sig is None and not records and stderr.lstrip().startswith("bwrap:"):
+        return (f"the sandbox could not start (a problem of the grading machine, not of the notebook): {tail}",
+                None, False)
     if sig is None:
         return (f"the grading process ended early (exit code {code}): the notebook's code called exit() or "
                 "os._exit(), or crashed Python" + (f": {tail}" if tail else ""), None, False)

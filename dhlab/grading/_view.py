@@ -15,6 +15,7 @@ only) and a copy of the robot files when ``"robots"`` is allowed.
 from __future__ import annotations
 
 import ast
+import atexit
 import compileall
 import shutil
 import tempfile
@@ -36,6 +37,12 @@ def check(*args, **kwargs):
 
 _lock = threading.Lock()
 _views: dict = {}
+
+
+@atexit.register
+def _remove_views() -> None:
+    for root in _views.values():
+        shutil.rmtree(root, ignore_errors=True)
 
 
 def package_dir() -> Path:
