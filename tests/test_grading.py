@@ -365,3 +365,13 @@ def test_the_autograder_zip_runs_a_submission_into_gradescope_results(tmp_path):
     assert proc.returncode == 0, proc.stderr
     res = json.loads((root / "results" / "results.json").read_text())
     assert res["score"] == 10.0 and [t["score"] for t in res["tests"]] == [2.0, 6.0, 2.0]
+
+
+def test_an_exercise_written_with_the_old_disable_list_gets_an_allow_list():
+    from dhlab.grading._exercise import ROBOT_MODULES, Exercise
+
+    ex = Exercise("ex99", "t", "ex99_t", [], disable=("ik", "zyz"))
+    assert ex.dhlab_modules == ROBOT_MODULES and "ik" not in ex.dhlab_modules
+    assert ex.hidden_functions == ("transforms.zyz_from_matrix",)
+    assert Exercise("ex99", "t", "ex99_t", [], disable=("fk",)).dhlab_modules == ("transforms",)
+    assert Exercise("ex99", "t", "ex99_t", [], dhlab_modules=()).dhlab_modules == ()

@@ -91,17 +91,34 @@ class Exercise:
         ``"ik"``; ``"robots"`` for the robot files) that exist in the sandbox. Anything not
         listed, and always the grader's reference code, is absent there (see
         :mod:`dhlab.grading._view`). :data:`ROBOT_MODULES` is the usual set without any solver.
+        The default (None) is :data:`ROBOT_MODULES`.
     hidden_functions : tuple of str
         ``"module.function"`` cut out of an allowed module's copy (``"transforms.zyz_from_matrix"``).
+    disable : tuple of str
+        The first grader's list of forbidden parts (``"ik"``, ``"fk"``, ``"transforms"``,
+        ``"zyz"``, ...), still accepted for exercise modules written for it: it is turned into
+        ``dhlab_modules`` (the solvers were never on the allow-list).
     """
 
     id: str
     title: str
     notebook: str
     tasks: list
-    dhlab_modules: tuple = ()
+    dhlab_modules: tuple | None = None
     hidden_functions: tuple = ()
+    disable: tuple = ()
     _cases: dict = field(default_factory=dict, repr=False)
+
+    def __post_init__(self):
+        if self.dhlab_modules is None:
+            mods = list(ROBOT_MODULES)
+            if "fk" in self.disable:
+                mods = ["transforms"]
+            if "transforms" in self.disable:
+                mods = []
+            if "zyz" in self.disable:
+                self.hidden_functions = (*self.hidden_functions, "transforms.zyz_from_matrix")
+            self.dhlab_modules = tuple(mods)
 
     @property
     def max_score(self) -> float:
