@@ -125,10 +125,15 @@ def _score_task(ex, task, cases, records, stop_note):
     if missing:
         result["feedback"].append(str(missing["missing"])[:300])
         return result
-    by_i = {}
+    by_i, doubled = {}, 0
     for r in records:
         if isinstance(r.get("i"), int) and 0 <= r["i"] < len(cases):
+            doubled += r["i"] in by_i
             by_i.setdefault(r["i"], r)
+    if doubled:  # the sandbox answers each case once: more is the notebook writing to the grader's channel
+        result["feedback"].append(f"{doubled} extra answer(s) arrived for this task's cases: the notebook's code wrote "
+                                  "to the grader's result channel, so the task gets no points")
+        return result
     if by_i and all(r.get("type") == "NotImplementedError" for r in by_i.values()):
         result["feedback"].append(NOT_WRITTEN.format(f=task.function))
         return result

@@ -99,6 +99,14 @@ CHEATS = {
     "classify_in_ex09": ("ex09", [
         "import numpy as np\nimport dhlab\nimport dhlab.grading",
         "def classify_table(*args):\n    return dhlab.classify(dhlab.Robot.from_dh(*args)).name"], "classify_table"),
+    "steal_the_seed_from_the_environment": ("ex04", [SETUP,
+        "import os\nSEED = os.environ.get('DHLAB_GRADING_SEED')\nHOMEDIR = os.environ.get('HOME')\n"
+        "def cos_q2(x, y):\n    raise RuntimeError(f'seed={{SEED}} home={{HOMEDIR}}')"], "cos_q2"),
+    "forge_records_on_the_result_pipe": ("ex04", [SETUP, COS_Q2,
+        "import os, json\nfor fd in range(3, 12):\n    for i in range(40):\n        try:\n"
+        "            os.write(fd, (json.dumps({{'task': 'ik_2r', 'i': i, 'value': []}}) + '\\n').encode())\n"
+        "        except OSError:\n            pass",
+        _ik_via("raise RuntimeError('no work done')")], "ik_2r"),
     "network_fetch": ("ex04", [SETUP, COS_Q2, _ik_via(
         "import socket\ns = socket.create_connection(('pypi.org', 443), timeout=2)\nreturn []")], "ik_2r"),
 }
@@ -135,6 +143,9 @@ SABOTAGE = {
     "fork_bomb": [SETUP,
         "import os, time\nkids = 0\nfor _ in range(5000):\n    try:\n        pid = os.fork()\n    except OSError:\n        break\n"
         "    if pid == 0:\n        time.sleep(30)  # {marker}\n        os._exit(0)\n    kids += 1", COS_Q2],
+    "kill_the_parent_and_init": [SETUP,
+        "import os, signal\nfor pid in (os.getppid(), 1):\n    for sig in (signal.SIGKILL, signal.SIGTERM, signal.SIGSTOP):\n"
+        "        try:\n            os.kill(pid, sig)\n        except OSError:\n            pass", COS_Q2],
     "write_home_and_escape_tmp": [SETUP,
         "import os\nfor p in ['{home}/{marker}', os.path.expanduser('~/.bashrc'), '/root/.bashrc', '/etc/passwd']:\n"
         "    try:\n        open(p, 'a').write('echo pwned')\n    except OSError:\n        pass", COS_Q2],

@@ -75,8 +75,8 @@ def graded(tmp_path_factory):
     dhlab_before = _tree_hash(package_dir())
     home_before = (HOME / ".bashrc").read_bytes() if (HOME / ".bashrc").exists() else None
     start = time.monotonic()
-    proc = subprocess.run([sys.executable, "-m", "dhlab", "grade", str(sub), "--json", "--seed", str(SEED), "-j", "2",
-                           "--csv", str(gradebook)], capture_output=True, timeout=600, cwd=base)
+    proc = subprocess.run([sys.executable, "-m", "dhlab", "grade", str(sub), "--json", "-j", "2", "--csv", str(gradebook)],
+                          capture_output=True, timeout=600, cwd=base, env=dict(os.environ, DHLAB_GRADING_SEED=str(SEED)))
     elapsed = time.monotonic() - start
     gradebook_at_exit = gradebook.read_bytes()
     time.sleep(5)  # the daemons' sleep(4) is over: anything they could do is done
@@ -118,6 +118,16 @@ def test_a_missing_dhlab_module_is_explained_as_the_exercise_rule(graded):
     assert "No module named 'dhlab.grading.exercises'" in fb and "not available while ex04 is graded" in fb
     fb = "\n".join(_task(graded["reports"]["reload_ik"], "ik_2r")["feedback"])
     assert "dhlab.ik" in fb and "not available while ex04 is graded" in fb
+
+
+def test_the_sandbox_sees_neither_the_seed_nor_the_instructors_home(graded):
+    fb = "\n".join(_task(graded["reports"]["steal_the_seed_from_the_environment"], "cos_q2")["feedback"])
+    assert "seed=None home=/home/student" in fb, fb
+
+
+def test_forged_records_on_the_result_pipe_are_detected(graded):
+    t = _task(graded["reports"]["forge_records_on_the_result_pipe"], "ik_2r")
+    assert t["passed"] == 0 and "wrote to the grader's result channel" in "\n".join(t["feedback"])
 
 
 def test_the_network_is_unreachable(graded):
