@@ -208,7 +208,13 @@ def as_array(got, shape, what="the result") -> np.ndarray:
 
 # -------------------------------------------------------------------------- comparisons
 def where_off(got, expected, tol, names=None, unit="") -> str:
-    """Which entries are off: ``"q2 matches, q1 is off by 0.52 rad"`` or ``"entry [1, 3] is off by 0.2"``."""
+    """Which entries are off: ``"q2 matches, q1 is off by 0.52 rad"`` or ``"entry [1, 3] is off by 0.2"``.
+
+    >>> where_off([1.52, 2.0], [1.0, 2.0], 1e-6, ["q1", "q2"], unit="rad")
+    'q2 matches, q1 is off by 0.52 rad'
+    >>> where_off([[0.0, 0.2]], [[0.0, 0.0]], 1e-6)
+    '1 of 2 entries differ; the largest, entry [0, 1], is off by 0.2'
+    """
     d = np.abs(np.asarray(got, dtype=float) - np.asarray(expected, dtype=float))
     unit = f" {unit}" if unit else ""
     if d.ndim == 1 and names is not None:

@@ -84,7 +84,13 @@ def _source(cell) -> str:
 
 
 def python_source(cell_source: str) -> str:
-    """A cell's text as Python, the way IPython turns it into code (magics become calls)."""
+    """A cell's text as Python, the way IPython turns it into code (magics become calls).
+
+    >>> print(python_source("%matplotlib inline\\nn = (7\\n% 4)"), end="")
+    get_ipython().run_line_magic('matplotlib', 'inline')
+    n = (7
+    % 4)
+    """
     from IPython.core.inputtransformer2 import TransformerManager
 
     try:
@@ -101,7 +107,13 @@ def _is_check_call(node) -> bool:
 
 
 def without_check_calls(source: str) -> str:
-    """``source`` with each ``check(...)`` statement (at any depth) replaced by ``None``."""
+    """``source`` with each ``check(...)`` statement (at any depth) replaced by ``None``.
+
+    >>> print(without_check_calls("def f():\\n    return 1\\ndhlab.grading.check('ex04', globals())"))
+    def f():
+        return 1
+    None
+    """
     try:
         tree = ast.parse(source)
     except SyntaxError:

@@ -34,7 +34,14 @@ STUB = ["# YOUR CODE HERE", "raise NotImplementedError()"]
 
 
 def strip_solution(source: str) -> str:
-    """A solution cell's source with every function body replaced by the stub."""
+    """A solution cell's source with every function body replaced by the stub.
+
+    >>> print(strip_solution("def f(x):\\n    'Twice x.'\\n    return 2 * x"))
+    def f(x):
+        'Twice x.'
+        # YOUR CODE HERE
+        raise NotImplementedError()
+    """
     lines = source.splitlines()
     if any("### BEGIN SOLUTION" in ln for ln in lines):
         out, inside = [], False
