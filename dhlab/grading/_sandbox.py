@@ -169,6 +169,18 @@ class _Cgroups:
             return
         name = f"dhlab-grade-{uuid.uuid4().hex[:12]}"
         base = Path("/sys/fs/cgroup")
+        if (base / "cgroup.controllers").exists():  # cgroup v2: one group with both controllers
+            d = base / name
+            try:
+                d.mkdir()
+                (d / "pids.max").write_text(str(limits.processes))
+                (d / "memory.max").write_text(str(limits.memory_mb * 2**20))
+                self.dirs.append(d)
+                self.procs.append(str(d / "cgroup.procs"))
+            except OSError:
+                if d.is_dir() and not self.dirs:
+                    d.rmdir()
+            return
         wanted = {"pids": ("pids.max", str(limits.processes)),
                   "memory": ("memory.limit_in_bytes", str(limits.memory_mb * 2**20))}
         for ctl, (knob, value) in wanted.items():
@@ -191,11 +203,11 @@ class _Cgroups:
 
     def memory_oom_kills(self) -> int:
         for d in self.dirs:
-            f = d / "memory.oom_control"
-            if f.exists():
-                for line in f.read_text().splitlines():
-                    if line.startswith("oom_kill "):
-                        return int(line.split()[1])
+            for f in (d / "memory.oom_control", d / "memory.events"):  # v1, v2
+                if f.exists():
+                    for line in f.read_text().splitlines():
+                        if line.startswith("oom_kill "):
+                            return int(line.split()[1])
         return 0
 
     def remove(self) -> None:
