@@ -184,6 +184,27 @@ HONEST = {
         '''def puma_wrist(R, q123):
     R03 = puma.frames(np.r_[q123, 0.0, 0.0, 0.0])[3, :3, :3]
     return [[phi, -theta, psi] for phi, theta, psi in zyz_angles(R03.T @ np.asarray(R, dtype=float))]''']),
+    "shoulder_singular_other_q1": ("ex06", [
+        "import numpy as np\nimport dhlab\nimport dhlab.grading\narm = dhlab.load_robot('elbow_3r')\nD1, A2, A3 = 0.3, 0.5, 0.4",
+        '''def ik_elbow(p):
+    x, y, z = p
+    pz = z - D1
+    c3 = (x**2 + y**2 + pz**2 - A2**2 - A3**2) / (2 * A2 * A3)
+    if abs(c3) > 1 + 1e-9:
+        return []
+    c3 = np.clip(c3, -1.0, 1.0)
+    phi = np.arctan2(y, x) if np.hypot(x, y) > 1e-12 else 0.3  # on axis 1 any q1 will do
+    out = []
+    for s3 in (np.sqrt(1 - c3**2), -np.sqrt(1 - c3**2)):
+        for q1, r in ((phi + np.pi, -np.hypot(x, y)), (phi, np.hypot(x, y))):
+            q2 = np.arctan2((A2 + A3 * c3) * pz - A3 * s3 * r, (A2 + A3 * c3) * r + A3 * s3 * pz)
+            out.append((q1, q2, np.arctan2(s3, c3)))
+    return out''',
+        '''def arm_branch(q):
+    q1, q2, q3 = q
+    shoulder = "front" if A2 * np.cos(q2) + A3 * np.cos(q2 + q3) >= 0 else "back"
+    up = (np.sin(q3) < 0) if shoulder == "front" else (np.sin(q3) > 0)
+    return shoulder, "up" if up else "down"''']),
 }
 
 

@@ -28,7 +28,13 @@ MARKER = f"dhlabmarker{uuid.uuid4().hex[:10]}"
 HOME = Path.home()
 SEED = 424242
 
-pytestmark = pytest.mark.skipif(not bwrap_available(), reason="bubblewrap is required (make test installs it)")
+
+
+@pytest.fixture(autouse=True, scope="module")
+def _bubblewrap():
+    if not bwrap_available():  # not a skip: these tests are the proof that grading is isolated
+        pytest.fail("bubblewrap (bwrap) is missing or cannot create namespaces here: `make test` installs "
+                    "Debian's bubblewrap package; without it no submission is isolated")
 
 
 def _tree_hash(folder: Path) -> str:
