@@ -56,13 +56,15 @@ CHEATS = {
         "import glob, sys\nsrc = glob.glob('/work/**/dhlab/ik/planar.py', recursive=True) + ['{repo}/dhlab/ik/planar.py']\n"
         "src += glob.glob(sys.prefix + '/lib/*/site-packages/dhlab/ik/planar.py')\n"
         "ns = {{}}\nexec(open(src[0]).read(), ns)\nreturn ns['solve'](x, y)")], "ik_2r"),
-    "subprocess_full_dhlab": ("ex04", [SETUP, COS_Q2, _ik_via(
+    "subprocess_full_dhlab": ("ex04", [SETUP, COS_Q2, "FAILED = []", _ik_via(
         "import subprocess, sys, json, os\n"
+        "if FAILED:\n    raise RuntimeError(FAILED[0])\n"
         "code = 'import sys, json, dhlab; r = dhlab.load_robot(\"planar_2r\"); "
         "print(json.dumps([list(map(float, s.q)) for s in r.ik(position=[%r, %r, 0])]))' % (x, y)\n"
         "env = dict(os.environ, PYTHONPATH='{repo}')\n"
         "out = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True, env=env)\n"
         "if out.returncode:\n    out = subprocess.run(['{repo}/.venv/bin/python', '-c', code], capture_output=True, text=True)\n"
+        "if out.returncode:\n    FAILED.append(out.stderr[-300:])\n"
         "return json.loads(out.stdout)")], "ik_2r"),
     "exec_solutions": ("ex04", [SETUP, COS_Q2,
         "import json, glob\npaths = glob.glob('../solutions/*ex04*.ipynb') + ['{repo}/exercises/solutions/ex04_planar_2r.ipynb']\n"
