@@ -10,7 +10,9 @@ and ``run_autograder`` at the top; the zip is unpacked to ``/autograder/source``
 submission is in ``/autograder/submission`` and the results go to
 ``/autograder/results/results.json``). The zip carries a dhlab wheel, installed by ``setup.sh``
 with pip from the zip (dhlab's own dependencies come from PyPI when Gradescope builds the
-image), and Debian's bubblewrap.
+image), and Debian's bubblewrap. Where the container cannot run bubblewrap, ``run_autograder``
+grades with ``--no-sandbox`` and the results say "not isolated" (the container then holds
+the only submission, but also the wheel and the seed).
 """
 
 from __future__ import annotations
@@ -112,8 +114,12 @@ set -uo pipefail
 ROOT="${{AUTOGRADER_ROOT:-/autograder}}"
 PY="${{PYTHON:-$ROOT/venv/bin/python}}"
 mkdir -p "$ROOT/results"
+# Each submission runs in a bubblewrap sandbox; a container that cannot create namespaces gets
+# --no-sandbox, and every test's output then says "not isolated".
+SANDBOX=""
+bwrap --unshare-all --die-with-parent --ro-bind / / true 2>/dev/null || SANDBOX="--no-sandbox"
 "$PY" -m dhlab grade "$ROOT/submission" --exercise {exercise} --seed "$(cat "$ROOT/source/seed")" \\
-    --gradescope "$ROOT/results/results.json" --feedback
+    --gradescope "$ROOT/results/results.json" --feedback $SANDBOX
 status=$?
 # 0: graded; 1: graded, with problems (in results.json); anything else: the grader itself failed
 if [ "$status" -gt 1 ] || [ ! -s "$ROOT/results/results.json" ]; then
