@@ -70,7 +70,7 @@ class Task:
 
 
 #: The dhlab modules every exercise that uses robots may show to the student's code.
-ROBOT_MODULES = ("transforms", "dh", "robot", "robot_file", "robots", "symbolic")
+ROBOT_MODULES = ("transforms", "units", "dh", "robot", "robot_file", "robots", "symbolic")
 
 
 @dataclass
