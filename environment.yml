@@ -13,6 +13,7 @@ dependencies:
   - ipywidgets>=8.1
   - pybullet>=3.2.6
   - meshcat-python>=0.3.2
+  - anywidget>=0.9
   - pyyaml>=6.0
   - jupyterlab>=4.0
   - pytest>=8.0

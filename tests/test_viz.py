@@ -36,7 +36,8 @@ def close_figures():
 
 # ------------------------------------------------------------------ import weight
 def test_import_dhlab_viz_does_not_import_matplotlib_or_meshcat():
-    code = "import sys, dhlab, dhlab.viz; print(sorted(m for m in ('matplotlib', 'meshcat', 'ipywidgets') if m in sys.modules))"
+    code = ("import sys, dhlab, dhlab.viz; "
+            "print(sorted(m for m in ('matplotlib', 'meshcat', 'ipywidgets', 'anywidget') if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "[]"
 
@@ -188,10 +189,23 @@ def test_configure_overrides_auto_and_rejects_unknown_modes():
     try:
         _display.configure("static")
         assert _display.display_mode({}) == "static"
-        with pytest.raises(ValueError, match="'auto', 'iframe', 'static'"):
+        with pytest.raises(ValueError, match="'auto', 'widget', 'iframe', 'static'"):
             _display.configure("inline")
     finally:
         _display.configure("auto")
+
+
+@pytest.mark.parametrize("env, kernel, mode", [({}, True, "widget"), ({"JUPYTERHUB_USER": "a"}, True, "widget"),
+                                               ({"BINDER_SERVICE_HOST": "x"}, True, "widget"),
+                                               ({"JUPYTERHUB_USER": "a"}, False, "static"), ({}, False, "iframe"),
+                                               ({"DHLAB_VIZ_MODE": "static"}, True, "static"),
+                                               ({"DHLAB_VIZ_MODE": "widget"}, False, "widget")])
+def test_display_mode_auto_is_the_comm_widget_inside_a_kernel(env, kernel, mode):
+    assert _display.display_mode(env, kernel=kernel) == mode
+
+
+def test_pytest_is_not_a_jupyter_kernel():
+    assert _display.in_jupyter_kernel() is False
 
 
 def test_as_matrix_gives_float64_arrays():
@@ -330,6 +344,170 @@ def test_view_animate_resamples_a_trajectory(fake_vis):
     assert len(clips["/meshcat/dhlab/frame_4"].tracks["position"].frames) == 21
     assert any("scale" in c.tracks for c in clips.values())
     assert np.allclose(view.q, Traj.q[-1])
+
+
+# -------------------------------------------------- widget mode (the comm channel)
+def _decode(buffers):
+    import umsgpack
+
+    return [umsgpack.unpackb(bytes(b)) for b in buffers]
+
+
+class SentMessages(list):
+    """Stands in for the comm: records what a widget would send to the browser."""
+
+    def __call__(self, content, buffers=None):
+        self.append((content, list(buffers or [])))
+
+
+@pytest.fixture
+def widget_view(monkeypatch):
+    """A View in "widget" mode whose widget's comm messages are recorded; no server may start."""
+    from dhlab.viz import View
+
+    def no_server():
+        raise AssertionError("widget mode must not start a meshcat server")
+
+    monkeypatch.setattr(_meshcat_server, "start_server", no_server)
+    _display.configure("widget")
+    try:
+        def make(robot, **kw):
+            view = View(robot, **kw)
+            view._widget.send = view.sent = SentMessages()
+            return view
+        yield make
+    finally:
+        _display.configure("auto")
+
+
+def test_widget_view_show_sends_one_message_of_frame_transforms(widget_view):
+    robot = dhlab.load_robot("stanford_arm")  # has a prismatic joint (a slide scale)
+    view = widget_view(robot)
+    assert view.mode == "widget" and view.url is None and view.widget() is view._widget
+    q = random_q(robot, np.random.default_rng(7))
+    view.show(q)
+    assert len(view.sent) == 1, "one show(q) must be one comm message"
+    content, buffers = view.sent[0]
+    assert content == {"type": "commands"}
+    cmds = _decode(buffers)
+    assert {c["type"] for c in cmds} == {"set_transform"}
+    F = robot.frames(q)
+    by_path = {c["path"]: np.array(c["matrix"]).reshape(4, 4).T for c in cmds}  # column-major, as meshcat sends
+    for i in range(1, robot.n + 1):
+        assert np.allclose(by_path[f"/meshcat/dhlab/frame_{i}"], F[i], atol=1e-12)
+    k = int(np.flatnonzero(robot.is_prismatic)[0])
+    slide = [M for p, M in by_path.items() if p.endswith(f"d_{k + 1}")]
+    assert len(slide) == 1 and slide[0][2, 2] == pytest.approx(robot.d[k] + q[k])
+
+
+def test_widget_view_replays_the_whole_scene_to_a_view_that_asks(widget_view):
+    robot = dhlab.load_robot("planar_2r")
+    view = widget_view(robot, q=[0.3, -0.4])
+    view.set_target([1.0, 0.5, 0.0])
+    window = view.vis.window
+    window._on_msg(view._widget, {"type": "ready", "id": "v1"}, [])
+    content, buffers = view.sent[-1]
+    assert content == {"type": "commands", "to": "v1"}
+    cmds = _decode(buffers)
+    kinds = [c["type"] for c in cmds]
+    assert kinds.count("set_object") >= 2 * robot.n  # links and joints
+    # the latest transform of each frame is the pose of the last show()
+    F = robot.frames([0.3, -0.4])
+    last = {c["path"]: c["matrix"] for c in cmds if c["type"] == "set_transform"}
+    for i in range(robot.n + 1):
+        assert np.allclose(np.array(last[f"/meshcat/dhlab/frame_{i}"]).reshape(4, 4).T, F[i])
+    assert "/meshcat/dhlab/target" in last
+    # an object comes before the properties and transform of its node (a parent before its child)
+    paths = [c["path"] for c in cmds]
+    tri = paths.index("/meshcat/dhlab/frame_1/triad")
+    assert all(not p.startswith("/meshcat/dhlab/frame_1/triad/") for p in paths[:tri])
+
+
+def test_comm_window_keeps_the_latest_command_per_node_and_forgets_deleted_ones():
+    import meshcat
+    import meshcat.geometry as g
+
+    from dhlab.viz._meshcat_widget import CommWindow
+
+    class FakeWidget:
+        sent = SentMessages()
+
+        def on_msg(self, callback):
+            self.callback = callback
+
+        def send(self, content, buffers=None):
+            self.sent(content, buffers)
+
+    widget = FakeWidget()
+    window = CommWindow(widget)
+    vis = meshcat.Visualizer(window=window)
+    box = g.Box([1, 1, 1])
+    vis["a/b"].set_object(box)
+    vis["a/b"].set_object(box)  # a new Mesh (new uuid) of the same box: it replaces the first
+    vis["a/b"].set_property("visible", False)
+    vis["a/b"].set_property("visible", True)
+    for k in range(3):
+        T = np.eye(4)
+        T[0, 3] = k
+        vis["a/b"].set_transform(T)
+    assert len(widget.sent) == 7  # one message per command outside a batch
+    mesh = g.Mesh(g.Sphere(0.1))
+    vis["a/e"].set_object(mesh)
+    vis["a/e"].set_object(mesh)  # the very same object (same uuid): nothing new to send
+    assert len(widget.sent) == 8
+    vis["a/e"].delete()
+    cmds = _decode(window.commands())
+    assert [c["type"] for c in cmds] == ["set_object", "set_property", "set_transform"]
+    assert cmds[1]["value"] is True and cmds[2]["matrix"][12] == 2.0
+    with window.batch():
+        vis["a/c"].set_transform(np.eye(4))
+        with window.batch():  # nested: still one message, sent by the outer block
+            vis["a/d"].set_transform(np.eye(4))
+        assert len(widget.sent) == 8  # nothing sent inside the block
+    assert len(widget.sent) == 9 and [c["path"] for c in _decode(widget.sent[-1][1])] == ["/meshcat/a/c", "/meshcat/a/d"]
+    widget.callback(widget, {"type": "ready", "id": "x"}, [])
+    assert widget.sent[-1][0]["to"] == "x" and len(widget.sent[-1][1]) == 5
+    vis["a"].delete()
+    assert window.commands() == []
+
+
+def test_widget_view_saves_a_self_contained_page_without_a_server(widget_view, tmp_path):
+    import base64
+    import re
+
+    import umsgpack
+
+    robot = dhlab.load_robot("puma560")
+    view = widget_view(robot, q=robot.configurations["qn"])
+    page = view.save_html(tmp_path / "puma.html").read_text()
+    assert "new MeshCat.Viewer" in page and len(page) > 500_000
+    assert 'src="http' not in page and "src='http" not in page
+    blobs = re.findall(r'"([A-Za-z0-9+/=]{40,})"', page.split("new MeshCat.Viewer", 1)[1])
+    cmds = [umsgpack.unpackb(base64.b64decode(b)) for b in blobs]
+    assert len(cmds) == len(view.vis.window.commands())
+    F = robot.frames(robot.configurations["qn"])
+    last = {c["path"]: c["matrix"] for c in cmds if c["type"] == "set_transform"}
+    assert np.allclose(np.array(last[f"/meshcat/dhlab/frame_{robot.n}"]).reshape(4, 4).T, F[-1])
+
+
+def test_widget_view_displays_as_the_widget_with_a_note_for_pages_without_a_kernel(widget_view):
+    view = widget_view(dhlab.load_robot("planar_2r"))
+    data, _ = view._repr_mimebundle_()
+    assert data["application/vnd.jupyter.widget-view+json"]["model_id"] == view.widget().model_id
+    assert "running kernel" in data["text/html"] and "save_html" in data["text/html"]
+    assert view._repr_html_() is None
+    assert "in a notebook widget" in repr(view)
+    assert view._widget.height == view.height
+    assert len(view._widget._bundle) > 500_000 and "MeshCat" in view._widget._bundle[:2000]
+
+
+def test_widget_view_animates_through_the_comm(widget_view):
+    robot = dhlab.load_robot("planar_2r")
+    view = widget_view(robot)
+    view.animate(np.linspace([0, 0], [1, 1], 10), fps=10)
+    cmds = _decode(view.sent[-1][1])
+    assert [c["type"] for c in cmds] == ["set_animation"]
+    assert any(a["path"].endswith("frame_2") for a in cmds[0]["animations"])
 
 
 # ------------------------------------------------------------- the real server

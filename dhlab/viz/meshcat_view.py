@@ -12,12 +12,16 @@ modified DH; see :mod:`dhlab.viz._geometry`). ``show(q)`` then sends only the n 
 transforms :math:`{}^0T_i(q)` (plus one scale for each prismatic joint's sliding segment),
 so it follows a slider drag (see ``benchmarks/bench_view.py``).
 
-There is one meshcat scene per kernel (one server, see :mod:`dhlab.viz._meshcat_server`);
-a new View replaces the robot drawn by the previous one.
+Where the scene lives depends on the display mode (:func:`dhlab.viz.configure`). In a Jupyter
+kernel each View is a widget with a scene of its own, fed over the comm channel
+(:mod:`dhlab.viz._meshcat_widget`). Outside one (``"iframe"``, ``"static"``) there is one
+meshcat scene per kernel (one server, see :mod:`dhlab.viz._meshcat_server`), and a new View
+replaces the robot drawn by the previous one.
 """
 
 from __future__ import annotations
 
+import contextlib
 import html
 import logging
 from pathlib import Path
@@ -85,10 +89,17 @@ class View:
         self.robot = robot
         self.height = int(height)
         self.scale = L = robot_scale(robot)
-        self.vis = visualizer()
+        self._widget = None
+        self._live = _display.display_mode()
+        if self._live == "widget":
+            from . import _meshcat_widget
+
+            self.vis, self._widget = _meshcat_widget.visualizer(self.height)
+        else:
+            self.vis = visualizer()
+        self._batch = getattr(getattr(self.vis, "window", None), "batch", contextlib.nullcontext)
         self.root = self.vis["dhlab"]
         self.root.delete()
-        self._widget = None
         self._frames_visible = bool(frames)
         n = robot.n
         self._frame_nodes = [self.root[f"frame_{i}"] for i in range(n + 1)]
@@ -166,14 +177,15 @@ class View:
         q = self.robot.check_q(q)
         F = self.robot.frames(q)
         nodes = self._frame_nodes
-        for i in range(1, len(nodes)):
-            nodes[i].set_transform(as_matrix(F[i]))
-        if self.q is None:
-            nodes[0].set_transform(as_matrix(F[0]))
-        if self._has_tool:
-            self._tool_node.set_transform(as_matrix(F[-1] @ self.robot.tool))
-        for node, _, i in self._slides:
-            node.set_transform(_slide_scale(self.robot.d[i] + q[i]))
+        with self._batch():  # widget mode: the whole update travels as one comm message
+            for i in range(1, len(nodes)):
+                nodes[i].set_transform(as_matrix(F[i]))
+            if self.q is None:
+                nodes[0].set_transform(as_matrix(F[0]))
+            if self._has_tool:
+                self._tool_node.set_transform(as_matrix(F[-1] @ self.robot.tool))
+            for node, _, i in self._slides:
+                node.set_transform(_slide_scale(self.robot.d[i] + q[i]))
         self.q = q
         if self._widget is not None and self.mode == "static":
             self._widget.value = self._html()
@@ -256,14 +268,21 @@ class View:
 
     # ---------------------------------------------------------------- display
     @property
-    def url(self) -> str:
-        """The live viewer's address (on 127.0.0.1 of the kernel's machine)."""
-        return self.vis.url()
+    def url(self) -> str | None:
+        """The live viewer's address (on 127.0.0.1 of the kernel's machine); None for a widget View."""
+        return None if self._live == "widget" else self.vis.url()
 
     @property
     def mode(self) -> str:
-        """``"iframe"`` or ``"static"``, see :func:`dhlab.viz.configure`."""
-        return _display.display_mode()
+        """``"widget"``, ``"iframe"`` or ``"static"``, see :func:`dhlab.viz.configure`.
+
+        A widget View stays a widget; a server View follows the mode between ``"iframe"``
+        and ``"static"``.
+        """
+        if self._live == "widget":
+            return "widget"
+        mode = _display.display_mode()
+        return "iframe" if mode == "widget" else mode
 
     def static_html(self) -> str:
         """The scene as a self-contained HTML page (meshcat's JS bundle inlined, about 1 MB)."""
@@ -287,10 +306,18 @@ class View:
                 f'overflow: hidden; resize: vertical">{frame}</div>')
 
     def _repr_html_(self):
-        return self._html()
+        return None if self.mode == "widget" else self._html()
+
+    def _repr_mimebundle_(self, **kwargs):
+        if self.mode == "widget":
+            return self._widget._repr_mimebundle_(**kwargs)
+        return {"text/html": self._html(), "text/plain": repr(self)}
 
     def widget(self):
-        """The view as an ipywidgets HTML widget (one per View), to put in a panel."""
+        """The view as a widget (one per View), to put in a panel.
+
+        The live meshcat widget in ``"widget"`` mode, else an ipywidgets HTML holding the IFrame.
+        """
         if self._widget is None:
             import ipywidgets
 
@@ -298,4 +325,5 @@ class View:
         return self._widget
 
     def __repr__(self):
-        return f"<View of {self.robot.name!r} at {self.url}>"
+        where = "in a notebook widget" if self._live == "widget" else f"at {self.url}"
+        return f"<View of {self.robot.name!r} {where}>"

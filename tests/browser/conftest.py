@@ -1,4 +1,5 @@
-"""JupyterLab on 127.0.0.1 with a token, and Debian's headless Chromium driven by playwright.
+"""JupyterLab on 127.0.0.1 with a token (at the root, or under a hub's path prefix), and
+Debian's headless Chromium driven by playwright.
 
 Never ``playwright install``: it downloads a browser and fails here. ``make test`` installs
 Debian's ``chromium`` with apt when it is missing; only when that was impossible do these
@@ -54,10 +55,8 @@ def _free_port():
         return s.getsockname()[1]
 
 
-@pytest.fixture(scope="session")
-def jupyter_lab(tmp_path_factory, chromium_path):
-    """A JupyterLab server on 127.0.0.1 with a token; yields (base_url, token, root_dir)."""
-    base = tmp_path_factory.mktemp("lab")
+def _start_lab(base, base_url="/", env_extra=None):
+    """Start JupyterLab on 127.0.0.1 under ``base_url``; returns (process, url, token, root, log)."""
     root, settings = base / "root", base / "settings"
     root.mkdir()
     tracker = settings / "@jupyterlab" / "notebook-extension" / "tracker.jupyterlab-settings"
@@ -68,17 +67,19 @@ def jupyter_lab(tmp_path_factory, chromium_path):
     notes.write_text(json.dumps({"fetchNews": "false", "checkForUpdates": False}))
     port, token = _free_port(), secrets.token_hex(16)
     env = dict(os.environ, JUPYTER_CONFIG_DIR=str(base / "config"), JUPYTER_RUNTIME_DIR=str(base / "runtime"),
-               IPYTHONDIR=str(base / "ipython"), MPLBACKEND="module://matplotlib_inline.backend_inline",
-               DHLAB_VIZ_MODE="iframe")
+               IPYTHONDIR=str(base / "ipython"), MPLBACKEND="module://matplotlib_inline.backend_inline")
+    env.pop("DHLAB_VIZ_MODE", None)
+    env.update(env_extra or {})
     cmd = [sys.executable, "-m", "jupyter", "lab", "--no-browser", "--ip=127.0.0.1", f"--port={port}",
            f"--IdentityProvider.token={token}", f"--ServerApp.root_dir={root}",
+           f"--ServerApp.base_url={base_url}",
            f"--LabApp.user_settings_dir={settings}", f"--LabApp.workspaces_dir={base / 'workspaces'}",
            "--LabApp.expose_app_in_browser=True"]
     if os.geteuid() == 0:
         cmd.append("--allow-root")
     log = open(base / "jupyter.log", "wb")
     proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=env, cwd=root)
-    url = f"http://127.0.0.1:{port}"
+    url = f"http://127.0.0.1:{port}{base_url.rstrip('/')}"
     deadline = time.monotonic() + 60
     while True:
         try:
@@ -91,7 +92,10 @@ def jupyter_lab(tmp_path_factory, chromium_path):
             proc.kill()
             pytest.fail("JupyterLab did not start:\n" + (base / "jupyter.log").read_text()[-3000:])
         time.sleep(0.3)
-    yield url, token, root
+    return proc, url, token, root, log
+
+
+def _stop_lab(proc, log):
     proc.terminate()
     try:
         proc.wait(timeout=15)
@@ -99,6 +103,29 @@ def jupyter_lab(tmp_path_factory, chromium_path):
         proc.kill()
         proc.wait()
     log.close()
+
+
+@pytest.fixture(scope="session")
+def jupyter_lab(tmp_path_factory, chromium_path):
+    """A JupyterLab server on 127.0.0.1 with a token, Views as IFrames to the kernel's meshcat
+    server (the local-laptop mode); yields (url, token, root_dir)."""
+    proc, url, token, root, log = _start_lab(tmp_path_factory.mktemp("lab"), env_extra={"DHLAB_VIZ_MODE": "iframe"})
+    yield url, token, root
+    _stop_lab(proc, log)
+
+
+HUB_BASE_URL = "/user/student/"
+
+
+@pytest.fixture(scope="session")
+def hub_lab(tmp_path_factory, chromium_path):
+    """JupyterLab as a JupyterHub serves it: under the path prefix ``/user/student/``, the kernel
+    told it runs on a hub, and Views left in their default (auto) mode; yields (url, token, root_dir).
+    """
+    proc, url, token, root, log = _start_lab(tmp_path_factory.mktemp("hub"), base_url=HUB_BASE_URL,
+                                             env_extra={"JUPYTERHUB_USER": "student"})
+    yield url, token, root
+    _stop_lab(proc, log)
 
 
 @pytest.fixture(scope="session")

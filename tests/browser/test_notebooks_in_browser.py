@@ -2,7 +2,10 @@
 
 For every notebook: run all cells, then no cell shows an error. For the viz demo also: the
 sliders render, the meshcat canvas is not blank, moving a joint slider changes the canvas,
-and the IK panel lists solutions. Screenshots go to ``artifacts/browser/``.
+and the IK panel lists solutions. Twice: on a JupyterLab at the root with the kernel's meshcat
+server in an IFrame, and on a JupyterLab under a hub's path prefix (``/user/student/``), where
+the view is the widget fed over the comm channel (no port, no IFrame). Screenshots go to
+``artifacts/browser/``.
 """
 
 from __future__ import annotations
@@ -70,11 +73,53 @@ def _errors(page):
 def _canvas_shot(page, frame_el, name):
     frame_el.scroll_into_view_if_needed()  # Chromium stops painting an off-screen iframe
     page.wait_for_timeout(1200)
-    canvas = frame_el.content_frame.locator("canvas").first
+    inside = frame_el.content_frame if frame_el.evaluate("e => e.tagName") == "IFRAME" else frame_el
+    canvas = inside.locator("canvas").first
     canvas.wait_for(state="visible", timeout=20_000)
     png = canvas.screenshot()  # the canvas itself, not the frame's border
     (ARTIFACTS / name).write_bytes(png)
     return _pixels(png)
+
+
+def _close(page):
+    """Shut the kernel down (its meshcat server goes with it) and close the tab, so the next
+    notebook opens alone."""
+    page.evaluate("""async () => {
+        const app = window.jupyterapp;
+        if (!app) return;
+        const w = app.shell.currentWidget;
+        if (w && w.sessionContext) await w.sessionContext.shutdown();
+        await app.commands.execute('application:close-all');
+    }""")
+    page.close()
+
+
+def test_live_view_moves_with_the_slider_under_a_hub_path_prefix(hub_lab, browser_context):
+    """On a JupyterLab served under /user/student/ (as JupyterHub does) with the kernel on a
+    "hub", the default View is the comm widget: no IFrame to 127.0.0.1, and a slider moves it."""
+    from .conftest import HUB_BASE_URL
+
+    url, token, root = hub_lab
+    assert url.endswith(HUB_BASE_URL.rstrip("/"))
+    page = browser_context.new_page()
+    try:
+        try:
+            _open_and_run(page, url, token, root, HERE / "viz_demo.ipynb")
+        except Exception:
+            page.screenshot(path=str(ARTIFACTS / "hub_viz_demo_failed.png"), full_page=True)
+            raise
+        page.screenshot(path=str(ARTIFACTS / "hub_viz_demo_page.png"), full_page=True)
+        assert HUB_BASE_URL in page.url
+        assert _errors(page) == [], "viz_demo.ipynb under a path prefix: cells show errors"
+        assert page.locator("iframe[title='meshcat view']").count() == 0, "a View fell back to an IFrame"
+        views = page.locator(".dhlab-meshcat")
+        views.first.wait_for(state="visible", timeout=30_000)
+        assert views.count() >= 2  # the joint-slider panel and the IK panel each show the view
+        assert "live in Jupyter with a running kernel" not in page.locator(".jp-Notebook").first.inner_text()
+        print("commands per view:", [views.nth(k).get_attribute("data-commands") for k in range(views.count())])
+        _check_viz_demo(page, views.first, prefix="hub_viz_demo")
+    finally:
+        _close(page)
 
 
 @pytest.mark.parametrize("notebook", NOTEBOOKS, ids=[p.name for p in NOTEBOOKS])
@@ -92,25 +137,17 @@ def test_notebook_runs_in_browser_without_errors(jupyter_lab, browser_context, n
         if notebook.name == "viz_demo.ipynb":
             _check_viz_demo(page)
     finally:
-        # shut the kernel down (its meshcat server goes with it) and close the tab, so the
-        # next notebook opens alone
-        page.evaluate("""async () => {
-            const app = window.jupyterapp;
-            if (!app) return;
-            const w = app.shell.currentWidget;
-            if (w && w.sessionContext) await w.sessionContext.shutdown();
-            await app.commands.execute('application:close-all');
-        }""")
-        page.close()
+        _close(page)
 
 
-def _check_viz_demo(page):
+def _check_viz_demo(page, frame_el=None, prefix="viz_demo"):
     # the sliders render: 6 joint sliders + 6 IK target sliders (noUiSlider tracks)
     sliders = page.locator(".widget-slider")
     assert sliders.count() >= 12, f"expected >= 12 sliders, saw {sliders.count()}"
 
-    frame_el = page.locator("iframe[title='meshcat view']").first
-    before = _canvas_shot(page, frame_el, "viz_demo_before.png")
+    if frame_el is None:
+        frame_el = page.locator("iframe[title='meshcat view']").first
+    before = _canvas_shot(page, frame_el, f"{prefix}_before.png")
     colours = len(np.unique(before.reshape(-1, 3), axis=0))
     assert before.std() > 5 and colours > 50, f"meshcat canvas looks blank ({colours} colours)"
 
@@ -123,7 +160,7 @@ def _check_viz_demo(page):
     page.keyboard.press("Enter")
     page.wait_for_function("() => document.querySelector('.widget-slider .widget-readout').textContent.trim()"
                            ".startsWith('60')", timeout=10_000)
-    after = _canvas_shot(page, frame_el, "viz_demo_after.png")
+    after = _canvas_shot(page, frame_el, f"{prefix}_after.png")
     assert after.shape == before.shape
     changed = np.mean(np.any(np.abs(after - before) > 30, axis=-1))
     assert changed > 0.002, f"moving joint 1 changed only {changed:.4%} of the canvas"
@@ -136,4 +173,4 @@ def _check_viz_demo(page):
     assert rows.count() >= 2, "the IK panel lists no solution"
     assert "solution" in page.locator(".jp-Notebook").first.inner_text()
     table.first.scroll_into_view_if_needed()
-    page.screenshot(path=str(ARTIFACTS / "viz_demo_ik_panel.png"))
+    page.screenshot(path=str(ARTIFACTS / f"{prefix}_ik_panel.png"))
