@@ -456,6 +456,7 @@ def test_comm_window_keeps_the_latest_command_per_node_and_forgets_deleted_ones(
     vis["a/e"].set_object(mesh)  # the very same object (same uuid): nothing new to send
     assert len(widget.sent) == 8
     vis["a/e"].delete()
+    assert len(widget.sent) == 9
     cmds = _decode(window.commands())
     assert [c["type"] for c in cmds] == ["set_object", "set_property", "set_transform"]
     assert cmds[1]["value"] is True and cmds[2]["matrix"][12] == 2.0
@@ -463,8 +464,8 @@ def test_comm_window_keeps_the_latest_command_per_node_and_forgets_deleted_ones(
         vis["a/c"].set_transform(np.eye(4))
         with window.batch():  # nested: still one message, sent by the outer block
             vis["a/d"].set_transform(np.eye(4))
-        assert len(widget.sent) == 8  # nothing sent inside the block
-    assert len(widget.sent) == 9 and [c["path"] for c in _decode(widget.sent[-1][1])] == ["/meshcat/a/c", "/meshcat/a/d"]
+        assert len(widget.sent) == 9  # nothing sent inside the block
+    assert len(widget.sent) == 10 and [c["path"] for c in _decode(widget.sent[-1][1])] == ["/meshcat/a/c", "/meshcat/a/d"]
     widget.callback(widget, {"type": "ready", "id": "x"}, [])
     assert widget.sent[-1][0]["to"] == "x" and len(widget.sent[-1][1]) == 5
     vis["a"].delete()
