@@ -16,6 +16,7 @@ under test.
 
 from __future__ import annotations
 
+import html
 import logging
 import math
 import os
@@ -26,8 +27,9 @@ import numpy as np
 from .transforms import rpy_from_matrix
 
 __all__ = ["joint_sliders", "ik_panel", "dh_explorer", "dh_explorer_figure", "play", "running_as_notebook",
-           "slider_specs", "q_from_sliders", "sliders_from_q", "end_effector_readout", "on_joints",
-           "ik_request", "ik_choices", "ik_status", "dh_row_transform", "dh_row_text"]
+           "slider_specs", "start_q", "q_from_sliders", "sliders_from_q", "end_effector_readout", "on_joints",
+           "ik_request", "ik_choices", "ik_status", "orientation_sliders", "target_request", "ik_start_pose",
+           "dh_row_transform", "dh_row_text"]
 
 log = logging.getLogger(__name__)
 
@@ -53,20 +55,40 @@ COORDS = {  # position sliders of the IK panel: (label, unit) per coordinate sys
 
 
 # ------------------------------------------------------------------ joint sliders
-def slider_specs(robot):
-    """One slider per joint: dicts with description, min, max, step, value and unit.
+def start_q(robot, view=None, q=None):
+    """Where the joint sliders start: ``q`` if given, else the view's pose, else ``qz`` (or the
+    middle of the limits when ``qz`` is missing or outside them).
 
-    Revolute joints are in degrees, prismatic joints in metres, both within the joint limits.
+    >>> import dhlab
+    >>> robot = dhlab.load_robot("planar_2r")
+    >>> start_q(robot, q=[0.5, -0.5]).tolist()
+    [0.5, -0.5]
     """
-    specs = []
+    if q is None and view is not None:
+        q = getattr(view, "q", None)
+    if q is not None:
+        return robot.check_q(q)
     q0 = robot.configurations.get("qz")
     if q0 is None or not robot.within_limits(q0):
         q0 = robot.limits.mean(axis=1)
+    return np.asarray(q0, dtype=float)
+
+
+def slider_specs(robot, q=None):
+    """One slider per joint: dicts with description, min, max, step, value and unit.
+
+    Revolute joints are in degrees, prismatic joints in metres, within the joint limits. The
+    sliders start at ``q`` (default :func:`start_q`); a start outside the limits (the Puma's
+    ``qn`` has q3 = 180°, its limit is 135°) widens that slider's range to hold it, so the
+    pose asked for is shown, not clipped.
+    """
+    specs = []
+    q0 = start_q(robot, q=q)
     for i, (lo, hi) in enumerate(robot.limits):
         prismatic = bool(robot.is_prismatic[i])
         k = 1.0 if prismatic else 180.0 / math.pi
         specs.append({"description": f"{'d' if prismatic else 'θ'}{i + 1} ({'m' if prismatic else 'deg'})",
-                      "min": lo * k, "max": hi * k, "value": q0[i] * k,
+                      "min": min(lo, q0[i]) * k, "max": max(hi, q0[i]) * k, "value": q0[i] * k,
                       "step": (hi - lo) / 200.0 if prismatic else 1.0,
                       "unit": "m" if prismatic else "deg"})
     return specs
@@ -120,12 +142,13 @@ def draw_matplotlib(robot, q, out):
         plt.close(ax.figure)
 
 
-def joint_sliders(robot, view=None):
+def joint_sliders(robot, view=None, q=None):
     """One slider per joint, with a live end-effector readout.
 
     The sliders drive a meshcat :class:`dhlab.viz.View` when given, else a matplotlib
-    picture. With a static view (remote hubs, see :func:`dhlab.viz.configure`) the picture
-    updates when the slider is released.
+    picture. They start at ``q``, else at the view's pose (``View(robot, q=qn)`` starts at
+    qn), else at ``qz`` (see :func:`start_q`). With a static view (see
+    :func:`dhlab.viz.configure`) the picture updates when the slider is released.
 
     Returns
     -------
@@ -138,7 +161,7 @@ def joint_sliders(robot, view=None):
                              description=s["description"], continuous_update=not static,
                              readout_format=".3f" if s["unit"] == "m" else ".1f",
                              style={"description_width": "70px"}, layout=w.Layout(width="420px"))
-               for s in slider_specs(robot)]
+               for s in slider_specs(robot, start_q(robot, view, q))]
     readout = w.HTML()
     out = w.Output() if view is None else None
 
@@ -158,11 +181,16 @@ def joint_sliders(robot, view=None):
 
 
 # ----------------------------------------------------------------------- IK panel
-def ik_request(coords, p1, p2, p3, roll, pitch, yaw):
+def ik_request(coords, p1, p2, p3, roll=None, pitch=None, yaw=None):
     """Keyword arguments for ``robot.ik`` from the panel's sliders (angles in degrees).
+
+    Without roll, pitch and yaw the request is for a position only (what a position-only
+    class such as the elbow 3R controls).
 
     >>> ik_request("cylindrical", 0.5, 90, 0.2, 0, 0, 0)["position"].round(4).tolist()
     [0.5, 1.5708, 0.2]
+    >>> "rpy" in ik_request("cartesian", 0.5, 0.0, 0.2)
+    False
     """
     if coords not in COORDS:
         raise ValueError(f"coords must be one of {', '.join(COORDS)}; got {coords!r}")
@@ -170,7 +198,78 @@ def ik_request(coords, p1, p2, p3, roll, pitch, yaw):
     for k, (_, unit) in enumerate(COORDS[coords]):
         if unit == "deg":
             pos[k] = math.radians(pos[k])
-    return {"position": np.array(pos, dtype=float), "rpy": np.radians([roll, pitch, yaw]), "coords": coords}
+    request = {"position": np.array(pos, dtype=float), "coords": coords}
+    angles = (roll, pitch, yaw)
+    if any(a is not None for a in angles):
+        if any(a is None for a in angles):
+            raise ValueError(f"give all of roll, pitch, yaw (deg) or none of them; got {angles}")
+        request["rpy"] = np.radians(angles)
+    return request
+
+
+# which RPY sliders the IK panel offers, by what the class controls (dhlab.classify(robot).controls):
+# the full orientation for 6-DOF arms, the rotation about the base z axis (yaw) for the planar 3R
+# ("xy-phi") and the SCARA RRPR ("xyz-yaw"), none for position-only and planar 2R classes.
+ORIENTATION_SLIDERS = {"pose": ("roll", "pitch", "yaw"), "xy-phi": ("yaw",), "xyz-yaw": ("yaw",)}
+
+
+def orientation_sliders(controls):
+    """The RPY angles the IK panel lets the student set, for a class that controls ``controls``.
+
+    >>> orientation_sliders("pose"), orientation_sliders("xyz-yaw"), orientation_sliders("position")
+    (('roll', 'pitch', 'yaw'), ('yaw',), ())
+    """
+    return ORIENTATION_SLIDERS.get(controls, ())
+
+
+def target_request(robot, q, controls, coords="cartesian"):
+    """The IK request for the pose of ``robot`` at ``q``, asking only for what the class controls.
+
+    Returns ``(request, slider_values)``: the ``robot.ik`` keyword arguments and the panel's
+    slider values (position in ``coords`` with angles in degrees, then RPY in degrees; the RPY
+    angles the class does not control are kept at their value at q and not asked for).
+    """
+    from .transforms import cylindrical_from_cartesian, spherical_from_cartesian
+
+    T = robot.fk(q)
+    p = T[:3, 3]
+    values = {"cartesian": p, "cylindrical": cylindrical_from_cartesian(p),
+              "spherical": spherical_from_cartesian(p)}[coords]
+    pos = [float(np.degrees(v)) if unit == "deg" else float(v) for v, (_, unit) in zip(values, COORDS[coords])]
+    rpy = [float(v) for v in np.degrees(rpy_from_matrix(T[:3, :3]))]
+    angles = rpy if orientation_sliders(controls) else [None, None, None]
+    return ik_request(coords, *pos, *angles), pos + rpy
+
+
+# fractions of each joint's range tried for a generic start (away from the middle, where
+# zero angles put many arms at a singular pose: the Puma's qz has q5 = 0, a wrist singularity)
+GENERIC_FRACTIONS = ((0.62, 0.41, 0.57, 0.35, 0.66, 0.45), (0.30, 0.70, 0.40, 0.60, 0.25, 0.55))
+
+
+def ik_start_pose(robot, controls):
+    """A generic start for the IK panel: a q within the limits whose target is not singular.
+
+    Tried in turn: the robot's ``qn`` and ``qr`` (when within its limits), then fixed fractions
+    of each joint's range (:data:`GENERIC_FRACTIONS`); the first whose target has solutions,
+    none of them singular, wins.
+
+    >>> import dhlab
+    >>> puma = dhlab.load_robot("puma560")
+    >>> q = ik_start_pose(puma, dhlab.classify(puma).controls)
+    >>> bool(puma.within_limits(q)), puma.ik(puma.fk(q)).singular
+    (True, False)
+    """
+    lo, hi = robot.limits[:, 0], robot.limits[:, 1]
+    candidates = [robot.configurations[k] for k in ("qn", "qr") if k in robot.configurations]
+    candidates += [lo + np.resize(f, robot.n) * (hi - lo) for f in GENERIC_FRACTIONS]
+    for q in candidates:
+        q = np.asarray(q, dtype=float)
+        if not robot.within_limits(q):
+            continue
+        sols = robot.ik(**target_request(robot, q, controls)[0])
+        if len(sols) and not sols.singular:
+            return q
+    return np.asarray(candidates[-1], dtype=float)
 
 
 def _branch_label(branch):
@@ -189,10 +288,18 @@ def ik_choices(solutions):
 
 
 def ik_status(solutions):
-    """One line for the panel: how many solutions, or "unreachable" with the reason."""
+    """One line for the panel: how many solutions, or "unreachable" with the reason.
+
+    At a singular target it names the singular family (which joints are free, which
+    combination is fixed, which representative was chosen), as the solver reports it.
+    """
     if len(solutions) == 0:
         return f"unreachable: {getattr(solutions, 'reason', None) or 'no solution'}"
-    return f"{len(solutions)} solution{'s' if len(solutions) != 1 else ''}"
+    text = f"{len(solutions)} solution{'s' if len(solutions) != 1 else ''}"
+    families = list(dict.fromkeys(s.singular for s in solutions if getattr(s, "singular", None)))
+    if families:
+        text += "; singular: " + "; ".join(families)
+    return text
 
 
 def ik_table(robot, solutions):
@@ -219,9 +326,12 @@ def on_target(robot, request, view=None):
         p = request["position"]
         p = {"cartesian": p, "cylindrical": cartesian_from_cylindrical(p),
              "spherical": cartesian_from_spherical(p)}[request["coords"]]
-        T = np.eye(4)
-        T[:3, :3], T[:3, 3] = matrix_from_rpy(request["rpy"]), p
-        view.set_target(T)
+        if "rpy" in request:
+            T = np.eye(4)
+            T[:3, :3], T[:3, 3] = matrix_from_rpy(request["rpy"]), p
+            view.set_target(T)
+        else:
+            view.set_target(p)  # a position target: a ball, no triad
     return solutions
 
 
@@ -235,38 +345,40 @@ def on_branch(solutions, index, view=None):
     return q
 
 
-def _default_target(robot):
-    q = robot.configurations.get("qn")
-    if q is None or not robot.within_limits(q):
-        q = robot.limits.mean(axis=1)
-    T = robot.fk(q)
-    return T[:3, 3], np.degrees(rpy_from_matrix(T[:3, :3]))
-
-
-def ik_panel(robot, view=None, coords="cartesian"):
+def ik_panel(robot, view=None, coords="cartesian", q=None):
     """Sliders for a target position (Cartesian, cylindrical or spherical) and orientation (RPY).
 
     Lists every IK solution with its branch; a dropdown picks the branch and the robot moves
-    to it; an unreachable target is shown plainly, with the reason.
+    to it; an unreachable target is shown plainly, with the reason, and a singular one with
+    its singular family. Orientation sliders appear only for the angles the robot's class
+    controls (:func:`orientation_sliders`): none for a position-only class such as the elbow
+    3R, which therefore lists all its solutions for a point. The panel starts at the pose of
+    ``q``, default a generic, non-singular pose (:func:`ik_start_pose`).
 
     Returns
     -------
-    ipywidgets.VBox with attributes ``position``, ``orientation`` (slider lists), ``coords``,
-    ``status``, ``table`` and ``branch`` widgets, and ``solutions`` (the last result).
+    ipywidgets.VBox with attributes ``position``, ``orientation`` (slider lists; only the
+    offered orientation sliders), ``coords``, ``status``, ``table`` and ``branch`` widgets,
+    ``controls`` (what the class controls) and ``solutions`` (the last result).
     """
     import ipywidgets as w
 
-    from .transforms import cylindrical_from_cartesian, spherical_from_cartesian
+    from .ik import classify
+    from .transforms import (cartesian_from_cylindrical, cartesian_from_spherical, cylindrical_from_cartesian,
+                             spherical_from_cartesian)
     from .viz._geometry import robot_scale
 
     L = robot_scale(robot)
-    xyz, rpy = _default_target(robot)
+    controls = classify(robot).controls
+    q0 = ik_start_pose(robot, controls) if q is None else robot.check_q(q)
+    _, start = target_request(robot, q0, controls)
+    rpy = dict(zip(("roll", "pitch", "yaw"), start[3:]))
+    offered = orientation_sliders(controls)
     coord_box = w.ToggleButtons(options=list(COORDS), value=coords, description="position")
     pos = [w.FloatSlider(description="", step=0.005, continuous_update=False, readout_format=".3f",
                          layout=w.Layout(width="420px")) for _ in range(3)]
-    rot = [w.FloatSlider(min=-180, max=180, step=1, value=float(v), description=f"{n} (deg)",
-                         continuous_update=False, layout=w.Layout(width="420px"))
-           for n, v in zip(("roll", "pitch", "yaw"), rpy)]
+    rot = {n: w.FloatSlider(min=-180, max=180, step=1, value=rpy[n], description=f"{n} (deg)",
+                            continuous_update=False, layout=w.Layout(width="420px")) for n in offered}
     status, table = w.HTML(), w.HTML()
     branch = w.Dropdown(description="branch", options=[], layout=w.Layout(width="420px"))
     panel = w.VBox()
@@ -284,36 +396,42 @@ def ik_panel(robot, view=None, coords="cartesian"):
                 s.min, s.max = lo, hi
             s.description = f"{name} ({unit})"
 
+    def angles():
+        if not offered:
+            return ()
+        return tuple(rot[n].value if n in rot else rpy[n] for n in ("roll", "pitch", "yaw"))
+
     def solve(_change=None):
-        req = ik_request(coord_box.value, *[s.value for s in pos], *[s.value for s in rot])
+        req = ik_request(coord_box.value, *[s.value for s in pos], *angles())
         sols = on_target(robot, req, view)
         panel.solutions = sols
         ok = len(sols) > 0
         color = "#2ca02c" if ok else "#d62728"
-        status.value = f"<b style='color:{color}'>{ik_status(sols)}</b>"
+        status.value = f"<b style='color:{color}'>{html.escape(ik_status(sols))}</b>"
         table.value = ik_table(robot, sols)
         branch.options = ik_choices(sols)
         branch.value = 0 if ok else None
         on_branch(sols, branch.value, view)
 
     def change_coords(change):
-        from .transforms import cartesian_from_cylindrical, cartesian_from_spherical
-
-        old = ik_request(change["old"], *[s.value for s in pos], 0, 0, 0)["position"]
+        old = ik_request(change["old"], *[s.value for s in pos])["position"]
         p = {"cartesian": old, "cylindrical": cartesian_from_cylindrical(old),
              "spherical": cartesian_from_spherical(old)}[change["old"]]
         set_coords(change["new"], p)
         solve()
 
-    set_coords(coords, xyz)
-    for s in pos + rot:
+    set_coords(coords, robot.fk(q0)[:3, 3])
+    for s in pos + list(rot.values()):
         s.observe(solve, names="value")
     coord_box.observe(change_coords, names="value")
     branch.observe(lambda ch: on_branch(panel.solutions, ch["new"], view), names="value")
-    panel.children = [w.HTML(f"<b>{robot.name}</b>: inverse kinematics"), coord_box, *pos, *rot,
-                      status, branch, table] + ([view.widget()] if view is not None else [])
-    panel.position, panel.orientation, panel.coords = pos, rot, coord_box
-    panel.status, panel.table, panel.branch = status, table, branch
+    what = w.HTML(f"<i>{html.escape(robot.name)} controls {html.escape(controls)}"
+                  + ("" if offered == ("roll", "pitch", "yaw") else
+                     f"; orientation sliders: {', '.join(offered) or 'none'}") + "</i>")
+    panel.children = [w.HTML(f"<b>{robot.name}</b>: inverse kinematics"), what, coord_box, *pos,
+                      *rot.values(), status, branch, table] + ([view.widget()] if view is not None else [])
+    panel.position, panel.orientation, panel.coords = pos, list(rot.values()), coord_box
+    panel.status, panel.table, panel.branch, panel.controls = status, table, branch, controls
     solve()
     return panel
 

@@ -12,8 +12,8 @@ from dhlab import widgets as W
 class RecordingView:
     mode = "iframe"
 
-    def __init__(self):
-        self.shown, self.targets = [], []
+    def __init__(self, q=None):
+        self.shown, self.targets, self.q = [], [], q
 
     def show(self, q):
         self.shown.append(np.array(q))
@@ -104,7 +104,7 @@ class StubRobot:
 def test_ik_choices_and_status_label_each_branch_and_say_unreachable_plainly():
     robot = StubRobot()
     sols = W.on_target(robot, W.ik_request("cartesian", 0.5, 0, 0, 0, 0, 0))
-    assert W.ik_status(sols) == "2 solutions"
+    assert W.ik_status(sols) == "2 solutions; singular: boundary"  # the singular family is named
     assert W.ik_choices(sols) == [("1: elbow up", 0), ("2: elbow down (singular)", 1)]
     far = W.on_target(robot, W.ik_request("cartesian", 2, 0, 0, 0, 0, 0))
     assert W.ik_status(far) == "unreachable: out of reach by 0.12 m"
@@ -137,14 +137,21 @@ def test_on_target_marks_the_cartesian_target_and_real_ik_reaches_it(coords):
         assert np.allclose(robot.fk(s.q), T, atol=1e-8)
 
 
-def test_ik_panel_lists_solutions_and_reports_unreachable_with_a_stub():
+def test_ik_panel_lists_solutions_and_reports_unreachable_with_a_stub(monkeypatch):
+    import dhlab.ik
+
+    class Pose:
+        controls = "pose"
+
+    monkeypatch.setattr(dhlab.ik, "classify", lambda robot: Pose())
     robot = StubRobot()
     robot.limits = np.array([[-np.pi, np.pi]] * 2)
     robot.configurations, robot.a, robot.d = {}, np.array([0.5, 0.5]), np.zeros(2)
     robot.tool = np.eye(4)
     robot.fk = lambda q: np.eye(4)
     view = RecordingView()
-    panel = W.ik_panel(robot, view)
+    panel = W.ik_panel(robot, view, q=[0.0, 0.0])
+    assert len(panel.orientation) == 3 and "rpy" in robot.calls[-1]
     assert "2 solutions" in panel.status.value
     assert [o[1] for o in panel.branch.options] == [0, 1]
     panel.branch.value = 1
@@ -205,3 +212,120 @@ def test_play_ends_at_once_under_test_on_the_last_configuration():
     Q = np.linspace([0, 0], [1, 2], 50)
     assert W.play(view, Q, fps=1) == 1
     assert np.allclose(view.shown[-1], [1, 2])
+
+
+# ------------------------------------------------------- sliders start where they are told
+def test_joint_sliders_start_at_the_views_pose_even_outside_the_limits():
+    robot = dhlab.load_robot("puma560")
+    qn = robot.configurations["qn"]  # q3 = 180 deg, outside the Puma's +-135 deg
+    view = RecordingView(q=qn)
+    panel = W.joint_sliders(robot, view)
+    assert [s.value for s in panel.sliders] == pytest.approx(np.degrees(qn).tolist())
+    assert np.allclose(view.shown[-1], qn)  # the first update shows qn, not qz
+    assert panel.sliders[2].max == pytest.approx(180.0)  # widened to hold the pose asked for
+    x, y, z = robot.fk(qn)[:3, 3]
+    assert f"z = {z:.3f} m" in panel.readout.value
+
+
+def test_joint_sliders_start_at_an_explicit_q_before_the_views():
+    robot = dhlab.load_robot("planar_2r")
+    view = RecordingView(q=np.array([0.1, 0.2]))
+    panel = W.joint_sliders(robot, view, q=[0.5, -0.25])
+    assert [s.value for s in panel.sliders] == pytest.approx(np.degrees([0.5, -0.25]).tolist())
+    assert np.allclose(view.shown[-1], [0.5, -0.25])
+    assert np.allclose(W.start_q(robot, view), [0.1, 0.2])
+    assert np.allclose(W.start_q(robot), robot.configurations["qz"])
+    with pytest.raises(ValueError):
+        W.start_q(robot, q=[0.0])
+
+
+# ------------------------------------------------- the IK panel asks what the class controls
+def test_orientation_sliders_follow_what_the_class_controls():
+    assert W.orientation_sliders(dhlab.classify(dhlab.load_robot("puma560")).controls) == ("roll", "pitch", "yaw")
+    assert W.orientation_sliders(dhlab.classify(dhlab.load_robot("scara")).controls) == ("yaw",)
+    assert W.orientation_sliders(dhlab.classify(dhlab.load_robot("planar_3r")).controls) == ("yaw",)
+    for name in ("elbow_3r", "planar_2r", "cartesian_ppp", "spherical_rrp"):
+        assert W.orientation_sliders(dhlab.classify(dhlab.load_robot(name)).controls) == (), name
+
+
+def test_ik_request_without_angles_is_position_only_and_half_angles_are_refused():
+    assert "rpy" not in W.ik_request("cartesian", 0.1, 0.2, 0.3)
+    with pytest.raises(ValueError, match="roll, pitch, yaw"):
+        W.ik_request("cartesian", 0.1, 0.2, 0.3, 10, None, None)
+
+
+def _position_residual(robot, q, p):
+    return float(np.linalg.norm(robot.fk(q)[:3, 3] - np.asarray(p, float)))
+
+
+def test_ik_panel_for_the_elbow_arm_is_position_only_with_four_solutions_and_the_axis_case():
+    robot = dhlab.load_robot("elbow_3r")
+    view = RecordingView()
+    panel = W.ik_panel(robot, view)
+    assert panel.controls == "position" and panel.orientation == []
+    assert "4 solutions" in panel.status.value and "singular" not in panel.status.value
+    p = [s.value for s in panel.position]
+    assert len(panel.solutions) == 4
+    for s in panel.solutions:
+        assert _position_residual(robot, s.q, p) < 1e-9
+    assert view.targets[-1].shape == (3,)  # a position target: no orientation drawn
+    # onto axis 1 (x = y = 0): the flagged on-axis case, not "orientation differs"
+    panel.position[0].value = 0.0
+    panel.position[1].value = 0.0
+    status = panel.status.value
+    assert "singular" in status and "axis 1" in status, status
+    assert "orientation" not in status
+    assert len(panel.solutions) >= 1
+    for s in panel.solutions:
+        assert s.singular
+        assert _position_residual(robot, s.q, [0.0, 0.0, panel.position[2].value]) < 1e-9
+
+
+def test_ik_panel_for_the_puma_starts_at_a_generic_pose_with_full_orientation():
+    robot = dhlab.load_robot("puma560")
+    view = RecordingView()
+    panel = W.ik_panel(robot, view)
+    assert [s.description for s in panel.orientation] == ["roll (deg)", "pitch (deg)", "yaw (deg)"]
+    assert len(panel.solutions) >= 2 and not panel.solutions.singular
+    assert "singular" not in panel.status.value
+    T = view.targets[-1]
+    for s in panel.solutions:
+        F = robot.fk(s.q)
+        assert np.linalg.norm(F[:3, 3] - T[:3, 3]) < 1e-9
+        assert np.linalg.norm(F[:3, :3] - T[:3, :3]) < 1e-9
+    q0 = W.ik_start_pose(robot, panel.controls)
+    assert robot.within_limits(q0) and not np.allclose(q0, robot.configurations["qz"])
+    # the start target lies on solutions' poses: the view shows one that reaches it
+    assert np.linalg.norm(robot.fk(view.shown[-1])[:3, 3] - T[:3, 3]) < 1e-9
+
+
+def test_ik_panel_for_the_scara_offers_yaw_only_and_reaches_it():
+    robot = dhlab.load_robot("scara")
+    view = RecordingView()
+    panel = W.ik_panel(robot, view)
+    assert [s.description for s in panel.orientation] == ["yaw (deg)"]
+    panel.orientation[0].value = 40.0
+    assert len(panel.solutions) >= 1, panel.status.value
+    T = view.targets[-1]
+    for s in panel.solutions:
+        F = robot.fk(s.q)
+        assert np.linalg.norm(F[:3, 3] - T[:3, 3]) < 1e-9
+        yaw = np.degrees(np.arctan2(F[1, 0], F[0, 0]))
+        assert yaw == pytest.approx(40.0, abs=1e-7)
+
+
+def test_ik_status_names_the_singular_family_of_a_singular_target():
+    robot = dhlab.load_robot("puma560")
+    sols = robot.ik(robot.fk(robot.configurations["qz"]))  # q5 = 0: the wrist is singular
+    text = W.ik_status(sols)
+    assert "singular" in text and "theta4" in text and "theta6" in text, text
+
+
+def test_ik_start_pose_is_never_singular_for_the_course_robots():
+    for name in ("puma560", "elbow_3r", "stanford_arm", "ur5", "kr5", "irb140", "scara", "planar_2r", "planar_3r"):
+        robot = dhlab.load_robot(name)
+        controls = dhlab.classify(robot).controls
+        q = W.ik_start_pose(robot, controls)
+        req, _ = W.target_request(robot, q, controls)
+        sols = robot.ik(**req)
+        assert robot.within_limits(q) and len(sols) >= 1 and not sols.singular, name
