@@ -174,3 +174,99 @@ def _check_viz_demo(page, frame_el=None, prefix="viz_demo"):
     assert "solution" in page.locator(".jp-Notebook").first.inner_text()
     table.first.scroll_into_view_if_needed()
     page.screenshot(path=str(ARTIFACTS / f"{prefix}_ik_panel.png"))
+
+
+def _type_into(page, readout, value):
+    """Set a slider through its editable readout, as a student would type a value."""
+    readout.scroll_into_view_if_needed()
+    readout.click()
+    page.keyboard.press("Control+A")
+    page.keyboard.type(str(value))
+    page.keyboard.press("Enter")
+
+
+def _number(text):
+    """A slider readout as a float (ipywidgets writes negative numbers with U+2212, the minus sign)."""
+    return float(text.strip().replace("\u2212", "-"))
+
+
+def _wait_for_text(page, locator, predicate, what, timeout_s=10.0):
+    """Poll a locator's text until predicate(text) holds; fail with the last text seen."""
+    import time
+
+    deadline = time.monotonic() + timeout_s
+    while True:
+        text = locator.inner_text()
+        if predicate(text):
+            return text
+        if time.monotonic() > deadline:
+            page.screenshot(path=str(ARTIFACTS / "hub_wait_failed.png"))
+            raise AssertionError(f"{what}: still {text!r}")
+        page.wait_for_timeout(200)
+
+
+def _changed(before, after):
+    assert after.shape == before.shape
+    return float(np.mean(np.any(np.abs(after - before) > 30, axis=-1)))
+
+
+def _run_on_hub(hub_lab, browser_context, notebook, check):
+    url, token, root = hub_lab
+    page = browser_context.new_page()
+    try:
+        try:
+            _open_and_run(page, url, token, root, notebook)
+        except Exception:
+            page.screenshot(path=str(ARTIFACTS / f"hub_{notebook.stem}_failed.png"), full_page=True)
+            raise
+        assert _errors(page) == [], f"{notebook.name} under a path prefix: cells show errors"
+        assert page.locator("iframe[title='meshcat view']").count() == 0, "a View fell back to an IFrame"
+        check(page)
+    finally:
+        _close(page)
+
+
+NB03 = REPO / "notebooks" / "03_forward_kinematics.ipynb"
+NB07 = REPO / "notebooks" / "07_spherical_and_elbow_arms.ipynb"
+
+
+@pytest.mark.skipif(not NB03.exists(), reason="notebook 03 not in this tree")
+def test_nb03_joint_sliders_start_at_the_views_qn_and_move_the_live_view(hub_lab, browser_context):
+    def check(page):
+        panel = page.locator(".widget-vbox", has_text="joint sliders").first
+        panel.wait_for(timeout=20_000)
+        readouts = panel.locator(".widget-readout")
+        values = [_number(readouts.nth(k).inner_text()) for k in range(6)]
+        assert values == pytest.approx([0.0, 45.0, 180.0, 0.0, 45.0, 0.0]), values  # qn, not zeros
+        view = panel.locator(".dhlab-meshcat").first
+        before = _canvas_shot(page, view, "hub_nb03_before.png")
+        assert len(np.unique(before.reshape(-1, 3), axis=0)) > 50, "the live view looks blank"
+        _type_into(page, readouts.nth(1), -30)
+        _wait_for_text(page, readouts.nth(1), lambda t: _number(t) == -30.0, "joint 2 readout")
+        after = _canvas_shot(page, view, "hub_nb03_after.png")
+        assert _changed(before, after) > 0.002, "moving joint 2 did not move the Puma"
+
+    _run_on_hub(hub_lab, browser_context, NB03, check)
+
+
+@pytest.mark.skipif(not NB07.exists(), reason="notebook 07 not in this tree")
+def test_nb07_ik_panel_shows_four_elbow_solutions_and_the_axis_case(hub_lab, browser_context):
+    def check(page):
+        panel = page.locator(".widget-vbox", has_text="inverse kinematics").first
+        panel.wait_for(timeout=20_000)
+        assert panel.locator(".widget-slider").count() == 3, "a position-only arm gets position sliders only"
+        status = panel.locator(".widget-html", has_text="solution").first
+        assert "4 solutions" in status.inner_text(), status.inner_text()
+        view = panel.locator(".dhlab-meshcat").first
+        before = _canvas_shot(page, view, "hub_nb07_before.png")
+        readouts = panel.locator(".widget-readout")
+        for k in (0, 1):  # onto axis 1: x = y = 0
+            _type_into(page, readouts.nth(k), 0)
+        text = _wait_for_text(page, status, lambda t: "axis 1" in t, "IK status on axis 1")
+        assert "singular" in text and "orientation" not in text, text
+        after = _canvas_shot(page, view, "hub_nb07_after.png")
+        assert _changed(before, after) > 0.002, "the arm did not move to the on-axis solution"
+        panel.scroll_into_view_if_needed()
+        page.screenshot(path=str(ARTIFACTS / "hub_nb07_panel.png"))
+
+    _run_on_hub(hub_lab, browser_context, NB07, check)
