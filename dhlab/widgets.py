@@ -213,6 +213,11 @@ def ik_request(coords, p1, p2, p3, roll=None, pitch=None, yaw=None):
 ORIENTATION_SLIDERS = {"pose": ("roll", "pitch", "yaw"), "xy-phi": ("yaw",), "xyz-yaw": ("yaw",)}
 
 
+CONTROLS_TEXT = {"pose": "position and orientation", "position": "the position only",
+                 "xy": "x and y in the base plane", "xy-phi": "x, y and the rotation about the base z axis",
+                 "xyz-yaw": "the position and the rotation about the base z axis (yaw)"}
+
+
 def orientation_sliders(controls):
     """The RPY angles the IK panel lets the student set, for a class that controls ``controls``.
 
@@ -425,7 +430,7 @@ def ik_panel(robot, view=None, coords="cartesian", q=None):
         s.observe(solve, names="value")
     coord_box.observe(change_coords, names="value")
     branch.observe(lambda ch: on_branch(panel.solutions, ch["new"], view), names="value")
-    what = w.HTML(f"<i>{html.escape(robot.name)} controls {html.escape(controls)}"
+    what = w.HTML(f"<i>{html.escape(robot.name)} controls {html.escape(CONTROLS_TEXT.get(controls, controls))}"
                   + ("" if offered == ("roll", "pitch", "yaw") else
                      f"; orientation sliders: {', '.join(offered) or 'none'}") + "</i>")
     panel.children = [w.HTML(f"<b>{robot.name}</b>: inverse kinematics"), what, coord_box, *pos,

@@ -229,34 +229,39 @@ function asBytes(b) {
 
 async function render({ model, el }) {
   const MeshCat = await loadMeshCat(model);
-  el.classList.add("dhlab-meshcat");
-  Object.assign(el.style, { position: "relative", width: "100%", overflow: "hidden",
-                            height: model.get("height") + "px" });
+  // a box of our own: ipywidgets writes its Layout into el's style (and clears a height set there)
+  const box = document.createElement("div");
+  box.className = "dhlab-meshcat";
+  Object.assign(box.style, { position: "relative", width: "100%", overflow: "hidden",
+                             height: model.get("height") + "px" });
   const pane = document.createElement("div");
   pane.className = "dhlab-meshcat-pane";
   Object.assign(pane.style, { width: "100%", height: "100%" });
-  el.appendChild(pane);
+  box.appendChild(pane);
+  el.appendChild(box);
   const previousOnload = window.onload;
   const viewer = new MeshCat.Viewer(pane);
   window.onload = previousOnload;  // the viewer sets window.onload; give the page its own back
-  // meshcat sizes its canvas to the window's height (it expects a page of its own): fit the pane
-  const fit = () => {
-    const w = pane.clientWidth || el.clientWidth, h = pane.clientHeight || model.get("height");
-    if (w > 0 && h > 0) viewer.set_3d_pane_size(w, h);
+  // meshcat sizes its canvas to the window's height when no size is given (it expects a page
+  // of its own), on window resize events among others: make its default the pane's size
+  const setSize = viewer.set_3d_pane_size.bind(viewer);
+  viewer.set_3d_pane_size = (w, h) => {
+    w = w === undefined ? pane.clientWidth || box.clientWidth : w;
+    h = h === undefined ? pane.clientHeight || model.get("height") : h;
+    if (w > 0 && h > 0) setSize(w, h);
   };
-  requestAnimationFrame(fit);
-  window.addEventListener("resize", fit);
+  const fit = () => viewer.set_3d_pane_size();
   const observer = new ResizeObserver(fit);
-  observer.observe(el);
+  observer.observe(box);
   const id = Math.random().toString(36).slice(2);
   let received = 0;  // shown as data-commands, so that a test can tell when the scene arrived
   const onMessage = (msg, buffers) => {
     if (!msg || msg.type !== "commands" || (msg.to && msg.to !== id)) return;
     for (const b of buffers || []) viewer.handle_command_bytearray(asBytes(b));
     received += (buffers || []).length;
-    el.dataset.commands = String(received);
+    box.dataset.commands = String(received);
   };
-  const onHeight = () => { el.style.height = model.get("height") + "px"; fit(); };
+  const onHeight = () => { box.style.height = model.get("height") + "px"; fit(); };
   model.on("msg:custom", onMessage);
   model.on("change:height", onHeight);
   model.send({ type: "ready", id });  // the kernel answers this view with the whole scene
@@ -264,7 +269,6 @@ async function render({ model, el }) {
     model.off("msg:custom", onMessage);
     model.off("change:height", onHeight);
     observer.disconnect();
-    window.removeEventListener("resize", fit);
     viewer.animate = () => {};  // ends its requestAnimationFrame loop
     viewer.renderer.dispose();
     viewer.renderer.forceContextLoss();

@@ -116,7 +116,17 @@ def test_live_view_moves_with_the_slider_under_a_hub_path_prefix(hub_lab, browse
         views.first.wait_for(state="visible", timeout=30_000)
         assert views.count() >= 2  # the joint-slider panel and the IK panel each show the view
         assert "live in Jupyter with a running kernel" not in page.locator(".jp-Notebook").first.inner_text()
-        print("commands per view:", [views.nth(k).get_attribute("data-commands") for k in range(views.count())])
+        # every view got the scene, and each canvas fills its 420 px box, also after the window
+        # is resized (meshcat's viewer would size it to the window's height)
+        counts = [int(views.nth(k).get_attribute("data-commands") or 0) for k in range(views.count())]
+        assert min(counts) > 50, f"a view did not receive the scene: commands per view {counts}"
+        page.set_viewport_size({"width": 1100, "height": 900})
+        page.wait_for_timeout(500)
+        sizes = page.evaluate("() => [...document.querySelectorAll('.dhlab-meshcat canvas')]"
+                              ".map(c => [c.clientWidth, c.clientHeight])")
+        page.set_viewport_size({"width": 1280, "height": 1000})
+        page.wait_for_timeout(500)
+        assert all(h == 420 and w > 300 for w, h in sizes), sizes
         _check_viz_demo(page, views.first, prefix="hub_viz_demo")
     finally:
         _close(page)
