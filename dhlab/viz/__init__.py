@@ -3,10 +3,12 @@
 - :func:`plot_robot`, :func:`plot_workspace`, :func:`plot_path` draw static matplotlib
   pictures (they always work, and are stored in notebooks);
 - :class:`View` draws the robot from its DH table in meshcat and follows ``view.show(q)``;
-- :func:`configure` picks how a View is displayed in a notebook (live IFrame or static page).
+- :func:`configure` picks how a View is displayed: a live widget fed over the Jupyter comm
+  channel (the default in a kernel; works on JupyterHub, Binder, VS Code), a live IFrame to a
+  meshcat server on 127.0.0.1, or a static page.
 
 Nothing heavy is imported until it is used: ``import dhlab.viz`` imports neither matplotlib
-nor meshcat (PEP 562 module ``__getattr__``).
+nor meshcat nor anywidget (PEP 562 module ``__getattr__``).
 """
 
 from __future__ import annotations
