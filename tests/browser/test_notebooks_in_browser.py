@@ -99,19 +99,8 @@ def test_live_view_moves_with_the_slider_under_a_hub_path_prefix(hub_lab, browse
     "hub", the default View is the comm widget: no IFrame to 127.0.0.1, and a slider moves it."""
     from .conftest import HUB_BASE_URL
 
-    url, token, root = hub_lab
-    assert url.endswith(HUB_BASE_URL.rstrip("/"))
-    page = browser_context.new_page()
-    try:
-        try:
-            _open_and_run(page, url, token, root, HERE / "viz_demo.ipynb")
-        except Exception:
-            page.screenshot(path=str(ARTIFACTS / "hub_viz_demo_failed.png"), full_page=True)
-            raise
-        page.screenshot(path=str(ARTIFACTS / "hub_viz_demo_page.png"), full_page=True)
+    def check(page):
         assert HUB_BASE_URL in page.url
-        assert _errors(page) == [], "viz_demo.ipynb under a path prefix: cells show errors"
-        assert page.locator("iframe[title='meshcat view']").count() == 0, "a View fell back to an IFrame"
         views = page.locator(".dhlab-meshcat")
         views.first.wait_for(state="visible", timeout=30_000)
         assert views.count() >= 2  # the joint-slider panel and the IK panel each show the view
@@ -128,26 +117,40 @@ def test_live_view_moves_with_the_slider_under_a_hub_path_prefix(hub_lab, browse
         page.wait_for_timeout(500)
         assert all(h == 420 and w > 300 for w, h in sizes), sizes
         _check_viz_demo(page, views.first, prefix="hub_viz_demo")
-    finally:
-        _close(page)
+
+    assert hub_lab[0].endswith(HUB_BASE_URL.rstrip("/"))
+    _run(hub_lab, browser_context, HERE / "viz_demo.ipynb", _on_hub(check), prefix="hub_")
 
 
-@pytest.mark.parametrize("notebook", NOTEBOOKS, ids=[p.name for p in NOTEBOOKS])
-def test_notebook_runs_in_browser_without_errors(jupyter_lab, browser_context, notebook):
-    url, token, root = jupyter_lab
+def _run(lab, browser_context, notebook, check=None, prefix=""):
+    """Open a notebook, run every cell, see no error output, then ``check(page)``; close it."""
+    url, token, root = lab
     page = browser_context.new_page()
     try:
         try:
             _open_and_run(page, url, token, root, notebook)
         except Exception:
-            page.screenshot(path=str(ARTIFACTS / f"{notebook.stem}_failed.png"), full_page=True)
+            page.screenshot(path=str(ARTIFACTS / f"{prefix}{notebook.stem}_failed.png"), full_page=True)
             raise
-        page.screenshot(path=str(ARTIFACTS / f"{notebook.stem}_page.png"), full_page=True)
+        page.screenshot(path=str(ARTIFACTS / f"{prefix}{notebook.stem}_page.png"), full_page=True)
         assert _errors(page) == [], f"{notebook.name}: cells show errors"
-        if notebook.name == "viz_demo.ipynb":
-            _check_viz_demo(page)
+        if check is not None:
+            check(page)
     finally:
         _close(page)
+
+
+def _on_hub(check):
+    """A hub check: first, no View fell back to an IFrame to the kernel's 127.0.0.1."""
+    def hub_check(page):
+        assert page.locator("iframe[title='meshcat view']").count() == 0, "a View fell back to an IFrame"
+        check(page)
+    return hub_check
+
+
+@pytest.mark.parametrize("notebook", NOTEBOOKS, ids=[p.name for p in NOTEBOOKS])
+def test_notebook_runs_in_browser_without_errors(jupyter_lab, browser_context, notebook):
+    _run(jupyter_lab, browser_context, notebook, _check_viz_demo if notebook.name == "viz_demo.ipynb" else None)
 
 
 def _check_viz_demo(page, frame_el=None, prefix="viz_demo"):
@@ -220,22 +223,6 @@ def _changed(before, after):
     return float(np.mean(np.any(np.abs(after - before) > 30, axis=-1)))
 
 
-def _run_on_hub(hub_lab, browser_context, notebook, check):
-    url, token, root = hub_lab
-    page = browser_context.new_page()
-    try:
-        try:
-            _open_and_run(page, url, token, root, notebook)
-        except Exception:
-            page.screenshot(path=str(ARTIFACTS / f"hub_{notebook.stem}_failed.png"), full_page=True)
-            raise
-        assert _errors(page) == [], f"{notebook.name} under a path prefix: cells show errors"
-        assert page.locator("iframe[title='meshcat view']").count() == 0, "a View fell back to an IFrame"
-        check(page)
-    finally:
-        _close(page)
-
-
 NB03 = REPO / "notebooks" / "03_forward_kinematics.ipynb"
 NB07 = REPO / "notebooks" / "07_spherical_and_elbow_arms.ipynb"
 
@@ -256,7 +243,7 @@ def test_nb03_joint_sliders_start_at_the_views_qn_and_move_the_live_view(hub_lab
         after = _canvas_shot(page, view, "hub_nb03_after.png")
         assert _changed(before, after) > 0.002, "moving joint 2 did not move the Puma"
 
-    _run_on_hub(hub_lab, browser_context, NB03, check)
+    _run(hub_lab, browser_context, NB03, _on_hub(check), prefix="hub_")
 
 
 @pytest.mark.skipif(not NB07.exists(), reason="notebook 07 not in this tree")
@@ -279,4 +266,4 @@ def test_nb07_ik_panel_shows_four_elbow_solutions_and_the_axis_case(hub_lab, bro
         panel.scroll_into_view_if_needed()
         page.screenshot(path=str(ARTIFACTS / "hub_nb07_panel.png"))
 
-    _run_on_hub(hub_lab, browser_context, NB07, check)
+    _run(hub_lab, browser_context, NB07, _on_hub(check), prefix="hub_")
