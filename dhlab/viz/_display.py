@@ -28,7 +28,8 @@ _mode = "auto"
 def configure(mode="auto"):
     """Choose how Views are displayed: ``"auto"``, ``"widget"``, ``"iframe"`` or ``"static"``.
 
-    It applies to Views made afterwards (a View keeps the mode it was made with).
+    A View made in ``"widget"`` mode stays a widget; one made in ``"iframe"`` or ``"static"``
+    mode (they share the kernel's meshcat server) follows later switches between those two.
 
     >>> configure("static"); display_mode()
     'static'
