@@ -243,6 +243,25 @@ class Robot:
 
         return fk_symbolic(self, symbolic_links=symbolic_links, simplify=simplify)
 
+    # ------------------------------------------------------------ velocity
+    def jacobian(self, q, frame="base"):
+        """Geometric Jacobian (6, n) or (N, 6, n); see :func:`dhlab.jacobian.jacobian`."""
+        from .jacobian import jacobian
+
+        return jacobian(self, q, frame=frame)
+
+    def jacobian_symbolic(self, simplify=True):
+        """The geometric Jacobian as a sympy Matrix; see :func:`dhlab.jacobian.jacobian_symbolic`."""
+        from .jacobian import jacobian_symbolic
+
+        return jacobian_symbolic(self, simplify=simplify)
+
+    def manipulability(self, q, rows=None):
+        """Yoshikawa's :math:`\\sqrt{\\det J J^T}`; see :func:`dhlab.jacobian.manipulability`."""
+        from .jacobian import manipulability
+
+        return manipulability(self, q, rows=rows)
+
     # ------------------------------------------------------------ conventions
     def to_standard(self) -> "Robot":
         """An equivalent standard-DH robot with the same end-effector pose (Craig -> Spong).

@@ -27,7 +27,7 @@ import logging
 import math
 import time
 
-__all__ = ["fk_symbolic", "link_matrix_symbolic", "link_symbols", "joint_symbols"]
+__all__ = ["fk_symbolic", "frames_symbolic", "link_matrix_symbolic", "link_symbols", "joint_symbols"]
 
 log = logging.getLogger(__name__)
 
@@ -143,6 +143,51 @@ def fk_symbolic(robot, symbolic_links=False, simplify=True):
     import sympy
 
     t0 = time.perf_counter()
+    links = _links_symbolic(robot, symbolic_links)
+    which = {False: None, True: "all"}.get(symbolic_links, symbolic_links)
+    spec = robot.to_spec()
+    T = _exact_transform(spec.get("tool"), spec["units"], robot.tool)
+    # with symbolic twists nothing folds into angle sums, and the fold would take minutes
+    step = sympy.expand if which == "all" else _simplify_entry
+    for A in reversed(links):
+        T = A * T
+        if simplify:
+            T = T.applyfunc(step)
+    T = _exact_transform(spec.get("base"), spec["units"], robot.base) * T
+    if simplify:
+        T = T.applyfunc(step)
+    log.info("fk_symbolic(%s): %.2f s", robot.name, time.perf_counter() - t0)
+    return T
+
+
+def frames_symbolic(robot, simplify=True):
+    """Every frame of the chain in symbols: B, B A_1, ..., B A_1 ... A_n, and that times the tool E.
+
+    The same links as :func:`fk_symbolic` (numbers exact, joint offsets included), multiplied
+    from the base; the symbolic twin of ``robot.frames(q, tool=True)``, shape n + 2 matrices
+    (4, 4). Used by :func:`dhlab.jacobian.jacobian_symbolic`.
+
+    >>> import dhlab
+    >>> F = frames_symbolic(dhlab.load_robot("planar_2r"))
+    >>> len(F), F[1][0, 3]
+    (4, cos(q1))
+    """
+    spec = robot.to_spec()
+    T = _exact_transform(spec.get("base"), spec["units"], robot.base)
+    frames = [T]
+    for A in _links_symbolic(robot, False):
+        T = T * A
+        if simplify:
+            T = T.applyfunc(_simplify_entry)
+        frames.append(T)
+    E = _exact_transform(spec.get("tool"), spec["units"], robot.tool)
+    T = T * E
+    frames.append(T.applyfunc(_simplify_entry) if simplify else T)
+    return frames
+
+
+def _links_symbolic(robot, symbolic_links):
+    """The link transforms :math:`A_1(q_1), \\dots, A_n(q_n)` in symbols (see :func:`fk_symbolic`)."""
     q = joint_symbols(robot.n)
     values = _exact_table(robot)
     which = {False: None, True: "all"}.get(symbolic_links, symbolic_links)
@@ -160,19 +205,7 @@ def fk_symbolic(robot, symbolic_links=False, simplify=True):
         else:
             theta = theta + q[i]
         links.append(link_matrix_symbolic(robot.convention, a, alpha, d, theta))
-    spec = robot.to_spec()
-    T = _exact_transform(spec.get("tool"), spec["units"], robot.tool)
-    # with symbolic twists nothing folds into angle sums, and the fold would take minutes
-    step = sympy.expand if which == "all" else _simplify_entry
-    for A in reversed(links):
-        T = A * T
-        if simplify:
-            T = T.applyfunc(step)
-    T = _exact_transform(spec.get("base"), spec["units"], robot.base) * T
-    if simplify:
-        T = T.applyfunc(step)
-    log.info("fk_symbolic(%s): %.2f s", robot.name, time.perf_counter() - t0)
-    return T
+    return links
 
 
 # --------------------------------------------------------------------------- helpers
