@@ -39,7 +39,7 @@ from dataclasses import dataclass
 import numpy as np
 
 __all__ = ["jacobian", "jacobian_symbolic", "joint_axes", "manipulability", "task_rows",
-           "singular_value_decomposition", "JacobianSVD", "TASK_ROWS"]
+           "singular_value_decomposition", "task_jacobian", "JacobianSVD", "TASK_ROWS"]
 
 #: Rows of J (0-2 linear x, y, z; 3-5 angular x, y, z) that each IK class's ``CONTROLS``
 #: names, in the robot's frame 0: a reduced arm's manipulability uses only these.
@@ -204,8 +204,16 @@ def task_rows(robot):
     return TASK_ROWS[controls]
 
 
-def _task_jacobian(robot, q, rows):
-    """J in frame 0 (base rotation removed), restricted to the task rows: (..., m, n)."""
+def task_jacobian(robot, q, rows=None):
+    """The rows of J a task uses, shape (..., m, n): :func:`jacobian` restricted to ``rows``.
+
+    For a reduced task (fewer than all six rows) J is first expressed in frame 0, the base
+    rotation removed, where the reduced classes define their plane and axis.
+
+    >>> import dhlab
+    >>> task_jacobian(dhlab.load_robot("planar_2r"), [0.0, 0.0]).tolist()
+    [[0.0, 0.0], [2.0, 1.0]]
+    """
     J = jacobian(robot, q)
     if rows is None:
         rows = task_rows(robot)
@@ -290,6 +298,6 @@ def singular_value_decomposition(robot, q, rows=None):
     ([2.2360679775, 0.0], [1.0, 0.0])
     """
     rows = tuple(task_rows(robot) if rows is None else rows)
-    J = _task_jacobian(robot, q, rows)
+    J = task_jacobian(robot, q, rows)
     U, s, Vt = np.linalg.svd(J, full_matrices=False)
     return JacobianSVD(values=s, directions=U, joint_directions=np.swapaxes(Vt, -1, -2), rows=rows)

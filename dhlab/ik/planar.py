@@ -96,12 +96,17 @@ def two_link_batch(a1, a2, eps, x, y):
     """Vectorised :func:`two_link` for arrays x, y of shape (N,).
 
     Returns theta1, theta2 of shape (N, 2) (branch 0: sigma > 0, branch 1: sigma < 0) and
-    the reachability mask of shape (N,).
+    the mask of shape (N, 2) of the branches that exist. As in :func:`two_link`, a point
+    with :math:`|c_2| \\ge 1 -` ``STRETCH_TOL`` is stretched or folded: :math:`c_2 = \\pm 1`
+    and only branch 0 exists (the pipeline then takes that pose from the scalar solver, which
+    flags it).
     """
     r2 = x * x + y * y
     c2 = (r2 - a1 * a1 - a2 * a2) / (2.0 * a1 * a2)
     ok = np.abs(c2) <= 1.0 + STRETCH_TOL
-    c2 = np.clip(c2, -1.0, 1.0)
+    straight = np.abs(c2) >= 1.0 - STRETCH_TOL
+    c2 = np.where(straight, np.sign(c2), c2)
+    ok = np.stack([ok, ok & ~straight], axis=1)
     s = np.sqrt(1.0 - c2 * c2)
     sigma = np.stack([s, -s], axis=1)
     phi = np.arctan2(y, x)[:, None]
@@ -190,8 +195,7 @@ class Planar2R:
         a1, a2, eps = consts
         t1, t2, ok = two_link_batch(a1, a2, eps, T[:, 0, 3], T[:, 1, 3])
         values = np.stack([t1, t2], axis=2)
-        valid = np.repeat(ok[:, None], 2, axis=1)
-        return values, valid, [{"elbow": elbow_label(a1, a2, 1.0)}, {"elbow": elbow_label(a1, a2, -1.0)}]
+        return values, ok, [{"elbow": elbow_label(a1, a2, 1.0)}, {"elbow": elbow_label(a1, a2, -1.0)}]
 
 
 class Planar3R:
@@ -236,7 +240,7 @@ class Planar3R:
         t3 = e1 * e2 * (phi[:, None] - t1 - e1 * t2)
         values = np.stack([t1, t2, t3], axis=2)
         labels = [{"elbow": elbow_label(a1, a2, 1.0)}, {"elbow": elbow_label(a1, a2, -1.0)}]
-        return values, np.repeat(ok[:, None], 2, axis=1), labels
+        return values, ok, labels
 
 
 VARIANTS = (Planar2R, Planar3R)

@@ -84,7 +84,7 @@ class ScaraRRP:
         d3 = np.repeat((e12 * (T[:, 2, 3] - h))[:, None], 2, axis=1)
         values = np.stack([t1, t2, d3], axis=2)
         labels = [{"arm": ARM[elbow_label(a1, a2, s)]} for s in (1.0, -1.0)]
-        return values, np.repeat(ok[:, None], 2, axis=1), labels
+        return values, ok, labels
 
 
 class ScaraRRPR:
@@ -132,7 +132,7 @@ class ScaraRRPR:
         t4 = e123 * (yaw[:, None] - t1 - e1 * t2 - e12 * th3)
         values = np.stack([t1, t2, d3, t4], axis=2)
         labels = [{"arm": ARM[elbow_label(a1, a2, s)]} for s in (1.0, -1.0)]
-        return values, np.repeat(ok[:, None], 2, axis=1), labels
+        return values, ok, labels
 
 
 VARIANTS = (ScaraRRP, ScaraRRPR)

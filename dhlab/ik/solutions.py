@@ -181,12 +181,15 @@ class IKBatch:
     valid : ndarray of bool, shape (N, m)
     branches : list of m dicts
         The branch labels of each of the m slots.
+    singular : ndarray of bool, shape (N, m)
+        True where that solution lies at a singular pose (as :attr:`IKSolution.singular`).
     """
 
-    def __init__(self, q, valid, branches):
+    def __init__(self, q, valid, branches, singular=None):
         self.q = q
         self.valid = valid
         self.branches = branches
+        self.singular = np.zeros(valid.shape, dtype=bool) if singular is None else singular
 
     @property
     def count(self):

@@ -11,6 +11,10 @@ Steps (the same for every class):
    shift them by ±2 pi where that brings them inside the limits; drop the rest and say why.
 4. Remove duplicates (they appear at singular poses, where branches coincide).
 5. With ``near=q0``, order by joint distance to q0 (and choose the 2 pi shift nearest q0).
+
+At a singular pose with a free family (:mod:`dhlab.ik.family`), step 2's representative is
+replaced by the member nearest ``near`` and, with ``limits=True``, by an in-limit member
+when the representative is outside the limits.
 """
 
 from __future__ import annotations
@@ -20,6 +24,7 @@ from operator import gt, le, lt, or_
 
 import numpy as np
 
+from .family import serve
 from .solutions import IKBatch, IKSolutions, NoClosedForm
 from .target import parse_target
 
@@ -28,6 +33,7 @@ __all__ = ["solve", "solve_batch"]
 PI = math.pi
 TWO_PI = 2.0 * math.pi
 DUP_TOL = 1e-9
+_ZEROS = (0.0,) * 6
 
 
 def _geometry(robot):
@@ -202,6 +208,8 @@ def _solve_fast(robot, fast, target, rows):
     kept, out_of_limits = [], []
     check_dups = False
     for q, branch, singular in candidates:
+        if singular is not None:  # a free family: a member inside the limits (see dhlab.ik.family)
+            q, singular = serve(robot, fast.geo, q, _ZEROS[:len(q)], None, True, singular)
         for i, lo, hi in checked:  # only joints whose limits do not hold all of [-pi, pi]
             if not lo <= q[i] <= hi:
                 out_of_limits.append(i)
@@ -283,6 +291,8 @@ def solve(robot, target=None, *, position=None, orientation=None, rpy=None, zyz=
     compare_only = table.plain and not table.any_shift and limits and near is None
     checked, remainder = table.checked, math.remainder
     for values, branch, singular in candidates:
+        if singular is not None and (limits or near is not None):  # the member of a free family to return
+            values, singular = serve(robot, geo, values, geo.offsets, near, limits, singular)
         if compare_only:  # _to_q inlined for the common case (Puma, UR, ...): wrap, then compare
             q = [remainder(v, TWO_PI) for v in values]
             for i, lo, hi in checked:  # only joints whose limits do not hold all of [-pi, pi]
@@ -351,7 +361,10 @@ def solve_batch(robot, T, *, limits=True):
 
     Returns an :class:`IKBatch` with ``q`` of shape (N, m, n) (NaN where a branch does not
     exist or, with ``limits=True``, violates the limits) and ``valid`` of shape (N, m).
-    Agrees with :func:`solve` pose by pose. Targets are not checked for rigidity.
+    Agrees with :func:`solve` pose by pose, at singular poses too: there (the few poses where
+    the class solver returns fewer branches than its count) the pose is taken from
+    :func:`solve`, and ``singular`` (N, m) marks its flagged solutions. Targets are not checked
+    for rigidity.
 
     The poses are solved in blocks of :data:`BLOCK`; steps 2-4 of :func:`solve` run in place
     on each block (no Python loop over poses).
@@ -363,6 +376,7 @@ def solve_batch(robot, T, *, limits=True):
     table = robot.__dict__.get("_ik_joint_table") or _joint_table(robot)
     N = T.shape[0]
     q = valid = branches = None
+    fewer = []  # poses that may be singular
     for start in range(0, max(N, 1), BLOCK):
         Tb = T[start:start + BLOCK]
         if not np.isfinite(Tb).all():
@@ -375,10 +389,34 @@ def solve_batch(robot, T, *, limits=True):
         if q is None:
             q = np.empty((N,) + values.shape[1:])
             valid = np.empty((N, values.shape[1]), dtype=bool)
+        count = ok.sum(axis=1)
+        # every singular pose drops a branch in the class solver (twins, a flagged representative)
+        fewer.append(start + np.flatnonzero((count > 0) & (count < geo.count)))
         _to_q_batch(values, ok, table, limits)
         q[start:start + len(Tb)] = values
         valid[start:start + len(Tb)] = ok
-    return IKBatch(q, valid, branches)
+    singular = np.zeros(valid.shape if valid is not None else (0, 0), dtype=bool)
+    for i in np.concatenate(fewer).tolist() if fewer else ():
+        _from_solve(robot, T[i], limits, q[i], valid[i], singular[i], branches)
+    return IKBatch(q, valid, branches, singular)
+
+
+def _from_solve(robot, T, limits, q, valid, singular, branches):
+    """One pose of :func:`solve_batch` that may be singular, taken from :func:`solve` (in place).
+
+    There the scalar pipeline knows which solutions are flagged and which member of a free
+    family to return (:mod:`dhlab.ik.family`); its solutions go into the slots of their branch
+    labels, so that the batch and the scalar results agree at singular poses too.
+    """
+    sols = solve(robot, T, limits=limits)
+    q[...] = np.nan
+    valid[...] = False
+    singular[...] = False
+    for sol in sols:
+        k = next((k for k, b in enumerate(branches) if b == sol.branch and not valid[k]), None)
+        if k is None:
+            k = next(k for k in range(len(branches)) if not valid[k])
+        q[k], valid[k], singular[k] = sol.q, True, bool(sol.singular)
 
 
 def _to_q_batch(q, valid, table, limits):

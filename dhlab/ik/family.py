@@ -1,0 +1,142 @@
+"""The free family at a singular pose: which member to return for ``near=`` and the limits.
+
+At some singular poses the solutions are not isolated but form a one-parameter family
+:math:`q(t) = q_0 + t\\,v`, every member reaching the same target. The spherical wrist at
+:math:`\\sin\\theta_5 = 0` is the classic case: only :math:`\\theta_4 + e\\,\\theta_6` is fixed, so
+:math:`v = (0, 0, 0, 1, 0, -e)` (Siciliano et al. 2009, sec. 3.3, "wrist singularities");
+a planar 2R with equal links reaching its base, and an elbow arm with its wrist centre on
+axis 1, have :math:`\\theta_1` free.
+
+The direction is a null vector of the Jacobian (:math:`J v = 0`, the joint motion that
+moves nothing; :func:`dhlab.jacobian.singular_value_decomposition`), kept only when the
+whole line :math:`q_0 + t v` reaches the target (checked at :math:`t = 1` with FK). A family
+that is not a straight line in joint space (the UR's wrist singularity, where theta6 is free
+but theta2..theta4 follow it nonlinearly) is left to the class's documented representative.
+
+The member chosen (by :func:`dhlab.ik.solve`):
+
+* without ``near``: the class's representative :math:`q_0` (e.g. :math:`\\theta_4 = 0`);
+* with ``near``: the member nearest ``near``, :math:`t = \\sum_i v_i\\,\\mathrm{wrap}(\\bar q_i - q_{0,i})
+  / \\sum_i v_i^2` (at the wrist, :math:`\\theta_4 = \\bar\\theta_4` and :math:`\\theta_6 =`
+  the fixed sum :math:`- \\bar\\theta_4` when ``near`` itself lies on the family);
+* with ``limits=True``: if that member is outside the joint limits, the in-limit member
+  nearest it, when one exists.
+
+>>> import dhlab
+>>> puma = dhlab.load_robot("puma560")
+>>> q = np.array([0.2, 0.3, -0.4, 0.5, 0.0, 0.1])
+>>> np.round(puma.ik(puma.fk(q), near=q).best.q, 12).tolist() == q.tolist()
+True
+"""
+
+from __future__ import annotations
+
+import math
+import re
+
+import numpy as np
+
+__all__ = ["free_direction", "serve"]
+
+NULL_SIGMA = 1e-7   # singular values below this (relative to the largest) span the null space
+ON_FAMILY = 1e-9    # FK residual (m, rad) of q0 + v against q0 for v to be a family direction
+_TWO_PI = 2.0 * math.pi
+
+
+def free_direction(robot, geometry, q0):
+    """The direction v of a straight free family through q0 (max |v_i| = 1), or None.
+
+    ``q0`` is a joint vector (list or array, shape (n,)) at a singular pose.
+    """
+    from ..jacobian import TASK_ROWS, task_jacobian
+
+    q0 = np.asarray(q0, dtype=float)
+    J = task_jacobian(robot, q0, TASK_ROWS.get(geometry.controls, TASK_ROWS["pose"]))
+    _, s, Vt = np.linalg.svd(J)  # full: rows of Vt beyond len(s) span the rest of the null space
+    tol = NULL_SIGMA * max(float(s[0]), 1.0) if s.size else 0.0
+    null = [Vt[k] for k in range(Vt.shape[0]) if k >= s.size or s[k] < tol]
+    target = robot.fk(q0)
+    for v in null:
+        v = np.where(np.abs(v) < 1e-9, 0.0, v)
+        if np.any(robot.is_prismatic & (v != 0.0)):
+            continue  # a family along a prismatic joint is bounded by nothing we can wrap
+        v = v / np.max(np.abs(v))
+        err = geometry.residual(robot, q0 + v, target)
+        if err["position"] < ON_FAMILY and err["orientation"] < ON_FAMILY:
+            return v
+    return None
+
+
+def _wrap(x):
+    return math.remainder(x, _TWO_PI)
+
+
+def _feasible(q0, v, lo, hi, revolute, t_pref):
+    """The t nearest t_pref with every joint of q0 + t v inside [lo, hi] (revolute joints
+    modulo 2 pi), or None when no member of the family is inside the limits."""
+    intervals = [(-math.inf, math.inf)]
+    for qi, vi, l, h, rev in zip(q0, v, lo, hi, revolute):
+        if vi == 0.0:
+            continue
+        shifts = range(-3, 4) if rev else (0,)
+        mine = []
+        for k in shifts:
+            a, b = (l - qi - _TWO_PI * k) / vi, (h - qi - _TWO_PI * k) / vi
+            mine.append((min(a, b), max(a, b)))
+        intervals = [(max(a, c), min(b, d)) for a, b in intervals for c, d in mine if max(a, c) <= min(b, d)]
+        if not intervals:
+            return None
+    best = None
+    for a, b in intervals:
+        t = min(max(t_pref, a), b)
+        if best is None or abs(t - t_pref) < abs(best - t_pref):
+            best = t
+    return best
+
+
+def serve(robot, geometry, values, offsets, near, limits, singular=""):
+    """The member of the free family through ``values`` (full DH joint values) to return.
+
+    Returns ``(values, singular)``: new full joint values (a list) and the flag's text saying
+    which member was chosen; or the inputs unchanged when there is no straight family, or
+    when no ``near`` is given and the representative is already inside the limits.
+    ``offsets`` are the joint offsets (q = values - offsets).
+    """
+    q0 = [v - off for v, off in zip(values, offsets)]
+    revolute = [not p for p in robot.is_prismatic]
+    lo, hi = robot.limits[:, 0].tolist(), robot.limits[:, 1].tolist()
+    if near is None:
+        inside = all(_in(qi, l, h, rev) for qi, l, h, rev in zip(q0, lo, hi, revolute))
+        if not limits or inside:
+            return values, singular
+    v = free_direction(robot, geometry, q0)
+    if v is None:
+        return values, singular
+    v = v.tolist()
+    t, why = 0.0, "the representative"
+    if near is not None:
+        t = sum(vi * (_wrap(ni - qi) if rev else ni - qi) for vi, ni, qi, rev in zip(v, near, q0, revolute)) \
+            / sum(vi * vi for vi in v)
+        why = "the member nearest near"
+    if limits:
+        t_in = _feasible(q0, v, lo, hi, revolute, t)
+        if t_in is None:
+            return values, singular
+        if abs(t_in - t) > 1e-12:
+            why = "the member inside the joint limits nearest " + ("near" if near is not None else "the representative")
+        t = t_in
+    out = [val + t * vi for val, vi in zip(values, v)]
+    free = ", ".join(f"q{i + 1} = {_wrap(out[i] - offsets[i]):.6g}" for i, vi in enumerate(v) if vi != 0.0)
+    text = _CHOSEN.sub("", singular or "singular")
+    return out, f"{text}; free family: {why} ({free}) chosen"
+
+
+_CHOSEN = re.compile(r";? ?\(?(theta\d+ = [-+0-9.e]+( rad)?|0) chosen\)?")
+
+
+def _in(qi, lo, hi, revolute):
+    """qi inside [lo, hi], for a revolute joint after some 2 pi shift."""
+    if not revolute:
+        return lo - 1e-12 <= qi <= hi + 1e-12
+    k = math.ceil((lo - qi) / _TWO_PI - 1e-12)
+    return qi + _TWO_PI * k <= hi + 1e-12

@@ -1,0 +1,108 @@
+"""Singular IK that serves the caller: the free family's member nearest near, inside the limits,
+and ik_batch agreeing with ik at, near and away from singular poses."""
+
+import math
+
+import numpy as np
+import pytest
+
+import dhlab
+from singular_poses import CASES, set_joint
+from support import joint_distance, random_q
+
+
+def _residual(robot, q, T):
+    """FK residual (position m, rotation rad) with plain numpy."""
+    F = robot.fk(q)
+    dR = F[:3, :3].T @ T[:3, :3]
+    angle = math.acos(max(-1.0, min(1.0, (np.trace(dR) - 1) / 2)))
+    return float(np.linalg.norm(F[:3, 3] - T[:3, 3])), angle
+
+
+def _with_limits(robot, joint, lo_deg, hi_deg):
+    L = robot.limits.copy()
+    L[joint] = np.radians([lo_deg, hi_deg])
+    return dhlab.Robot.from_dh(robot.a, robot.alpha, robot.d, robot.theta, types=robot.joint_types,
+                               convention=robot.convention, limits=L, base=robot.base, tool=robot.tool)
+
+
+Q_SING = np.array([0.2, 0.3, -0.4, 0.5, 0.0, 0.1])
+
+
+def test_near_is_served_at_the_puma_wrist_singularity():
+    puma = dhlab.load_robot("puma560")
+    T = puma.fk(Q_SING)
+    best = puma.ik(T, near=Q_SING).best
+    assert best.singular and "nearest near" in best.singular
+    np.testing.assert_allclose(best.q, Q_SING, atol=1e-12)
+    # near off the family: theta4 + theta6 stays the fixed sum, the rest as before
+    near = Q_SING + [0, 0, 0, 0.3, 0, 0.1]
+    q = puma.ik(T, near=near).best.q
+    assert q[3] + q[5] == pytest.approx(0.6, abs=1e-12)
+    assert q[3] - q[5] == pytest.approx(near[3] - near[5], abs=1e-12)  # the projection onto the family
+    for sol in puma.ik(T, near=near, limits=False):
+        assert max(_residual(puma, sol.q, T)) < 1e-9
+
+
+def test_the_representative_without_near_stays_theta4_zero():
+    puma = dhlab.load_robot("puma560")
+    best = next(s for s in puma.ik(puma.fk(Q_SING), limits=False) if s.singular)
+    assert best.q[3] == 0.0 and best.q[5] == pytest.approx(0.6, abs=1e-12)
+    assert "theta4 = 0 chosen" in best.singular
+
+
+def test_a_pose_the_robot_is_at_is_found_inside_the_limits():
+    """The review's repro: q4 limits [20, 60] deg, a pose at q4 = 30 deg, q5 = 0."""
+    puma = _with_limits(dhlab.load_robot("puma560"), 3, 20, 60)
+    q = np.array([0.2, 0.3, -0.4, math.radians(30), 0.0, 0.1])
+    T = puma.fk(q)
+    sols = puma.ik(T)
+    assert len(sols) == 1, sols.reason
+    s = sols.best
+    assert puma.within_limits(s.q) and s.singular and "inside the joint limits" in s.singular
+    assert s.q[3] == pytest.approx(math.radians(20), abs=1e-12)  # nearest the representative theta4 = 0
+    assert max(_residual(puma, s.q, T)) < 1e-9
+    np.testing.assert_allclose(puma.ik(T, near=q).best.q, q, atol=1e-12)
+
+
+def test_no_member_inside_the_limits_is_still_rejected_with_a_reason():
+    puma = _with_limits(_with_limits(dhlab.load_robot("puma560"), 3, 20, 60), 5, 60, 90)
+    q = np.array([0.2, 0.3, -0.4, math.radians(30), 0.0, 0.1])  # q4 + q6 = 35.7 deg < 20 + 60
+    sols = puma.ik(puma.fk(q))
+    assert not sols and "limits" in sols.reason
+
+
+def _poses(robot, rng, k=4):
+    """Targets at, near (1e-7 and 1e-3 rad away) and away from singular poses."""
+    qs = []
+    for q in random_q(robot, rng, k):
+        qs.append(q)
+        for qsing in CASES[robot.name_key](robot, q).values():
+            qs.append(qsing)
+            for step in (1e-7, 1e-3):
+                qs.append(qsing + step * rng.standard_normal(robot.n))
+    return np.array(qs)
+
+
+@pytest.mark.parametrize("limits", [True, False])
+@pytest.mark.parametrize("name", sorted(CASES))
+def test_ik_batch_agrees_with_ik_at_near_and_away_from_singular_poses(name, limits):
+    robot = dhlab.load_robot(name)
+    robot.name_key = name
+    rng = np.random.default_rng(99)
+    Q = _poses(robot, rng)
+    if limits:  # narrow one wrist/elbow joint so that singular representatives fall outside
+        robot = _with_limits(robot, robot.n - 1 if robot.n < 6 else 3, 20, 60)
+        robot.name_key = name
+    T = robot.fk(Q)
+    batch = robot.ik_batch(T, limits=limits)
+    for i in range(len(T)):
+        sols = robot.ik(T[i], limits=limits)
+        got = batch.q[i][batch.valid[i]]
+        assert len(got) == len(sols), f"{name} pose {i}: batch {len(got)} vs ik {len(sols)}"
+        assert bool(batch.singular[i].any()) == sols.singular, f"{name} pose {i}"
+        for s in sols:
+            d = [joint_distance(s.q, g, robot.is_prismatic) for g in got]
+            k = int(np.argmin(d))
+            assert d[k] < 1e-9, f"{name} pose {i}: {s.q} not in the batch"
+            assert batch.singular[i][batch.valid[i]][k] == bool(s.singular)
