@@ -491,45 +491,168 @@ def _as_target(robot, X, name):
     raise ValueError(f"{name} must be a 4x4 pose or an xyz position (3,), got shape {X.shape}")
 
 
-def _cartesian(robot, P, R, t, q0, max_step, what):
-    """Solve IK along the sampled path P (N, 3), R (N, 3, 3) or None; see :func:`line`."""
+class _Path:
+    """A sampled Cartesian path and its derivatives in the path parameter s.
+
+    ``P`` (N, 3) positions and ``R`` (N, 3, 3) rotations or None (position only); ``dP``,
+    ``ddP`` (N, 3): :math:`p'(s), p''(s)`; ``w`` (3,): the angular velocity per unit s in
+    the world frame (constant for :func:`slerp`) or None; ``s, sd, sdd`` (N,): the time law.
+    """
+
+    def __init__(self, t, s, sd, sdd, P, dP, ddP, R=None, w=None):
+        self.t, self.s, self.sd, self.sdd = t, s, sd, sdd
+        self.P, self.dP, self.ddP, self.R, self.w = P, dP, ddP, R, w
+
+
+def _cartesian(robot, path, q0, max_step, what):
+    """Solve IK along the sampled path (a :class:`_Path`); see :func:`line`."""
+    t, P, R = path.t, path.P, path.R
     N = len(t)
     Q = np.empty((N, robot.n))
+    flagged = np.zeros(N, dtype=bool)
     prev = None if q0 is None else robot.check_q(q0, name="q0")
-    for k in range(N):
+
+    def solve(k, near, limits=True):
         if R is None:
-            sols = robot.ik(position=P[k], near=prev)
-        else:
-            T = np.eye(4)
-            T[:3, :3], T[:3, 3] = R[k], P[k]
-            sols = robot.ik(T, near=prev)
-        where = f"{what}: sample {k} (t = {t[k]:.3f} s, xyz = {np.round(P[k], 4).tolist()})"
+            return robot.ik(position=P[k], near=near, limits=limits)
+        T = np.eye(4)
+        T[:3, :3], T[:3, 3] = R[k], P[k]
+        return robot.ik(T, near=near, limits=limits)
+
+    def where(k):
+        return f"{what}: sample {k} (t = {t[k]:.3f} s, xyz = {np.round(P[k], 4).tolist()})"
+
+    for k in range(N):
+        sols = solve(k, prev)
         if len(sols) == 0:
-            raise ValueError(f"{where}: no IK solution: {sols.reason}")
+            raise ValueError(f"{where(k)}: no IK solution: {sols.reason}")
         best = sols.best
-        if best.singular:
-            raise ValueError(f"{where}: passes a singularity: {best.singular}")
-        if prev is not None and k > 0:
-            jump = np.abs(best.q - prev)
-            j = int(np.argmax(jump))
-            if jump[j] > max_step:
-                unit = "m" if robot.is_prismatic[j] else "rad"
-                raise ValueError(f"{where}: joint {j + 1} jumps by {jump[j]:.3g} {unit} in one sample "
-                                 f"(more than max_step = {max_step:g}): the path passes a singularity "
-                                 "or the nearest IK branch changes")
+        flagged[k] = bool(best.singular)
         Q[k] = best.q
-        prev = best.q
-    # joint velocities and accelerations by finite differences of the IK samples
-    Qd = np.gradient(Q, t, axis=0)
-    Qdd = np.gradient(Qd, t, axis=0)
-    Qd[0] = Qd[-1] = 0.0  # the time law starts and ends at rest
+        if k > 0 and not flagged[k] and flagged[:k].all() and q0 is None:
+            # the path starts at a singular pose: take the start's free-family members that
+            # lead continuously into this first regular sample
+            for j in range(k - 1, -1, -1):
+                Q[j] = solve(j, Q[j + 1]).best.q
+        if k > 0:
+            _check_step(robot, Q[k - 1], Q[k], k, where, max_step, flagged, solve)
+        prev = Q[k]
+    Qd, Qdd = _joint_rates(robot, path, Q, flagged)
     return Trajectory(t, Q, Qd, Qdd, robot=robot)
 
 
+def _check_step(robot, q_prev, q, k, where, max_step, flagged, solve):
+    """Raise when a joint moves more than max_step between samples k-1 and k, saying which
+    singularity the path passes (from J's smallest singular value and its joint direction)."""
+    jump = np.abs(q - q_prev)
+    j = int(np.argmax(jump))
+    if jump[j] <= max_step:
+        return
+    from .jacobian import singular_value_decomposition
+
+    unit = "m" if robot.is_prismatic[j] else "rad"
+    svd = [singular_value_decomposition(robot, x) for x in (q_prev, q)]
+    weakest = min(svd, key=lambda d: d.values[-1])
+    sigma = float(weakest.values[-1])
+    largest = float(weakest.values[0])
+    near = flagged[k] or flagged[k - 1] or sigma < 0.05 * largest
+    if near:
+        v = weakest.joint_directions[:, -1]
+        moving = [i + 1 for i in np.flatnonzero(np.abs(v) > 0.3 * np.abs(v).max())]
+        which = _singularity_name(robot, moving)
+        passes = (f"the path passes near {which} (J's smallest singular value is {sigma:.3g}, "
+                  f"{sigma / largest:.2g} of its largest; joints {', '.join(map(str, moving))} swing)")
+    else:
+        passes = "the nearest IK branch changes (J has full rank here, this is not a singularity)"
+        same = solve(k, q_prev, limits=False).best  # the continuation of the branch, limits aside
+        if same is not None and not robot.within_limits(same.q):
+            i = int(np.argmax((same.q < robot.limits[:, 0]) | (same.q > robot.limits[:, 1])))
+            lo, hi = robot.limits[i] if robot.is_prismatic[i] else np.degrees(robot.limits[i])
+            passes = (f"on its branch joint {i + 1} would leave its limits [{lo:.4g}, {hi:.4g}] "
+                      f"{'m' if robot.is_prismatic[i] else 'deg'}, so IK takes another branch")
+    raise_it = f"max_step={math.ceil(jump[j] * 10 + 1) / 10:g} (`dhlab line --max-step`)"
+    advice = (f"To accept the swing, raise {raise_it}, or move the path away from the singularity."
+              if near else f"Raising {raise_it} accepts the jump; or start on another branch (q0=).")
+    raise ValueError(f"{where(k)}: joint {j + 1} jumps by {jump[j]:.3g} {unit} from sample {k - 1} "
+                     f"(more than max_step = {max_step:g}): {passes}. {advice}")
+
+
+def _singularity_name(robot, moving):
+    """Words for the singularity whose null motion moves these joints (1-based)."""
+    if robot.n == 6 and set(moving) <= {4, 5, 6}:
+        return "the wrist singularity (axes 4 and 6 aligned, theta5 = 0)"
+    if set(moving) <= {2, 3} or (robot.n < 6 and set(moving) <= {1, 2}):
+        return "an elbow singularity (the arm stretched or folded)"
+    if 1 in moving:
+        return "a shoulder singularity (the wrist point near axis 1)"
+    return "a singular pose"
+
+
+def _joint_rates(robot, path, Q, flagged):
+    """Joint velocities and accelerations from the time law and the Jacobian.
+
+    With the path :math:`x(s)` and the time law :math:`s(t)`:
+    :math:`\\dot q = q'(s)\\,\\dot s`, :math:`\\ddot q = q''(s)\\,\\dot s^2 + q'(s)\\,\\ddot s`,
+    where :math:`J q' = x'(s)` and :math:`J q'' = x''(s) - J'(s)\\, q'` (differentiating
+    :math:`\\dot x = J \\dot q`; Siciliano et al. 2009, sec. 3.5 and 3.7). J is the task part of
+    the geometric Jacobian (:func:`dhlab.jacobian.task_jacobian`, rows the class controls)
+    and :math:`J'(s) q'` its derivative along :math:`q'` (a central difference of J, step
+    1e-6). At rest (:math:`\\dot s = \\ddot s = 0`) both are exactly 0. Where the task
+    Jacobian is rank deficient (a singular sample, or joints the task leaves free) the rates
+    of those samples come from central differences of the IK samples instead.
+    """
+    from .jacobian import TASK_ROWS, task_jacobian
+
+    N, n = Q.shape
+    geo = robot.geometry
+    rows = list(TASK_ROWS.get(geo.controls, TASK_ROWS["pose"]))
+    if path.R is None:
+        rows = [r for r in rows if r < 3]
+    reduced = rows != list(TASK_ROWS["pose"])
+    Rb = np.asarray(robot.base, dtype=float)[:3, :3].T if reduced else np.eye(3)
+    w = np.zeros(3) if path.w is None else path.w
+    X1 = np.concatenate([path.dP @ Rb.T, np.broadcast_to(Rb @ w, (N, 3))], axis=1)[:, rows]
+    X2 = np.concatenate([path.ddP @ Rb.T, np.zeros((N, 3))], axis=1)[:, rows]
+    J = task_jacobian(robot, Q, rows)
+    Qd = np.empty_like(Q)
+    Qdd = np.empty_like(Q)
+    fallback = flagged.copy()
+    h = 1e-6
+    for k in range(N):
+        if fallback[k]:
+            continue
+        U, sv, Vt = np.linalg.svd(J[k], full_matrices=False)
+        if sv.size < n or sv[-1] < 1e-9 * max(sv[0], 1.0):
+            fallback[k] = True
+            continue
+        solve = lambda b: Vt.T @ ((U.T @ b) / sv)  # the least-squares solution
+        d1 = solve(X1[k])
+        Jp = task_jacobian(robot, Q[k] + h * d1, rows)
+        Jm = task_jacobian(robot, Q[k] - h * d1, rows)
+        d2 = solve(X2[k] - (Jp - Jm) @ d1 / (2 * h))
+        Qd[k] = d1 * path.sd[k]
+        Qdd[k] = d2 * path.sd[k] ** 2 + d1 * path.sdd[k]
+    if fallback.any():
+        Gd = np.gradient(Q, path.t, axis=0)
+        Gdd = np.gradient(Gd, path.t, axis=0)
+        Qd[fallback], Qdd[fallback] = Gd[fallback], Gdd[fallback]
+        rest = fallback & (path.sd == 0.0)  # at rest: qd = q' * 0; qdd = q' sdd (0 for the quintic)
+        Qd[rest] = 0.0
+        Qdd[rest & (path.sdd == 0.0)] = 0.0
+    return Qd, Qdd
+
+
 def _path_law(duration, dt, profile, vmax=None, amax=None):
+    """Times and the time law s(t) from 0 to 1 with its derivatives: (t, s, sd, sdd)."""
     t = _times(float(duration), dt)
     s, sd, sdd = time_law(profile, float(duration), t, vmax=vmax, amax=amax, q0=[0.0], q1=[1.0])
-    return t, s[:, 0]
+    return t, s[:, 0], sd[:, 0], sdd[:, 0]
+
+
+def _slerp_rate(R0, R1):
+    """World angular velocity per unit s of :func:`slerp` from R0 to R1: :math:`R_0\\,a\\,\\vartheta`."""
+    axis, angle = axis_angle_from_matrix(np.asarray(R0, float).T @ np.asarray(R1, float))
+    return np.asarray(R0, float) @ (axis * angle)
 
 
 def line(robot, start, end, duration, profile="quintic", dt=0.01, q0=None, max_step=0.2):
@@ -548,20 +671,32 @@ def line(robot, start, end, duration, profile="quintic", dt=0.01, q0=None, max_s
         The IK branch to start from (the first sample takes the solution nearest q0).
     max_step : float
         The largest joint change between two samples (rad or m) before the path counts as
-        passing a singularity or switching branch.
+        passing a singularity or switching branch. Near a singularity a joint may swing fast
+        (Siciliano et al. 2009, sec. 3.3); raise ``max_step`` to accept that.
 
     Each sample k is solved with ``robot.ik(T_k, near=q_{k-1})`` and its ``.best``. A sample
-    with no solution (out of reach, joint limits), at a singular pose, or with a joint
-    jump over ``max_step`` raises a ValueError naming the sample, its time and the reason.
+    at a singular pose is accepted when it is continuous with its neighbours: IK returns the
+    member of the free family nearest the previous sample, and a path that starts at a
+    singular pose (e.g. the Puma's ``qs``, the UR's ``home``) without ``q0`` takes the start
+    member that leads into the first regular sample. A sample with no solution (out of reach,
+    joint limits), or a joint jump over ``max_step``, raises a ValueError naming the joint,
+    the sample, the singularity it passes and the ``max_step=`` to raise.
+
+    Velocities and accelerations come from the time law and the Jacobian (see
+    :func:`_joint_rates`), not from differences of the samples: a quintic path starts and
+    ends with exactly zero joint velocity and acceleration.
     """
     T0, p0 = _as_target(robot, start, "start")
     T1, p1 = _as_target(robot, end, "end")
     if (T0 is None) != (T1 is None):
         raise ValueError("give start and end both as 4x4 poses or both as xyz positions")
-    t, s = _path_law(duration, dt, profile)
+    t, s, sd, sdd = _path_law(duration, dt, profile)
     P = p0 + s[:, None] * (p1 - p0)
     R = None if T0 is None else slerp(T0[:3, :3], T1[:3, :3], s)
-    return _cartesian(robot, P, R, t, q0, max_step, "line")
+    w = None if T0 is None else _slerp_rate(T0[:3, :3], T1[:3, :3])
+    dP = np.broadcast_to(p1 - p0, P.shape)
+    path = _Path(t, s, sd, sdd, P, dP, np.zeros_like(P), R, w)
+    return _cartesian(robot, path, q0, max_step, "line")
 
 
 def arc(robot, start, end, center, duration, profile="quintic", dt=0.01, q0=None, max_step=0.2,
@@ -602,7 +737,11 @@ def arc(robot, start, end, center, duration, profile="quintic", dt=0.01, q0=None
     phi = math.atan2(float(np.dot(u1, y)), float(np.dot(u1, x)))
     if phi <= 0:
         phi += 2 * math.pi
-    t, s = _path_law(duration, dt, profile)
-    P = c + rho * (np.cos(s * phi)[:, None] * x + np.sin(s * phi)[:, None] * y)
+    t, s, sd, sdd = _path_law(duration, dt, profile)
+    cs, sn = np.cos(s * phi)[:, None], np.sin(s * phi)[:, None]
+    P = c + rho * (cs * x + sn * y)
+    dP = rho * phi * (-sn * x + cs * y)
+    ddP = -rho * phi * phi * (cs * x + sn * y)
     R = None if T0 is None else slerp(T0[:3, :3], T1[:3, :3], s)
-    return _cartesian(robot, P, R, t, q0, max_step, "arc")
+    w = None if T0 is None else _slerp_rate(T0[:3, :3], T1[:3, :3])
+    return _cartesian(robot, _Path(t, s, sd, sdd, P, dP, ddP, R, w), q0, max_step, "arc")

@@ -31,6 +31,9 @@ def register(subparsers):
     p.add_argument("--duration", type=float, default=2.0)
     p.add_argument("--profile", choices=["quintic", "cubic", "trapezoid"], default="quintic")
     p.add_argument("--dt", type=float, default=0.01)
+    p.add_argument("--max-step", type=float, default=0.2, metavar="RAD",
+                   help="largest joint change between two samples, rad or m (default 0.2); raise it "
+                        "to accept a fast swing near a singularity")
     _outputs(p)
     p.set_defaults(func=line)
 
@@ -95,5 +98,6 @@ def line(args):
     else:
         rpy = np.array(args.rpy) if args.rad else np.radians(args.rpy)
         start, end = pose(args.from_xyz, rpy=rpy), pose(args.to_xyz, rpy=rpy)
-    tr = cartesian_line(robot, start, end, args.duration, profile=args.profile, dt=args.dt, q0=near)
+    tr = cartesian_line(robot, start, end, args.duration, profile=args.profile, dt=args.dt, q0=near,
+                        max_step=args.max_step)
     return _write(tr, args)
