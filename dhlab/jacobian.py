@@ -39,7 +39,7 @@ from dataclasses import dataclass
 import numpy as np
 
 __all__ = ["jacobian", "jacobian_symbolic", "joint_axes", "manipulability", "task_rows",
-           "singular_value_decomposition", "task_jacobian", "JacobianSVD", "TASK_ROWS"]
+           "singular_value_decomposition", "task_jacobian", "velocity_ellipse", "JacobianSVD", "TASK_ROWS"]
 
 #: Rows of J (0-2 linear x, y, z; 3-5 angular x, y, z) that each IK class's ``CONTROLS``
 #: names, in the robot's frame 0: a reduced arm's manipulability uses only these.
@@ -301,3 +301,29 @@ def singular_value_decomposition(robot, q, rows=None):
     J = task_jacobian(robot, q, rows)
     U, s, Vt = np.linalg.svd(J, full_matrices=False)
     return JacobianSVD(values=s, directions=U, joint_directions=np.swapaxes(Vt, -1, -2), rows=rows)
+
+
+def velocity_ellipse(robot, q, rows=(0, 1), num=101):
+    """Boundary of the velocity ellipse :math:`\\{J \\dot q : \\|\\dot q\\| = 1\\}` in two task rows.
+
+    Points :math:`U \\Sigma [\\cos\\phi, \\sin\\phi]^T` of the SVD of the 2-row task
+    Jacobian (Yoshikawa 1985; Siciliano et al. 2009, sec. 3.9): semi-axes the singular values
+    along the columns of U. At a singular pose it flattens to a segment.
+
+    Returns
+    -------
+    ndarray, shape (num, 2), in the units of those rows (m/s per rad/s for linear rows).
+
+    >>> import dhlab
+    >>> E = velocity_ellipse(dhlab.load_robot("planar_2r"), [0.0, np.pi / 2])
+    >>> round(float(np.linalg.norm(E, axis=1).max()), 6), round(float(np.linalg.norm(E, axis=1).min()), 6)
+    (1.618034, 0.618034)
+    """
+    rows = tuple(rows)
+    if len(rows) != 2:
+        raise ValueError(f"velocity_ellipse draws two task rows, e.g. rows=(0, 1) for vx, vy; got {rows}")
+    svd = singular_value_decomposition(robot, q, rows=rows)
+    phi = np.linspace(0.0, 2.0 * np.pi, num)
+    circle = np.stack([np.cos(phi), np.sin(phi)])
+    k = svd.values.shape[-1]
+    return (svd.directions[:, :k] @ (svd.values[:, None] * circle[:k])).T

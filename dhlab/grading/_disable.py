@@ -20,6 +20,9 @@ Parts that can be disabled:
     the rotation and transform builders of ``dhlab.transforms``.
 ``"zyz"``
     ``dhlab.transforms.zyz_from_matrix``.
+``"jacobian"``
+    ``dhlab.jacobian``, ``dhlab.numeric``, ``Robot.jacobian``, ``Robot.jacobian_symbolic``,
+    ``Robot.manipulability``.
 """
 
 from __future__ import annotations
@@ -73,7 +76,7 @@ class _Blocker(importlib.abc.MetaPathFinder):
 _TRANSFORM_BUILDERS = ("rotx", "roty", "rotz", "transl", "pose", "inv_transform", "matrix_from_rpy",
                        "matrix_from_zyz", "matrix_from_axis_angle", "matrix_from_quaternion")
 
-PARTS = ("ik", "classify", "trajectory", "fk", "transforms", "zyz")
+PARTS = ("ik", "classify", "trajectory", "fk", "transforms", "zyz", "jacobian")
 
 
 @contextlib.contextmanager
@@ -128,6 +131,11 @@ def disabled(parts):
             patch(transforms, name, _raiser("transforms module"))
     if "zyz" in parts:
         patch(transforms, "zyz_from_matrix", _raiser("ZYZ conversion"))
+    if "jacobian" in parts:
+        for name in ("jacobian", "jacobian_symbolic", "manipulability"):
+            patch(robot.Robot, name, _raiser("Jacobian"))
+        stub_module("dhlab.jacobian", "Jacobian")
+        stub_module("dhlab.numeric", "numerical IK")
     blocker = _Blocker(blocked)
     sys.meta_path.insert(0, blocker)
     try:
