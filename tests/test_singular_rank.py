@@ -24,12 +24,12 @@ def _flagged_member(robot, q, kind):
 
     Where the free family is a straight line in joint space (the spherical wrist, and every
     isolated solution where branches merge), near=q gives q back exactly. Not for the curved
-    families: the UR's wrist and a 6R's wrist centre on axis 1 (D = 0: KR5, IRB 140).
+    family of a 6R whose wrist centre is on axis 1 (D = 0: KR5, IRB 140; the UR serves near= for its curved wrist family).
     """
     sols = robot.ik(robot.fk(q), limits=False, near=q)
     best = sols.best
     assert best is not None, sols.reason
-    curved = (robot.geometry.name == "ur-6R" and kind == "wrist") or (kind == "shoulder" and robot.name in ("KUKA KR5", "ABB IRB 140"))
+    curved = kind == "shoulder" and robot.name in ("KUKA KR5", "ABB IRB 140")
     if not curved:
         assert joint_distance(best.q, q, robot.is_prismatic) < 1e-9, (best, q)
     return best, sols

@@ -10,8 +10,10 @@ axis 1, have :math:`\\theta_1` free.
 The direction is a null vector of the Jacobian (:math:`J v = 0`, the joint motion that
 moves nothing; :func:`dhlab.jacobian.singular_value_decomposition`), kept only when the
 whole line :math:`q_0 + t v` reaches the target (checked at :math:`t = 1` with FK). A family
-that is not a straight line in joint space (the UR's wrist singularity, where theta6 is free
-but theta2..theta4 follow it nonlinearly) is left to the class's documented representative.
+that is not a straight line in joint space is left to its class: the UR's wrist singularity
+(theta6 free, theta2..theta4 following it nonlinearly) takes near's theta6 (``SERVES_NEAR`` in
+:mod:`dhlab.ik.ur`); a 6R with its wrist centre on axis 1 (theta1 free, the wrist following)
+keeps the documented representative.
 
 The member chosen (by :func:`dhlab.ik.solve`):
 

@@ -285,6 +285,8 @@ def solve(robot, target=None, *, position=None, orientation=None, rpy=None, zyz=
                              "position depends on the orientation; give a full 4x4 target pose")
         Tc = Tc @ geo.tool_inv
     candidates, reason = geo.module.solve(geo.consts, Tc)
+    if near is not None and getattr(geo.module, "SERVES_NEAR", False) and any(c[2] for c in candidates):
+        candidates = _near_members(geo, Tc, near, candidates)
     table = robot.__dict__.get("_ik_joint_table") or _joint_table(robot)
     rows, out_of_limits = [], []
     check_dups = False
@@ -321,6 +323,15 @@ def solve(robot, target=None, *, position=None, orientation=None, rpy=None, zyz=
     if not result:
         result.reason = result.reason or reason or _limits_reason(len(candidates), out_of_limits, robot)
     return result
+
+
+def _near_members(geo, Tc, near, candidates):
+    """A class with a curved free family (``SERVES_NEAR``, the UR wrist) solved again with
+    ``near``: its flagged candidates replaced by the near members of the same branch, where
+    those exist (the free joint at near's value may put the rest out of reach)."""
+    served, _ = geo.module.solve(geo.consts, Tc, near=[v + off for v, off in zip(near, geo.offsets)])
+    by_branch = {tuple(sorted(b.items())): (v, b, s) for v, b, s in served if s}
+    return [by_branch.get(tuple(sorted(b.items())), (v, b, s)) if s else (v, b, s) for v, b, s in candidates]
 
 
 def _limits_reason(count, bad_joints, robot):

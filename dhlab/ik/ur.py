@@ -60,6 +60,7 @@ __all__ = ["NAME", "CONTROLS", "COUNT", "recognise", "prepare", "solve", "solve_
 
 NAME = "ur-6R"
 CONTROLS = "pose"  # position and orientation
+SERVES_NEAR = True  # solve(consts, T, near=...) puts the free theta6 of a wrist singularity at near's
 COUNT = 8
 
 NEAR = 1e-6  # |sin theta3'| below this: elbow straight (the rounding of o4 through theta5, theta6 is ~1e-7)
@@ -134,8 +135,12 @@ def _frame4(R, ox, oy, oz, c5, s5, c6, s6, d5, sa5, ca6, sa6):
             r11 * x4a + r12 * x4b + r13 * x4c, r21 * x4a + r22 * x4b + r23 * x4c, r31 * x4a + r32 * x4b + r33 * x4c)
 
 
-def solve(consts, T):
-    """All candidates (up to 8) for the pose T (4, 4) of frame 6; see the module docstring."""
+def solve(consts, T, near=None):
+    """All candidates (up to 8) for the pose T (4, 4) of frame 6; see the module docstring.
+
+    At the wrist singularity theta6 is free (a curved family: theta2..theta4 follow it);
+    with ``near`` (full DH joint values) it takes near's theta6, else :func:`_singular_theta6`.
+    """
     sig1, e2, e3, D, tau, sa5, ca6, sa6, d1, a2, a3, d5, kup, (b1, b2, b3), tol, mid = consts
     (r11, r12, r13, px), (r21, r22, r23, py), (r31, r32, r33, pz), _ = T.tolist()
     R = (r11, r12, r13, r21, r22, r23, r31, r32, r33)
@@ -173,7 +178,7 @@ def solve(consts, T):
             notes[0] += f"; theta1 = {fmt(t1)} rad chosen"
         if S5 < SINGULAR_SIN:
             t6 = _singular_theta6(R, c1, s1, mm,
-                                  sig1 * (oz - d1), d5, mid, sa5, ca6, sa6, sig1)
+                                  sig1 * (oz - d1), d5, mid, sa5, ca6, sa6, sig1) if near is None else near[5]
             wrists = ((t5, t6, "noflip"),)
             notes.append("wrist singular (sin theta5 = 0): axes 2, 3, 4 and 6 are parallel, theta6 is free "
                          f"(theta2..theta4 follow it); theta6 = {fmt(t6)} rad chosen")
