@@ -22,16 +22,14 @@ STEP = 1e-3         # a step away from the singular pose (rad)
 def _flagged_member(robot, q, kind):
     """IK at fk(q) with near=q: the returned solution nearest q, with its singular flag.
 
-    Where the free family is a straight line in joint space (the spherical wrist, and every
-    isolated solution where branches merge), near=q gives q back exactly. Not for the curved
-    family of a 6R whose wrist centre is on axis 1 (D = 0: KR5, IRB 140; the UR serves near= for its curved wrist family).
+    It is q itself: where branches merge (an isolated solution), on a straight free family
+    (the spherical wrist: dhlab.ik.family) and on the curved ones (the UR's wrist, a 6R's
+    wrist centre on axis 1), which their classes solve with near's free joint.
     """
     sols = robot.ik(robot.fk(q), limits=False, near=q)
     best = sols.best
     assert best is not None, sols.reason
-    curved = kind == "shoulder" and robot.name in ("KUKA KR5", "ABB IRB 140")
-    if not curved:
-        assert joint_distance(best.q, q, robot.is_prismatic) < 1e-9, (best, q)
+    assert joint_distance(best.q, q, robot.is_prismatic) < 1e-9, (kind, best, q)
     return best, sols
 
 

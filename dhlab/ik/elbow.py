@@ -172,8 +172,11 @@ def shoulder_distance_batch(px, py, D, tol, near):
     return m, reach, one
 
 
-def arm_solve(arm, px, py, pz):
+def arm_solve(arm, px, py, pz, theta1=None):
     """All (theta1, theta2, theta3) placing the point at (px, py, pz).
+
+    ``theta1``: the value to take when the point is on axis 1 (theta1 free), e.g. the
+    caller's ``near`` (default: ``atan2(py, px)`` of the rounding residue).
 
     Returns ``(solutions, reason)``; each solution is
     ``(theta1, theta2, theta3, shoulder, elbow, singular)`` with ``singular`` None or text.
@@ -187,7 +190,10 @@ def arm_solve(arm, px, py, pz):
     shoulder_note = {None: None, "on axis": "the point is on axis 1: theta1 is free",
                      "coincide": "shoulder singular: the point is at distance |D| from axis 1, left and right "
                                  "coincide"}[kind]
-    phi = math.atan2(py, px)
+    if theta1 is None or kind != "on axis":
+        phi = math.atan2(py, px)
+    else:  # so that theta1 = phi - atan2(-sigma D, 0) below is the caller's value (D is ~0)
+        phi = theta1 + math.atan2(-sigma * D, 0.0)
     y1 = sigma * (pz - d1)
     out = []
     miss = None

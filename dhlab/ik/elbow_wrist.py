@@ -92,12 +92,19 @@ def prepare(chain):
     return arm, wrist_constants(alpha[3], alpha[4], alpha[5]), tool_offset(a[5], d[5], alpha[5]), rot
 
 
-def solve(consts, T):
-    """All candidates (up to 8) for the pose T (4, 4) of frame 6; see the module docstring."""
-    return solve_rows(consts, T.tolist())
+def solve(consts, T, near=None):
+    """All candidates (up to 8) for the pose T (4, 4) of frame 6; see the module docstring.
+
+    With the wrist centre on axis 1 (no lateral offset) theta1 is free and the wrist follows
+    it (a curved family); with ``near`` (full DH joint values) theta1 takes near's value.
+    """
+    return solve_rows(consts, T.tolist(), theta1=None if near is None else near[0])
 
 
-def solve_rows(consts, rows, wrap=False):
+SERVES_NEAR = True  # solve(consts, T, near=...): see solve
+
+
+def solve_rows(consts, rows, wrap=False, theta1=None):
     """:func:`solve` for T given as its 4 rows of floats (``T.tolist()``, as the caller already has them).
 
     With ``wrap=True`` the angles come wrapped to [-pi, pi] as
@@ -127,7 +134,7 @@ def solve_rows(consts, rows, wrap=False):
     (r11, r12, r13, px), (r21, r22, r23, py), (r31, r32, r33, pz), _ = rows
     sols, reason = arm_solve(arm, px - (r11 * b1 + r12 * b2 + r13 * b3),
                              py - (r21 * b1 + r22 * b2 + r23 * b3),
-                             pz - (r31 * b1 + r32 * b2 + r33 * b3))
+                             pz - (r31 * b1 + r32 * b2 + r33 * b3), theta1)
     if not sols:
         return [], reason.replace("target point", "wrist centre")
     Rb = rotated_target((r11, r12, r13, r21, r22, r23, r31, r32, r33), cb, sb)

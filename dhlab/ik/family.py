@@ -10,10 +10,11 @@ axis 1, have :math:`\\theta_1` free.
 The direction is a null vector of the Jacobian (:math:`J v = 0`, the joint motion that
 moves nothing; :func:`dhlab.jacobian.singular_value_decomposition`), kept only when the
 whole line :math:`q_0 + t v` reaches the target (checked at :math:`t = 1` with FK). A family
-that is not a straight line in joint space is left to its class: the UR's wrist singularity
-(theta6 free, theta2..theta4 following it nonlinearly) takes near's theta6 (``SERVES_NEAR`` in
-:mod:`dhlab.ik.ur`); a 6R with its wrist centre on axis 1 (theta1 free, the wrist following)
-keeps the documented representative.
+that is not a straight line in joint space is left to its class, which solves it in closed
+form with near's free joint (``SERVES_NEAR``): the UR's wrist singularity (theta6 free,
+theta2..theta4 following it, :mod:`dhlab.ik.ur`) and a 6R with its wrist centre on axis 1
+(theta1 free, the wrist following, :mod:`dhlab.ik.elbow_wrist`). Without ``near`` those keep
+their documented representatives, and their in-limit member is not searched.
 
 The member chosen (by :func:`dhlab.ik.solve`):
 
