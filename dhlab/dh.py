@@ -25,7 +25,7 @@ import math
 
 import numpy as np
 
-__all__ = ["standard_link", "modified_link", "fk_chain", "fk_one", "fk_batch"]
+__all__ = ["standard_link", "modified_link", "link_batch", "fk_chain", "fk_one", "fk_batch"]
 
 
 def standard_link(a, alpha, d, theta):
@@ -58,6 +58,34 @@ def modified_link(a, alpha, d, theta):
         [st * sa, ct * sa, ca, ca * d],
         [0.0, 0.0, 0.0, 1.0],
     ])
+
+
+def link_batch(convention, a, alpha, d, theta):
+    """:func:`standard_link` or :func:`modified_link` for arrays ``d, theta`` of shape (N,): (N, 4, 4).
+
+    ``a, alpha`` are constants (floats). Used where every frame of a batch is needed
+    (:func:`dhlab.jacobian.joint_axes`); :func:`fk_batch` is the faster path to the end pose.
+
+    >>> A = link_batch("standard", 1.0, 0.0, 0.0, np.array([0.0, np.pi / 2]))
+    >>> np.round(A[:, :2, 3], 12).tolist()
+    [[1.0, 0.0], [0.0, 1.0]]
+    """
+    N = np.broadcast(d, theta).shape[0]
+    d = np.broadcast_to(d, (N,))
+    theta = np.broadcast_to(theta, (N,))
+    ct, st = np.cos(theta), np.sin(theta)
+    ca, sa = np.cos(alpha), np.sin(alpha)
+    A = np.zeros((N, 4, 4))
+    A[:, 3, 3] = 1.0
+    if convention == "standard":  # Rz(theta) Tz(d) Tx(a) Rx(alpha), Spong eq. 3.10
+        A[:, 0, :] = np.stack([ct, -st * ca, st * sa, a * ct], axis=-1)
+        A[:, 1, :] = np.stack([st, ct * ca, -ct * sa, a * st], axis=-1)
+        A[:, 2, 1], A[:, 2, 2], A[:, 2, 3] = sa, ca, d
+    else:  # Rx(alpha) Tx(a) Rz(theta) Tz(d), Craig eq. 3.6
+        A[:, 0, 0], A[:, 0, 1], A[:, 0, 3] = ct, -st, a
+        A[:, 1, :] = np.stack([st * ca, ct * ca, np.full(N, -sa), -sa * d], axis=-1)
+        A[:, 2, :] = np.stack([st * sa, ct * sa, np.full(N, ca), ca * d], axis=-1)
+    return A
 
 
 def fk_chain(convention, a, alpha, d0, theta0, is_prismatic, base, tool, q):

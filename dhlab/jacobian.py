@@ -23,8 +23,8 @@ on the convention:
 Base and tool are included: the axes and points are those of ``robot.frames(q)``, which
 start at the base transform B, and :math:`p_e` is the origin of :math:`T = B A_1 \\cdots
 A_n E`. With ``frame="ee"`` both halves are expressed in the end-effector frame,
-:math:`J_e = \\operatorname{diag}(R_e^T, R_e^T)\\, J` (Siciliano eq. 3.111's rotation of a
-Jacobian), still the velocity of the tool point.
+:math:`J_e = \\operatorname{diag}(R_e^T, R_e^T)\\, J` (a twist seen in another frame,
+Siciliano et al. 2009, sec. 3.1), still the velocity of the tool point.
 
 >>> import dhlab
 >>> arm = dhlab.load_robot("planar_2r")
@@ -37,6 +37,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+
+from .dh import link_batch
 
 __all__ = ["jacobian", "jacobian_symbolic", "joint_axes", "manipulability", "task_rows",
            "singular_value_decomposition", "task_jacobian", "velocity_ellipse", "JacobianSVD", "TASK_ROWS"]
@@ -52,26 +54,6 @@ TASK_ROWS = {
     "angle": (5,),
     "distance": (2,),
 }
-
-
-def _link_batch(convention, a, alpha, d, theta):
-    """DH link transforms for arrays ``d, theta`` of shape (N,): shape (N, 4, 4)."""
-    N = np.broadcast(d, theta).shape[0]
-    d = np.broadcast_to(d, (N,))
-    theta = np.broadcast_to(theta, (N,))
-    ct, st = np.cos(theta), np.sin(theta)
-    ca, sa = np.cos(alpha), np.sin(alpha)
-    A = np.zeros((N, 4, 4))
-    A[:, 3, 3] = 1.0
-    if convention == "standard":  # Rz(theta) Tz(d) Tx(a) Rx(alpha), Spong eq. 3.10
-        A[:, 0, :] = np.stack([ct, -st * ca, st * sa, a * ct], axis=-1)
-        A[:, 1, :] = np.stack([st, ct * ca, -ct * sa, a * st], axis=-1)
-        A[:, 2, 1], A[:, 2, 2], A[:, 2, 3] = sa, ca, d
-    else:  # Rx(alpha) Tx(a) Rz(theta) Tz(d), Craig eq. 3.6
-        A[:, 0, 0], A[:, 0, 1], A[:, 0, 3] = ct, -st, a
-        A[:, 1, :] = np.stack([st * ca, ct * ca, np.full(N, -sa), -sa * d], axis=-1)
-        A[:, 2, :] = np.stack([st * sa, ct * sa, np.full(N, ca), ca * d], axis=-1)
-    return A
 
 
 def joint_axes(robot, Q):
@@ -104,7 +86,7 @@ def joint_axes(robot, Q):
             d, theta = robot.d[i] + Q[:, i], robot.theta[i]
         else:
             d, theta = robot.d[i], robot.theta[i] + Q[:, i]
-        T = T @ _link_batch(robot.convention, robot.a[i], robot.alpha[i], d, theta)
+        T = T @ link_batch(robot.convention, robot.a[i], robot.alpha[i], d, theta)
         if not standard:  # Craig: joint i turns about z_i of frame i
             z[:, i], p[:, i] = T[:, :3, 2], T[:, :3, 3]
     return z, p, T @ np.asarray(robot.tool, dtype=float)

@@ -17,7 +17,7 @@ reduced arm) and the orientation error as a rotation vector in the world frame.
 
 Resolved-rate motion control (Whitney, "Resolved motion rate control of manipulators and
 human prostheses", IEEE Trans. Man-Machine Systems 10(2), 1969; Siciliano et al. 2009,
-sec. 3.7, eq. 3.70): :math:`\\dot q = J^{-1}(v_d + K e)`, integrated with a fixed step.
+sec. 3.7): :math:`\\dot q = J^{-1}(v_d + K e)`, integrated with a fixed step.
 
 >>> import dhlab
 >>> puma = dhlab.load_robot("puma560")
