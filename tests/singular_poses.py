@@ -1,4 +1,4 @@
-"""Singular poses built from the geometry (not from IK), for the singularity tests.
+"""Singular poses built from the geometry (not from IK), and a regular Puma line, for the singularity tests.
 
 Each ``CASES[name](robot, q)`` returns {kind: q_singular}: q moved onto the shoulder, elbow
 and wrist singularities (elbow-wrist 6R, UR) or stretched/folded (planar, SCARA).
@@ -77,3 +77,17 @@ CASES = {
 }
 
 
+
+
+def regular_puma_line(turn=0.0):
+    """(puma, q, T0, T1): a 12 cm Puma 560 line away from singular poses, turning ``turn`` rad about x."""
+    import dhlab
+    from dhlab.transforms import rotx
+
+    puma = dhlab.load_robot("puma560")
+    q = np.array([0.1, 0.6, -0.4, 0.3, 0.5, 0.2])
+    T0 = puma.fk(q)
+    T1 = T0.copy()
+    T1[:3, 3] += [0.05, 0.1, -0.05]
+    T1[:3, :3] = T1[:3, :3] @ rotx(turn)
+    return puma, q, T0, T1

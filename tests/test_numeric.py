@@ -9,6 +9,7 @@ import numpy as np
 
 import dhlab
 from dhlab import numeric
+from singular_poses import regular_puma_line
 from support import random_q
 
 ROOT = Path(dhlab.__file__).resolve().parent
@@ -37,11 +38,7 @@ def test_dls_reports_failure_for_an_unreachable_pose():
 def test_resolved_rate_follows_a_line():
     from dhlab.trajectory import line
 
-    puma = dhlab.load_robot("puma560")
-    q = np.array([0.1, 0.6, -0.4, 0.3, 0.5, 0.2])
-    T0 = puma.fk(q)
-    T1 = T0.copy()
-    T1[:3, 3] += [0.05, 0.1, -0.05]
+    puma, q, T0, T1 = regular_puma_line()
     traj = line(puma, T0, T1, 1.0, dt=0.002, q0=q)
     Q, Qd = numeric.resolved_rate(puma, traj.poses, traj.t, q)
     err = np.abs(puma.fk(Q)[:, :3, 3] - traj.poses[:, :3, 3]).max()

@@ -5,6 +5,7 @@ import pytest
 
 import dhlab
 from dhlab.trajectory import arc, line
+from singular_poses import regular_puma_line
 
 
 def _pose_error(robot, q, T):
@@ -45,12 +46,7 @@ def test_an_arc_from_a_singular_pose_plans():
 
 
 def test_rates_come_from_the_time_law_and_match_the_motion():
-    puma = dhlab.load_robot("puma560")
-    q = np.array([0.1, 0.6, -0.4, 0.3, 0.5, 0.2])
-    T0 = puma.fk(q)
-    T1 = T0.copy()
-    T1[:3, 3] += [0.05, 0.1, -0.05]
-    T1[:3, :3] = T1[:3, :3] @ dhlab.transforms.rotx(0.3)
+    puma, q, T0, T1 = regular_puma_line(turn=0.3)
     for profile in ("quintic", "cubic"):
         traj = line(puma, T0, T1, 1.0, dt=0.001, profile=profile, q0=q)
         # central differences of the samples converge to the same rates (O(dt^2))
