@@ -1,0 +1,492 @@
+"""The Paden-Kahan subproblems: the geometric building blocks of closed-form IK.
+
+Each subproblem finds joint angles that rotate given vectors about given unit axes so that a
+geometric condition holds. :math:`R(k, \\theta)` is the rotation about the unit axis k by
+:math:`\\theta` (Rodrigues, :func:`dhlab.poe.rot`), and every subproblem reduces to the one
+trigonometric equation
+
+.. math::
+    A \\cos\\theta + B \\sin\\theta = C \\quad\\Longrightarrow\\quad
+    \\theta = \\operatorname{atan2}(B, A) \\pm \\operatorname{atan2}\\big(\\sqrt{A^2 + B^2 - C^2},\\, C\\big)
+
+because :math:`R(k, \\theta) p = (k \\cdot p) k + \\cos\\theta\\, (p - (k \\cdot p) k) + \\sin\\theta\\, k \\times p`.
+
+=======  ==================================================================  =========
+name     equation                                                            solutions
+=======  ==================================================================  =========
+SP1      :math:`R(k, \\theta) p_1 = p_2`                                      1
+SP2      :math:`R(k_1, \\theta_1) p_1 = R(k_2, \\theta_2) p_2`                0, 1, 2
+SP3      :math:`\\lVert R(k, \\theta) p_1 - p_2 \\rVert = d`                     0, 1, 2
+SP4      :math:`h \\cdot R(k, \\theta) p = d`                                   0, 1, 2
+SP5      :math:`p_0 + R(k_1, \\theta_1) p_1 = R(k_2, \\theta_2)(p_2 + R(k_3, \\theta_3) p_3)`  0 to 4
+=======  ==================================================================  =========
+
+SP1 to SP3 are Paden's (1985, PhD thesis, UC Berkeley) and Kahan's; they are in Murray, Li &
+Sastry, *A Mathematical Introduction to Robotic Manipulation* (1994), sec. 3.2.2, and in Lynch
+& Park, *Modern Robotics* (2017), sec. 6.1.3. SP4 to SP6 and the least-squares reading of all
+of them follow Elias & Wen, "IK-Geo: Unified robot inverse kinematics using subproblem
+decomposition" (arXiv:2211.05737, 2022), sec. III. The formulas and code here are dhlab's own.
+
+When no angle satisfies SP1 to SP4 exactly, the functions return the least-squares angle (the
+one that minimises the equation's error, as IK-Geo does) and ``exact=False``; SP5 returns only
+exact solutions. Vectors are array-like of 3 floats; axes must be nonzero (they are
+normalised).
+
+>>> import numpy as np
+>>> theta, exact = sp1([1, 0, 0], [0, 1, 0], [0, 0, 1])
+>>> round(theta, 12), exact
+(1.570796326795, True)
+"""
+
+from __future__ import annotations
+
+import cmath
+import math
+
+import numpy as np
+
+__all__ = ["sp1", "sp2", "sp3", "sp4", "sp5", "quartic_roots", "sinusoid", "EXACT_TOL"]
+
+EXACT_TOL = 1e-12  # relative: an equation error below EXACT_TOL x (size of the vectors) counts as exact
+REAL_ROOT_TOL = 1e-7  # a quartic root with |imag| below this (relative) is a (double) real root split by rounding
+
+
+# --------------------------------------------------------------------- vectors (plain floats)
+def _dot(a, b):
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+def _cross(a, b):
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+def _sub(a, b):
+    return (a[0] - b[0], a[1] - b[1], a[2] - b[2])
+
+
+def _add(a, b):
+    return (a[0] + b[0], a[1] + b[1], a[2] + b[2])
+
+
+def _axpy(s, a, b):
+    """s a + b."""
+    return (s * a[0] + b[0], s * a[1] + b[1], s * a[2] + b[2])
+
+
+def _norm(a):
+    return math.sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2])
+
+
+def _rotate(k, c, s, p):
+    """:math:`R(k, \\theta) p` from :math:`c = \\cos\\theta, s = \\sin\\theta` (Rodrigues)."""
+    kp = _dot(k, p)
+    kx = _cross(k, p)
+    u = 1.0 - c
+    return (c * p[0] + s * kx[0] + u * kp * k[0], c * p[1] + s * kx[1] + u * kp * k[1], c * p[2] + s * kx[2] + u * kp * k[2])
+
+
+def _vector(v, name):
+    arr = np.asarray(v, dtype=float)
+    if arr.shape != (3,) or not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be 3 finite numbers, got {v!r}")
+    return tuple(arr.tolist())
+
+
+def _axis(k, name):
+    v = _vector(k, name)
+    n = _norm(v)
+    if n == 0.0:
+        raise ValueError(f"{name} is the zero vector: a rotation axis needs a direction")
+    return (v[0] / n, v[1] / n, v[2] / n)
+
+
+# --------------------------------------------------------------------- the shared equation
+def sinusoid(A, B, C):
+    """Solve :math:`A \\cos\\theta + B \\sin\\theta = C`: ``(thetas, exact)``.
+
+    With :math:`\\rho = \\sqrt{A^2 + B^2}` and :math:`\\phi = \\operatorname{atan2}(B, A)`:
+    :math:`\\theta = \\phi \\pm \\operatorname{atan2}(\\sqrt{\\rho^2 - C^2}, C)` (two solutions, one
+    when :math:`|C| = \\rho`). When :math:`|C| > \\rho` there is none, and the least-squares angle
+    (the extreme of the left side nearest C) is returned with ``exact=False``:
+    :math:`\\phi` if C > 0, :math:`\\phi + \\pi` if C < 0. When A = B = 0 the left side does not
+    depend on theta: ``([], C == 0)``.
+
+    >>> [round(t, 12) for t in sinusoid(1.0, 0.0, 0.5)[0]]
+    [1.047197551197, -1.047197551197]
+    """
+    phi = math.atan2(B, A)
+    rho = math.hypot(A, B)
+    if rho == 0.0:
+        return [], C == 0.0
+    gap = (rho - abs(C)) * (rho + abs(C))  # rho^2 - C^2, without cancellation
+    if gap < 0.0:
+        return [phi if C > 0.0 else phi + math.pi], False
+    half = math.atan2(math.sqrt(gap), C)
+    if half == 0.0:
+        return [phi], True
+    return [phi + half, phi - half], True
+
+
+# --------------------------------------------------------------------- SP1
+def _sp1(p1, p2, k):
+    """SP1 on unit k and float tuples: the angle only (least squares; 0 when p1 or p2 is on the axis)."""
+    kp = _dot(k, p1)
+    perp = _axpy(-kp, k, p1)
+    return math.atan2(_dot(p2, _cross(k, p1)), _dot(p2, perp))
+
+
+def sp1(p1, p2, k):
+    """Subproblem 1: :math:`R(k, \\theta)\\, p_1 = p_2`.
+
+    The rotation moves only the part of :math:`p_1` perpendicular to k, so with
+    :math:`p_1^\\perp = p_1 - (k \\cdot p_1) k`:
+
+    .. math::
+        \\theta = \\operatorname{atan2}\\big(p_2 \\cdot (k \\times p_1),\\; p_2 \\cdot p_1^\\perp\\big),
+
+    which maximises :math:`p_2 \\cdot R(k, \\theta) p_1`, i.e. minimises
+    :math:`\\lVert R(k, \\theta) p_1 - p_2 \\rVert` (the least-squares solution). It is exact when
+    :math:`k \\cdot p_1 = k \\cdot p_2` and :math:`\\lVert p_1^\\perp \\rVert = \\lVert p_2^\\perp \\rVert`.
+    When :math:`p_1` or :math:`p_2` lies on the axis every theta is as good: 0 is returned.
+
+    Returns
+    -------
+    theta : float
+    exact : bool
+        The residual :math:`\\lVert R(k, \\theta) p_1 - p_2 \\rVert` is below ``EXACT_TOL`` times the size of the vectors.
+
+    >>> theta, exact = sp1([1, 0, 0], [0, 0, 1], [0, 0, 1])   # p2 on the axis: no exact solution
+    >>> round(theta, 12), exact
+    (0.0, False)
+    """
+    p1, p2, k = _vector(p1, "p1"), _vector(p2, "p2"), _axis(k, "k")
+    theta = _sp1(p1, p2, k)
+    err = _norm(_sub(_rotate(k, math.cos(theta), math.sin(theta), p1), p2))
+    return theta, err <= EXACT_TOL * max(1.0, _norm(p1), _norm(p2))
+
+
+# --------------------------------------------------------------------- SP2
+def _sp2(p1, p2, k1, k2):
+    """SP2 on unit vectors p1, p2 (same length) and unit, non-parallel k1, k2: ``(pairs, exact)``."""
+    k12 = _dot(k1, k2)
+    w = _cross(k1, k2)
+    ww = 1.0 - k12 * k12  # |k1 x k2|^2
+    b1, b2 = _dot(k1, p1), _dot(k2, p2)
+    # x = a k1 + b k2 + c (k1 x k2) with k1.x = k1.p1, k2.x = k2.p2 and |x| = |p1| = 1
+    a = (b1 - k12 * b2) / ww
+    b = (b2 - k12 * b1) / ww
+    in_plane = _axpy(a, k1, (b * k2[0], b * k2[1], b * k2[2]))
+    rest = 1.0 - _dot(in_plane, in_plane)
+    if rest < 0.0:  # the two circles do not meet: least squares in the plane of k1 and k2
+        return [(_sp1(p1, in_plane, k1), _sp1(p2, in_plane, k2))], False
+    c = math.sqrt(rest / ww)
+    pairs = []
+    for sign in ((1.0, -1.0) if c > 0.0 else (1.0,)):
+        x = _axpy(sign * c, w, in_plane)
+        pairs.append((_sp1(p1, x, k1), _sp1(p2, x, k2)))
+    return pairs, True
+
+
+def sp2(p1, p2, k1, k2):
+    """Subproblem 2: :math:`R(k_1, \\theta_1)\\, p_1 = R(k_2, \\theta_2)\\, p_2`.
+
+    Both sides are the same vector x, which keeps its component along each axis and its length:
+    :math:`k_1 \\cdot x = k_1 \\cdot p_1`, :math:`k_2 \\cdot x = k_2 \\cdot p_2`, :math:`\\lVert x \\rVert =
+    \\lVert p_1 \\rVert`. With :math:`x = a k_1 + b k_2 + c\\, (k_1 \\times k_2)`:
+
+    .. math::
+        \\begin{bmatrix} 1 & k_1 \\cdot k_2 \\\\ k_1 \\cdot k_2 & 1 \\end{bmatrix}
+        \\begin{bmatrix} a \\\\ b \\end{bmatrix} = \\begin{bmatrix} k_1 \\cdot p_1 \\\\ k_2 \\cdot p_2 \\end{bmatrix},
+        \\qquad c = \\pm \\frac{\\sqrt{\\lVert p_1 \\rVert^2 - \\lVert a k_1 + b k_2 \\rVert^2}}{\\lVert k_1 \\times k_2 \\rVert},
+
+    and each angle by SP1 (:math:`p_1 \\to x` about :math:`k_1`, :math:`p_2 \\to x` about :math:`k_2`).
+    Two solutions, one when c = 0. The equation needs :math:`\\lVert p_1 \\rVert = \\lVert p_2 \\rVert`;
+    the solver works on the unit vectors :math:`p_1 / \\lVert p_1 \\rVert, p_2 / \\lVert p_2 \\rVert`
+    (directions), so different lengths only make the result least squares. When the circles do
+    not meet (the square root is imaginary) it returns the least-squares pair with c = 0 (both
+    points in the plane of :math:`k_1` and :math:`k_2`, facing :math:`a k_1 + b k_2`) and ``exact=False``.
+
+    Raises ValueError when :math:`k_1 \\parallel k_2` (then use SP1) or a vector is zero.
+
+    Returns
+    -------
+    solutions : list of (theta1, theta2)
+    exact : bool
+
+    >>> sols, exact = sp2([1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 0, 0])
+    >>> exact, len(sols)
+    (True, 2)
+    """
+    p1, p2 = _vector(p1, "p1"), _vector(p2, "p2")
+    k1, k2 = _axis(k1, "k1"), _axis(k2, "k2")
+    n1, n2 = _norm(p1), _norm(p2)
+    if n1 == 0.0 or n2 == 0.0:
+        raise ValueError("sp2: p1 and p2 must be nonzero (a zero vector is unchanged by every rotation)")
+    if _norm(_cross(k1, k2)) < 1e-12:
+        raise ValueError("sp2: k1 and k2 are parallel: R(k1, t1) p1 = R(k2, t2) p2 then fixes only t1 - t2; "
+                         "use sp1 with the one axis")
+    pairs, exact = _sp2(tuple(v / n1 for v in p1), tuple(v / n2 for v in p2), k1, k2)
+    return pairs, exact and abs(n1 - n2) <= EXACT_TOL * max(1.0, n1, n2)
+
+
+# --------------------------------------------------------------------- SP3, SP4
+def _sp3_coefficients(p1, p2, k, d):
+    """A, B, C of :math:`A \\cos\\theta + B \\sin\\theta = C` for SP3."""
+    kp1, kp2 = _dot(k, p1), _dot(k, p2)
+    A = _dot(p2, p1) - kp1 * kp2
+    B = _dot(p2, _cross(k, p1))
+    C = 0.5 * (_dot(p1, p1) + _dot(p2, p2) - d * d) - kp1 * kp2
+    return A, B, C
+
+
+def sp3(p1, p2, k, d):
+    """Subproblem 3: :math:`\\lVert R(k, \\theta)\\, p_1 - p_2 \\rVert = d`.
+
+    Squaring, :math:`\\lVert p_1 \\rVert^2 + \\lVert p_2 \\rVert^2 - 2\\, p_2 \\cdot R(k, \\theta) p_1 = d^2`,
+    which is :func:`sinusoid` with
+
+    .. math::
+        A = p_2 \\cdot p_1 - (k \\cdot p_1)(k \\cdot p_2), \\quad B = p_2 \\cdot (k \\times p_1), \\quad
+        C = \\tfrac12 (\\lVert p_1 \\rVert^2 + \\lVert p_2 \\rVert^2 - d^2) - (k \\cdot p_1)(k \\cdot p_2).
+
+    Zero, one or two solutions; when the distance d is out of range, the angle whose distance is
+    nearest d (least squares) with ``exact=False``. Raises ValueError when :math:`p_1` or
+    :math:`p_2` lies on the axis (the distance does not depend on theta).
+
+    >>> thetas, exact = sp3([1, 0, 0], [0, 0, 0], [0, 0, 1], 1.0)   # every theta: p2 is on the axis
+    Traceback (most recent call last):
+    ...
+    ValueError: sp3: p1 or p2 lies on the axis k, so the distance does not depend on theta
+    >>> thetas, exact = sp3([1, 0, 0], [1, 0, 0], [0, 0, 1], 2 ** 0.5)
+    >>> sorted(round(t, 12) for t in thetas), exact
+    ([-1.570796326795, 1.570796326795], True)
+    """
+    p1, p2, k = _vector(p1, "p1"), _vector(p2, "p2"), _axis(k, "k")
+    d = float(d)
+    if not d >= 0.0:
+        raise ValueError(f"sp3: the distance d must be >= 0, got {d}")
+    A, B, C = _sp3_coefficients(p1, p2, k, d)
+    if math.hypot(A, B) <= 1e-14 * max(1.0, _dot(p1, p1) + _dot(p2, p2)):
+        raise ValueError("sp3: p1 or p2 lies on the axis k, so the distance does not depend on theta")
+    return sinusoid(A, B, C)
+
+
+def _sp4_coefficients(h, p, k, d):
+    kp, kh = _dot(k, p), _dot(k, h)
+    return _dot(h, p) - kp * kh, _dot(h, _cross(k, p)), d - kp * kh
+
+
+def sp4(h, p, k, d):
+    """Subproblem 4: :math:`h \\cdot R(k, \\theta)\\, p = d` (rotate p onto a plane).
+
+    :func:`sinusoid` with :math:`A = h \\cdot p - (k \\cdot p)(k \\cdot h)`,
+    :math:`B = h \\cdot (k \\times p)`, :math:`C = d - (k \\cdot p)(k \\cdot h)`. Zero, one or two
+    solutions; least squares (``exact=False``) when the plane misses the circle. Raises
+    ValueError when h is parallel to k or p to k (then :math:`h \\cdot R p` does not depend on theta).
+
+    >>> thetas, exact = sp4([0, 1, 0], [1, 0, 0], [0, 0, 1], 1.0)
+    >>> [round(t, 12) for t in thetas], exact
+    ([1.570796326795], True)
+    """
+    h, p, k = _axis(h, "h"), _vector(p, "p"), _axis(k, "k")
+    A, B, C = _sp4_coefficients(h, p, k, float(d))
+    if math.hypot(A, B) <= 1e-14 * max(1.0, _norm(p)):
+        raise ValueError("sp4: h or p is parallel to the axis k, so h . R(k, theta) p does not depend on theta")
+    return sinusoid(A, B, C)
+
+
+# --------------------------------------------------------------------- the quartic
+def _cubic_root_largest(A, B, C):
+    """The root of largest modulus of :math:`m^3 + A m^2 + B m + C` (Cardano, complex arithmetic)."""
+    P = B - A * A / 3.0
+    Q = 2.0 * A ** 3 / 27.0 - A * B / 3.0 + C
+    disc = cmath.sqrt(Q * Q / 4.0 + P ** 3 / 27.0)
+    u3 = -Q / 2.0 + disc if abs(-Q / 2.0 + disc) >= abs(-Q / 2.0 - disc) else -Q / 2.0 - disc
+    if u3 == 0:
+        return -A / 3.0  # triple root
+    u = u3 ** (1.0 / 3.0)
+    best = None
+    for w in (1.0, complex(-0.5, math.sqrt(3.0) / 2.0), complex(-0.5, -math.sqrt(3.0) / 2.0)):
+        z = u * w
+        m = z - P / (3.0 * z) - A / 3.0
+        if best is None or abs(m) > abs(best):
+            best = m
+    for _ in range(2):  # Newton polish of the resolvent root
+        f = ((best + A) * best + B) * best + C
+        df = (3.0 * best + 2.0 * A) * best + B
+        if df == 0:
+            break
+        best -= f / df
+    return best
+
+
+def quartic_roots(c4, c3, c2, c1, c0):
+    """The four complex roots of :math:`c_4 x^4 + c_3 x^3 + c_2 x^2 + c_1 x + c_0` (Ferrari), each polished.
+
+    Depressed by :math:`x = y - b/4` (:math:`b = c_3/c_4`, ...) to :math:`y^4 + p y^2 + q y + r = 0`;
+    for a root m of the resolvent cubic :math:`m^3 + p m^2 + (p^2/4 - r) m - q^2/8 = 0`,
+    :math:`(y^2 + p/2 + m)^2 = 2m\\,(y - q/(4m))^2`, which splits into the two quadratics
+    :math:`y^2 \\mp s y + p/2 + m \\pm q/(2s) = 0`, :math:`s = \\sqrt{2m}` (Ferrari, in e.g. Abramowitz &
+    Stegun 1964, eq. 3.8.3). For q = 0 it is the quadratic in :math:`y^2`. Each root then takes two
+    Newton steps on the quartic itself (a fixed number: a polish, not an iteration to convergence).
+
+    >>> sorted(round(r.real, 12) for r in quartic_roots(1.0, -10.0, 35.0, -50.0, 24.0))
+    [1.0, 2.0, 3.0, 4.0]
+    """
+    if c4 == 0.0:
+        raise ValueError("quartic_roots: the leading coefficient c4 is 0 (not a quartic)")
+    b, c, d, e = c3 / c4, c2 / c4, c1 / c4, c0 / c4
+    p = c - 3.0 * b * b / 8.0
+    q = d - b * c / 2.0 + b ** 3 / 8.0
+    r = e - b * d / 4.0 + b * b * c / 16.0 - 3.0 * b ** 4 / 256.0
+    size = 1.0 + abs(p) + abs(r) ** 0.5
+    if abs(q) <= 1e-14 * size ** 1.5:
+        disc = cmath.sqrt(p * p - 4.0 * r)
+        ys = []
+        for z in ((-p + disc) / 2.0, (-p - disc) / 2.0):
+            y = cmath.sqrt(z)
+            ys += [y, -y]
+    else:
+        m = _cubic_root_largest(p, p * p / 4.0 - r, -q * q / 8.0)
+        s = cmath.sqrt(2.0 * m)
+        ys = []
+        for sign in (1.0, -1.0):
+            bq, cq = -sign * s, p / 2.0 + m + sign * q / (2.0 * s)
+            root = cmath.sqrt(bq * bq - 4.0 * cq)
+            ys += [(-bq + root) / 2.0, (-bq - root) / 2.0]
+    roots = []
+    for y in ys:
+        x = y - b / 4.0
+        for _ in range(2):
+            f = (((x + b) * x + c) * x + d) * x + e
+            df = ((4.0 * x + 3.0 * b) * x + 2.0 * c) * x + d
+            if df == 0:
+                break
+            x -= f / df
+        roots.append(x)
+    return roots
+
+
+# --------------------------------------------------------------------- SP5
+def _sinusoid_terms(k, p, v):
+    """(constant, cos, sin) coefficients of :math:`v \\cdot R(k, \\theta) p`."""
+    kp = _dot(k, p)
+    return kp * _dot(k, v), _dot(v, p) - kp * _dot(k, v), _dot(v, _cross(k, p))
+
+
+def _sp5(p0, p1, p2, p3, k1, k2, k3):
+    """SP5 on float tuples and unit axes: list of (theta1, theta2, theta3), exact solutions only.
+
+    Needs :math:`k_2 \\cdot w` and :math:`\\lVert w \\rVert^2` of :math:`w = p_2 + R(k_3, \\theta_3) p_3`
+    to be independent functions of theta3 (see :func:`sp5`); raises ValueError otherwise.
+    """
+    # k2 . u = a0 + a1 c1 + a2 s1 and |u|^2 = b0 + b1 c1 + b2 s1, u = p0 + R(k1, t1) p1
+    a0, a1, a2 = _sinusoid_terms(k1, p1, k2)
+    a0 += _dot(k2, p0)
+    b0, b1, b2 = _sinusoid_terms(k1, p1, p0)
+    b0, b1, b2 = _dot(p0, p0) + _dot(p1, p1) + 2.0 * b0, 2.0 * b1, 2.0 * b2
+    # k2 . w = g0 + g1 c3 + g2 s3 and |w|^2 = e0 + e1 c3 + e2 s3, w = p2 + R(k3, t3) p3
+    g0, g1, g2 = _sinusoid_terms(k3, p3, k2)
+    g0 += _dot(k2, p2)
+    e0, e1, e2 = _sinusoid_terms(k3, p3, p2)
+    e0, e1, e2 = _dot(p2, p2) + _dot(p3, p3) + 2.0 * e0, 2.0 * e1, 2.0 * e2
+    det3 = g1 * e2 - g2 * e1
+    det1 = a1 * b2 - a2 * b1
+    scale3 = math.hypot(g1, g2) * math.hypot(e1, e2)
+    scale1 = math.hypot(a1, a2) * math.hypot(b1, b2)
+    # solve the 2x2 system for the (cos, sin) of one angle, keep the other one free: the better-conditioned way
+    if abs(det3) * max(scale1, 1e-300) >= abs(det1) * max(scale3, 1e-300):
+        if abs(det3) <= 1e-12 * max(scale3, 1e-300) or scale3 == 0.0:
+            raise ValueError("sp5: k2 . w and |w| do not fix theta3 (k2 parallel to k3, p3 on k3, or axes 2 and 3 "
+                             "intersecting); decompose differently")
+        free, M, rhs0, rhs = 1, (g1, g2, e1, e2), (a0 - g0, b0 - e0), (a1, a2, b1, b2)
+        det = det3
+    else:
+        if abs(det1) <= 1e-12 * max(scale1, 1e-300) or scale1 == 0.0:
+            raise ValueError("sp5: k2 . u and |u| do not fix theta1; decompose differently")
+        free, M, rhs0, rhs = 3, (a1, a2, b1, b2), (g0 - a0, e0 - b0), (g1, g2, e1, e2)
+        det = det1
+    m11, m12, m21, m22 = M
+    # (cos, sin) of the dependent angle = m + N (cos, sin) of the free one, with M^-1 = adj(M) / det
+    m = ((m22 * rhs0[0] - m12 * rhs0[1]) / det, (-m21 * rhs0[0] + m11 * rhs0[1]) / det)
+    n11 = (m22 * rhs[0] - m12 * rhs[2]) / det
+    n12 = (m22 * rhs[1] - m12 * rhs[3]) / det
+    n21 = (-m21 * rhs[0] + m11 * rhs[2]) / det
+    n22 = (-m21 * rhs[1] + m11 * rhs[3]) / det
+    # |m + N x|^2 = 1 on the unit circle x = (cos t, sin t): x'Gx + 2 g.x + K = 0
+    G11, G12, G22 = n11 * n11 + n21 * n21, n11 * n12 + n21 * n22, n12 * n12 + n22 * n22
+    h1, h2 = n11 * m[0] + n21 * m[1], n12 * m[0] + n22 * m[1]
+    K = m[0] * m[0] + m[1] * m[1] - 1.0
+    # pick the shift phi (t = phi + t') whose t' = pi is farthest from a root: the leading coefficient
+    samples = ((G11 - 2.0 * h1 + K, 0.0), (G22 - 2.0 * h2 + K, 0.5 * math.pi),
+               (G11 + 2.0 * h1 + K, math.pi), (G22 + 2.0 * h2 + K, -0.5 * math.pi))
+    lead, phi = max(samples, key=lambda s: abs(s[0]))
+    size = abs(G11) + abs(G12) + abs(G22) + abs(h1) + abs(h2) + abs(K)
+    if abs(lead) <= 1e-14 * size:
+        raise ValueError("sp5: the equation holds for every theta (a degenerate instance); decompose differently")
+    cp, sp = math.cos(phi), math.sin(phi)
+    # G' = R(phi)' G R(phi), g' = R(phi)' g
+    A11 = cp * cp * G11 + 2 * cp * sp * G12 + sp * sp * G22
+    A22 = sp * sp * G11 - 2 * cp * sp * G12 + cp * cp * G22
+    A12 = cp * sp * (G22 - G11) + (cp * cp - sp * sp) * G12
+    q1, q2 = cp * h1 + sp * h2, -sp * h1 + cp * h2
+    # tan-half-angle tau: c = (1 - tau^2)/(1 + tau^2), s = 2 tau/(1 + tau^2), times (1 + tau^2)^2
+    coeffs = (A11 - 2 * q1 + K, 4 * q2 - 4 * A12, -2 * A11 + 4 * A22 + 2 * K, 4 * A12 + 4 * q2, A11 + 2 * q1 + K)
+    out = []
+    for tau in quartic_roots(*coeffs):
+        if abs(tau.imag) > REAL_ROOT_TOL * (1.0 + abs(tau.real)):
+            continue
+        t = phi + 2.0 * math.atan(tau.real)
+        c, s = math.cos(t), math.sin(t)
+        cu, su = m[0] + n11 * c + n12 * s, m[1] + n21 * c + n22 * s
+        if abs(math.hypot(cu, su) - 1.0) > 1e-6:  # a complex pair's real part, not a root: no solution
+            continue
+        u_angle = math.atan2(su, cu)
+        t1, t3 = (t, u_angle) if free == 1 else (u_angle, t)
+        u = _add(p0, _rotate(k1, math.cos(t1), math.sin(t1), p1))
+        w = _add(p2, _rotate(k3, math.cos(t3), math.sin(t3), p3))
+        out.append((t1, _sp1(w, u, k2), t3))
+    return out
+
+
+def sp5(p0, p1, p2, p3, k1, k2, k3):
+    """Subproblem 5: :math:`p_0 + R(k_1, \\theta_1)\\, p_1 = R(k_2, \\theta_2)\\,(p_2 + R(k_3, \\theta_3)\\, p_3)`.
+
+    Write :math:`u = p_0 + R(k_1, \\theta_1) p_1` and :math:`w = p_2 + R(k_3, \\theta_3) p_3`. A rotation
+    about :math:`k_2` takes w to u exactly when it keeps the component along :math:`k_2` and the
+    length:
+
+    .. math::
+        k_2 \\cdot u = k_2 \\cdot w, \\qquad \\lVert u \\rVert^2 = \\lVert w \\rVert^2 .
+
+    Each side is a sinusoid of one angle, :math:`a_0 + a_1 c_1 + a_2 s_1 = g_0 + g_1 c_3 + g_2 s_3` and
+    :math:`b_0 + b_1 c_1 + b_2 s_1 = e_0 + e_1 c_3 + e_2 s_3`. Solving this linear system for
+    :math:`(c_3, s_3)` gives :math:`(c_3, s_3) = m + N (c_1, s_1)`, and :math:`c_3^2 + s_3^2 = 1` is
+    :math:`x^T N^T N x + 2 m^T N x + m^T m - 1 = 0` on the unit circle :math:`x = (c_1, s_1)`: with
+    :math:`\\tau = \\tan(\\theta_1 / 2)` a quartic, solved in closed form (:func:`quartic_roots`, with
+    theta1 first shifted so that no root sits at :math:`\\tau = \\infty`). The real roots give
+    theta1, then theta3 = atan2 of :math:`m + N x`, then theta2 by SP1 (:math:`w \\to u` about
+    :math:`k_2`). The system is solved for theta1 instead when that is better conditioned. This
+    reduction is dhlab's; IK-Geo (Elias & Wen 2022, sec. III-E) reaches a quartic by another route.
+
+    Up to 4 solutions; only exact ones are returned (an empty list when there is none), so
+    there is no least-squares flag. Raises ValueError for a degenerate instance where the two
+    conditions do not fix an angle (e.g. :math:`k_2 \\parallel k_3` and :math:`k_2 \\parallel k_1`
+    both, or zero vectors so that a side is constant): such arms take SP3/SP4 instead.
+
+    Returns
+    -------
+    list of (theta1, theta2, theta3)
+
+    >>> import numpy as np
+    >>> from dhlab.poe import rot
+    >>> k1, k2, k3 = np.eye(3)
+    >>> p0, p1, p2, p3 = np.array([0.3, 0.1, 0.2]), np.array([1.0, 0.2, 0.0]), np.array([0.0, 0.5, 0.4]), np.array([0.2, 0.0, 0.7])
+    >>> t = (0.4, -1.1, 2.0)
+    >>> p0 = rot(k2, t[1]) @ (p2 + rot(k3, t[2]) @ p3) - rot(k1, t[0]) @ p1
+    >>> any(np.allclose(s, t, atol=1e-9) for s in sp5(p0, p1, p2, p3, k1, k2, k3))
+    True
+    """
+    vecs = [_vector(v, name) for v, name in ((p0, "p0"), (p1, "p1"), (p2, "p2"), (p3, "p3"))]
+    axes = [_axis(k, name) for k, name in ((k1, "k1"), (k2, "k2"), (k3, "k3"))]
+    return _sp5(*vecs, *axes)
