@@ -41,7 +41,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["POE", "rot", "fk_poe", "poe_from_robot", "robot_from_poe", "PARALLEL_TOL"]
+__all__ = ["POE", "rot", "fk_poe", "poe_from_robot", "poe_from_dh", "robot_from_poe", "PARALLEL_TOL"]
 
 PARALLEL_TOL = 1e-10  # |h_i x h_j| below this: the axes are treated as parallel in robot_from_poe
 
@@ -134,13 +134,7 @@ def fk_poe(arm: POE, q):
 
 
 def poe_from_robot(robot) -> POE:
-    """The POE form of a DH robot (standard or modified, with base and tool).
-
-    Each joint acts right after a fixed frame :math:`F_i` (at q = 0) as :math:`R_z(q_i)` or
-    :math:`T_z(q_i)`: for standard DH :math:`A_i(q) = R_z(q) A_i(0)` because :math:`R_z`
-    commutes with :math:`R_z(\\theta_i) T_z(d_i)`, so :math:`F_i = B A_1(0) \\cdots A_{i-1}(0)`;
-    for modified DH :math:`F_i = B\\, T_1(0) \\cdots T_{i-1}(0)\\, R_x(\\alpha_{i-1}) T_x(a_{i-1})`.
-    Then :math:`h_i` is the z column of :math:`F_i` and its origin the point of axis i.
+    """The POE form of a DH robot (standard or modified, with base and tool); see :func:`poe_from_dh`.
 
     Parameters
     ----------
@@ -150,15 +144,31 @@ def poe_from_robot(robot) -> POE:
     -------
     POE
     """
+    return poe_from_dh(robot.a, robot.alpha, robot.d, robot.theta, robot.joint_types, robot.convention,
+                       robot.base, robot.tool)
+
+
+def poe_from_dh(a, alpha, d, theta, types, convention="standard", base=None, tool=None) -> POE:
+    """The POE form of DH columns (metres, radians; theta and d at q = 0, offsets included).
+
+    Each joint acts right after a fixed frame :math:`F_i` (at q = 0) as :math:`R_z(q_i)` or
+    :math:`T_z(q_i)`: for standard DH :math:`A_i(q) = R_z(q) A_i(0)` because :math:`R_z`
+    commutes with :math:`R_z(\\theta_i) T_z(d_i)`, so :math:`F_i = B A_1(0) \\cdots A_{i-1}(0)`;
+    for modified DH :math:`F_i = B\\, T_1(0) \\cdots T_{i-1}(0)\\, R_x(\\alpha_{i-1}) T_x(a_{i-1})`.
+    Then :math:`h_i` is the z column of :math:`F_i` and its origin the point of axis i.
+
+    >>> arm = poe_from_dh([1.0], [0.0], [0.0], [0.0], "R")
+    >>> arm.H[:, 0].tolist(), arm.P.tolist()
+    ([0.0, 0.0, 1.0], [[0.0, 1.0], [0.0, 0.0], [0.0, 0.0]])
+    """
     from .dh import modified_link, standard_link
 
-    n = robot.n
-    a, alpha, d, theta = robot.a, robot.alpha, robot.d, robot.theta
-    F = np.asarray(robot.base, dtype=float)
+    n = len(types)
+    F = np.eye(4) if base is None else np.asarray(base, dtype=float)
     H = np.empty((3, n))
     origins = np.empty((3, n + 1))
     for i in range(n):
-        if robot.convention == "standard":
+        if convention == "standard":
             pre = F
             F = F @ standard_link(a[i], alpha[i], d[i], theta[i])
         else:
@@ -166,12 +176,12 @@ def poe_from_robot(robot) -> POE:
             F = F @ modified_link(a[i], alpha[i], d[i], theta[i])
         H[:, i] = pre[:3, 2]
         origins[:, i] = pre[:3, 3]
-    T0 = F @ robot.tool
+    T0 = F if tool is None else F @ np.asarray(tool, dtype=float)
     origins[:, n] = T0[:3, 3]
     P = np.empty((3, n + 1))
     P[:, 0] = origins[:, 0]
     P[:, 1:] = np.diff(origins, axis=1)
-    return POE(H, P, T0[:3, :3], robot.joint_types)
+    return POE(H, P, T0[:3, :3], types)
 
 
 def _unit(v):

@@ -1,0 +1,477 @@
+"""Any 6-joint arm with a spherical wrist: a positioning arm (R-R-R, any offsets and twists, or
+R-R-P with intersecting shoulder axes) and three wrist axes that meet in one point.
+
+Kinematic decoupling (Pieper 1968; Spong et al. 2020 sec. 5.3; Siciliano et al. 2009
+sec. 2.12), written with the subproblems of :mod:`dhlab.ik.subproblems` on the
+product-of-exponentials form of the table (:mod:`dhlab.poe`), as IK-Geo does (Elias & Wen,
+"IK-Geo: Unified robot inverse kinematics using subproblem decomposition", arXiv:2211.05737,
+2022, sec. IV, the ``spherical``, ``spherical_two_parallel`` and ``spherical_two_intersecting``
+decompositions). At q = 0 joint i turns about the line through :math:`o_i` along :math:`h_i`,
+:math:`T_i(x) = o_i + R(h_i, q_i)(x - o_i)`, and :math:`c_0` is the wrist centre.
+
+1. Wrist centre. Joints 4-6 turn about :math:`c_0`, so :math:`p = p_c + R_{06}\\, b_0` with
+   :math:`b_0` from :math:`c_0` to the tool origin at q = 0 and :math:`R_{06} = R\\, R_{6T}^T`:
+
+   .. math:: p_c = p - R\\, b, \\qquad b = R_{6T}^T b_0 .
+
+2. Positioning arm: :math:`p_c = T_1 T_2 T_3 (c_0)`, i.e.
+   :math:`R(-h_1, q_1)(p_c - o_1) + o_1 - o_2 = R(h_2, q_2)\\,(o_3 - o_2 + R(h_3, q_3)(c_0 - o_3))`.
+   The decomposition depends on the axes (decided once, in :func:`recognise`):
+
+   * axes 1 and 2 meet in :math:`o_{12}`: :math:`\\lVert T_3(c_0) - o_{12} \\rVert = \\lVert p_c - o_{12} \\rVert`
+     fixes :math:`q_3` (SP3), then :math:`R(-h_1, q_1)(p_c - o_{12}) = R(h_2, q_2)(T_3(c_0) - o_{12})` (SP2);
+     for a prismatic joint 3, :math:`T_3(c_0) = c_0 + d\\, h_3` and the distance is a quadratic in d;
+   * axes 2 and 3 meet in :math:`o_{23}`: :math:`\\lVert R(-h_1, q_1)(p_c - o_1) + o_1 - o_{23} \\rVert =
+     \\lVert c_0 - o_{23} \\rVert` (SP3 for :math:`q_1`), then SP2 for :math:`q_2, q_3`;
+   * axes 2 and 3 parallel: rotations about :math:`h_2` keep the component along :math:`h_2`, so
+     :math:`h_2 \\cdot R(-h_1, q_1)(p_c - o_1) = h_2 \\cdot (c_0 - o_1)` (SP4 for :math:`q_1`), then SP3
+     for :math:`q_3` and SP1 for :math:`q_2`;
+   * axes 1 and 2 parallel: :math:`h_1 \\cdot R(h_3, q_3)(c_0 - o_3) = h_1 \\cdot (p_c - o_3)` (SP4 for
+     :math:`q_3`), then SP3 for :math:`q_1` and SP1 for :math:`q_2`;
+   * otherwise: subproblem 5 (a quartic, closed form).
+
+3. Wrist: :math:`R_{36} = R_{03}^T R\\, R_{6T}^T = R(h_4, q_4) R(h_5, q_5) R(h_6, q_6)`, so
+   :math:`R(-h_4, q_4)\\, R_{36} h_6 = R(h_5, q_5)\\, h_6` (SP2, two solutions) and :math:`q_6` by SP1 on a
+   vector perpendicular to :math:`h_6`. When axis 6 lines up with axis 4 (:math:`h_4 \\times R_{36} h_6 = 0`)
+   the wrist is singular: only a combination of :math:`\\theta_4, \\theta_6` is fixed, and one
+   representative with :math:`\\theta_4 = 0` is returned.
+
+Branches: ``shoulder`` and ``elbow`` are ``+`` or ``-``, the sign of the square root in the
+subproblem that fixed theta1 (shoulder) or theta3 (elbow), see :func:`dhlab.ik.subproblems.sinusoid`;
+for the SP2 step, the sign of c in :func:`dhlab.ik.subproblems.sp2`. With subproblem 5 the arm
+solutions are the quartic's real roots and are numbered ``arm`` 1 to 4 in increasing theta1 (POE
+angle, in (-pi, pi]). For an R-R-P arm, ``d3`` is ``+`` or ``-`` (the root of the quadratic).
+``wrist`` is ``noflip`` when :math:`\\sin\\theta_5 > 0` (DH angle, offset included) and ``flip``
+otherwise, as in :mod:`dhlab.ik.wrist`: the two wrist solutions have the same
+:math:`\\cos\\theta_5`, so they differ in this sign.
+
+``solve_batch`` runs the scalar :func:`solve` pose by pose (no vectorised path yet).
+
+>>> import numpy as np, dhlab
+>>> from dhlab.ik.chain import chain_from_robot
+>>> puma = dhlab.load_robot("puma560")
+>>> odd = dhlab.Robot.from_dh(puma.a, [np.pi / 2, 0.4, -np.pi / 2, np.pi / 2, -np.pi / 2, 0], puma.d, puma.theta)
+>>> chain = chain_from_robot(odd)
+>>> recognise(chain)[0]
+True
+>>> consts = prepare(chain)
+>>> q = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]
+>>> cands, reason = solve(consts, odd.fk(q))
+>>> any(np.allclose(c[0], q, atol=1e-9) for c in cands)
+True
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..poe import poe_from_dh
+from .chain import deg, fmt
+from .subproblems import (_add, _axpy, _cross, _dot, _norm, _rotate, _sp1, _sp2, _sp3_coefficients, _sp4_coefficients,
+                          _sp5, _sub, sinusoid)
+from .wrist import SINGULAR_SIN
+
+__all__ = ["NAME", "CONTROLS", "COUNT", "WristArm", "recognise", "prepare", "solve", "solve_batch", "branches"]
+
+NAME = "spherical-wrist-6R"
+CONTROLS = "pose"
+COUNT = 8
+ACCEPT = 1e-10  # a positioning-arm solution is kept when it puts the wrist centre within ACCEPT x scale of p_c
+
+SHOULDER_FIRST = "shoulder-first"  # axes 1, 2 meet: SP3 (theta3), SP2 (theta1, theta2)
+ELBOW_FIRST = "elbow-first"  # axes 2, 3 meet: SP3 (theta1), SP2 (theta2, theta3)
+PARALLEL_23 = "parallel-2-3"  # SP4 (theta1), SP3 (theta3), SP1 (theta2)
+PARALLEL_12 = "parallel-1-2"  # SP4 (theta3), SP3 (theta1), SP1 (theta2)
+GENERAL = "general"  # SP5
+PRISMATIC = "rrp"  # R-R-P with axes 1, 2 meeting: quadratic (d3), SP2 (theta1, theta2)
+
+
+@dataclass(frozen=True)
+class WristArm:
+    """Constants of one robot (from :func:`prepare`), all in the chain's base frame at q = 0."""
+
+    case: str
+    h: tuple  # 6 unit axis directions (tuples of 3 floats)
+    o: tuple  # points o1, o2, o3 on axes 1-3
+    meet: tuple  # o12 or o23 where two arm axes meet, else None
+    c0: tuple  # wrist centre
+    b: tuple  # wrist centre to the tool origin, in last-frame coordinates: p = p_c + R b
+    u6: tuple  # R_6T^T h6
+    v6: tuple  # a unit vector perpendicular to h6 ...
+    v6_tool: tuple  # ... and R_6T^T of it
+    offsets: tuple  # DH offsets: full joint value = POE angle + offset
+    tol: float  # acceptance tolerance for the wrist centre (metres)
+
+
+def _wrist_rules(chain):
+    good, bad = [], []
+    for k in (4, 5):
+        text = f"a_{k} = {fmt(chain.a[k - 1], 'm')}, alpha_{k} = {deg(chain.alpha[k - 1])}"
+        if chain.INT(k):
+            good.append(f"axes {k} and {k + 1} intersect ({text})")
+        elif chain.PAR(k):
+            bad.append(f"axes {k} and {k + 1} are parallel ({text}): not a spherical wrist")
+        else:
+            bad.append(f"axes {k} and {k + 1} do not intersect ({text}, need a_{k} = 0)")
+    if chain.zero_length(chain.d[4]):
+        good.append("axes 4, 5, 6 meet in one point, the wrist centre (d_5 = 0)")
+    else:
+        bad.append(f"axes 4, 5, 6 do not meet in one point (d_5 = {fmt(chain.d[4], 'm')}, need 0)")
+    return good, bad
+
+
+def _line_distance(h, r, x):
+    """Distance of the point x from the line through r along unit h."""
+    return _norm(_cross(h, _sub(x, r)))
+
+
+def _geometry(chain):
+    arm = poe_from_dh(chain.a, chain.alpha, chain.d, chain.theta, chain.types)
+    H = [tuple(arm.H[:, i].tolist()) for i in range(6)]
+    pts = arm.points()
+    o = [tuple(pts[:, i].tolist()) for i in range(6)]
+    return arm, H, o
+
+
+def _meeting_point(h1, r1, h2, r2):
+    """The point where two intersecting, non-parallel lines meet (midpoint of the feet of their normal)."""
+    w = _sub(r2, r1)
+    b = _dot(h1, h2)
+    den = 1.0 - b * b
+    s = (_dot(w, h1) - b * _dot(w, h2)) / den
+    t = (b * _dot(w, h1) - _dot(w, h2)) / den
+    f1, f2 = _axpy(s, h1, r1), _axpy(t, h2, r2)
+    return tuple(0.5 * (x + y) for x, y in zip(f1, f2))
+
+
+def _case(chain):
+    """(case, reasons) for the positioning arm, or (None, failed reasons)."""
+    if chain.types[:3] == "RRP":
+        if not chain.INT(1):
+            return None, [f"an R-R-P positioning arm needs axes 1 and 2 to intersect (a_1 = {fmt(chain.a[0], 'm')}, "
+                          f"alpha_1 = {deg(chain.alpha[0])}, need a_1 = 0 and alpha_1 not 0° or 180°)"]
+        return PRISMATIC, [f"axes 1 and 2 intersect (a_1 = 0, alpha_1 = {deg(chain.alpha[0])}): d3 from the distance "
+                           "of the wrist centre to their common point (a quadratic), theta1 and theta2 by subproblem 2"]
+    if chain.PAR(1) and chain.PAR(2):
+        return None, ["axes 1, 2 and 3 are parallel: the arm moves the wrist centre in a plane only"]
+    _, H, o = _geometry(chain)
+    c0 = _meeting_point(H[3], o[3], H[4], o[4])
+    dist3 = _line_distance(H[2], o[2], c0)
+    if chain.zero_length(dist3):
+        return None, ["the wrist centre lies on axis 3, so joint 3 does not move it"]
+    if chain.PAR(1) and chain.zero_length(chain.a[0]):
+        return None, ["axes 1 and 2 are the same line (a_1 = 0, alpha_1 = 0° or 180°)"]
+    if chain.PAR(2) and chain.zero_length(chain.a[1]):
+        return None, ["axes 2 and 3 are the same line (a_2 = 0, alpha_2 = 0° or 180°)"]
+    if chain.INT(1) and chain.INT(2) and chain.zero_length(chain.d[1]):
+        return None, ["axes 1, 2 and 3 meet in one point (a_1 = a_2 = d_2 = 0): the wrist centre keeps its distance "
+                      "from it"]
+    if chain.INT(1):
+        return SHOULDER_FIRST, [f"axes 1 and 2 intersect (a_1 = 0, alpha_1 = {deg(chain.alpha[0])}): theta3 by "
+                                "subproblem 3 (distance from their common point to the wrist centre), theta1 and "
+                                "theta2 by subproblem 2"]
+    if chain.INT(2):
+        return ELBOW_FIRST, [f"axes 2 and 3 intersect (a_2 = 0, alpha_2 = {deg(chain.alpha[1])}): theta1 by "
+                             "subproblem 3, theta2 and theta3 by subproblem 2"]
+    if chain.PAR(2):
+        return PARALLEL_23, [f"axes 2 and 3 are parallel (alpha_2 = {deg(chain.alpha[1])}): theta1 by subproblem 4, "
+                             "theta3 by subproblem 3, theta2 by subproblem 1"]
+    if chain.PAR(1):
+        return PARALLEL_12, [f"axes 1 and 2 are parallel (alpha_1 = {deg(chain.alpha[0])}): theta3 by subproblem 4, "
+                             "theta1 by subproblem 3, theta2 by subproblem 1"]
+    return GENERAL, ["axes 1, 2, 3: no two meet or are parallel: theta1, theta2, theta3 by subproblem 5 "
+                     "(a quartic, closed form)"]
+
+
+def recognise(chain):
+    """Spherical wrist (axes 4, 5, 6 meet in a point) after an R-R-R (or R-R-P) positioning arm; see the module docstring."""
+    if chain.n != 6 or chain.types not in ("RRRRRR", "RRPRRR"):
+        return False, [f"needs 6 joints RRRRRR or RRPRRR (a positioning arm and a revolute wrist), got {chain.n} "
+                       f"joints {chain.types}"]
+    good, bad = _wrist_rules(chain)
+    if bad:
+        return False, bad
+    case, why = _case(chain)
+    if case is None:
+        return False, why
+    return True, good + why
+
+
+def prepare(chain):
+    """The :class:`WristArm` constants of a recognised chain."""
+    case, _ = _case(chain)
+    arm, H, o = _geometry(chain)
+    c0 = _meeting_point(H[3], o[3], H[4], o[4])
+    meet = None
+    if case in (SHOULDER_FIRST, PRISMATIC):
+        meet = _meeting_point(H[0], o[0], H[1], o[1])
+    elif case == ELBOW_FIRST:
+        meet = _meeting_point(H[1], o[1], H[2], o[2])
+    R6T = arm.R_nT
+    tool = tuple(arm.P.sum(axis=1).tolist())
+    b = tuple((R6T.T @ np.subtract(tool, c0)).tolist())
+    h6 = np.array(H[5])
+    v6 = np.cross(h6, H[4])  # perpendicular to h6 (h5 is not parallel to h6 in a spherical wrist)
+    v6 /= np.linalg.norm(v6)
+    offsets = tuple(d if t == "P" else th for t, d, th in zip(chain.types, chain.d, chain.theta))
+    scale = max(1.0, sum(abs(v) for v in chain.a) + sum(abs(v) for v in chain.d))
+    return WristArm(case, tuple(H), tuple(o[:3]), meet, c0, b, tuple((R6T.T @ h6).tolist()), tuple(v6.tolist()),
+                    tuple((R6T.T @ v6).tolist()), offsets, ACCEPT * scale)
+
+
+# ------------------------------------------------------------------------ the arm
+def _back(h, q, x):
+    """:math:`R(h, q)^T x`."""
+    return _rotate(h, math.cos(q), -math.sin(q), x)
+
+
+def _about(h, o, q, x):
+    """:math:`T(x) = o + R(h, q)(x - o)`: x turned about the line through o along h."""
+    return _add(o, _rotate(h, math.cos(q), math.sin(q), _sub(x, o)))
+
+
+def _arm_point(k, q1, q2, q3):
+    """The wrist centre :math:`T_1 T_2 T_3 (c_0)` of the positioning arm."""
+    h, o = k.h, k.o
+    x = _axpy(q3, h[2], k.c0) if k.case == PRISMATIC else _about(h[2], o[2], q3, k.c0)
+    return _about(h[0], o[0], q1, _about(h[1], o[1], q2, x))
+
+
+def _signs(values):
+    return list(zip(values, ("+", "-")))
+
+
+def _unit(v):
+    n = _norm(v)
+    return (v[0] / n, v[1] / n, v[2] / n) if n > 0.0 else v
+
+
+def _axis1_free(k, pc):
+    """The wrist centre lies on axis 1: theta1 does not move it."""
+    return _line_distance(k.h[0], k.o[0], pc) <= k.tol
+
+
+_ON_AXIS1 = "shoulder singular (the wrist centre is on axis 1): theta1 is free; theta1 = 0 chosen"
+_EDGE = "at the edge of the workspace: two arm solutions coincide"
+
+
+def _then_sp2(k, pc, meet, v, q3, labels, note, out):
+    """Shoulder-first step 2: :math:`R(-h_1, q_1)(p_c - o_{12}) = R(h_2, q_2)\\, v` (SP2)."""
+    h1, h2 = k.h[0], k.h[1]
+    w = _sub(pc, meet)
+    if _norm(v) == 0.0 or _norm(w) == 0.0:
+        return
+    if _axis1_free(k, pc):
+        q1 = -k.offsets[0]
+        out.append((q1, _sp1(v, _back(h1, q1, w), h2), q3, dict(labels, shoulder="+"), note or _ON_AXIS1))
+        return
+    pairs, exact = _sp2(_unit(w), _unit(v), (-h1[0], -h1[1], -h1[2]), h2)
+    for (q1, q2), sign in _signs(pairs):
+        out.append((q1, q2, q3, dict(labels, shoulder=sign), note or (None if exact and len(pairs) == 2 else _EDGE)))
+
+
+def _arm_shoulder_first(k, pc):
+    h3, o3 = k.h[2], k.o[2]
+    meet = k.meet
+    A, B, C = _sp3_coefficients(_sub(k.c0, o3), _sub(meet, o3), h3, _norm(_sub(pc, meet)))
+    q3s, exact = sinusoid(A, B, C)
+    note = None if exact and len(q3s) == 2 else _EDGE
+    out = []
+    for q3, sign in _signs(q3s):
+        v = _sub(_about(h3, o3, q3, k.c0), meet)
+        _then_sp2(k, pc, meet, v, q3, {"elbow": sign}, note, out)
+    return out
+
+
+def _arm_prismatic(k, pc):
+    h3, meet = k.h[2], k.meet
+    v0 = _sub(k.c0, meet)
+    D = _norm(_sub(pc, meet))
+    hv = _dot(h3, v0)
+    gap = hv * hv - _dot(v0, v0) + D * D
+    roots = [-hv + math.sqrt(gap), -hv - math.sqrt(gap)] if gap > 0.0 else [-hv]
+    note = None if len(roots) == 2 else _EDGE
+    out = []
+    for d3, sign in _signs(roots):
+        _then_sp2(k, pc, meet, _axpy(d3, h3, v0), d3, {"d3": sign}, note, out)
+    return out
+
+
+def _arm_elbow_first(k, pc):
+    (h1, h2, h3), o1, meet = k.h[:3], k.o[0], k.meet
+    r = _sub(pc, o1)
+    A, B, C = _sp3_coefficients(r, _sub(meet, o1), (-h1[0], -h1[1], -h1[2]), _norm(_sub(k.c0, meet)))
+    if _axis1_free(k, pc):
+        q1s, exact, note = [-k.offsets[0]], True, _ON_AXIS1
+    else:
+        q1s, exact = sinusoid(A, B, C)
+        note = None if exact and len(q1s) == 2 else _EDGE
+    out = []
+    p2 = _unit(_sub(k.c0, meet))
+    for q1, sign in _signs(q1s):
+        y = _sub(_add(_back(h1, q1, r), o1), meet)
+        if _norm(y) == 0.0:
+            continue
+        pairs, ok = _sp2(_unit(y), p2, (-h2[0], -h2[1], -h2[2]), h3)
+        for (q2, q3), el in _signs(pairs):
+            out.append((q1, q2, q3, {"shoulder": sign, "elbow": el}, note or (None if ok and len(pairs) == 2 else _EDGE)))
+    return out
+
+
+def _last_two(k, pc, q1, labels, note):
+    """theta2, theta3 for a given theta1 (axes 2, 3 not meeting): SP4 on the h2 component, SP1 for theta2."""
+    (h1, h2, h3), (o1, o2, o3) = k.h[:3], k.o
+    z = _sub(_add(_back(h1, q1, _sub(pc, o1)), o1), o2)
+    p3 = _sub(k.c0, o3)
+    if k.case == PARALLEL_23:  # h2 . w is constant: the length fixes theta3 (SP3)
+        A, B, C = _sp3_coefficients(p3, _sub(o2, o3), h3, _norm(z))
+    else:
+        A, B, C = _sp4_coefficients(h2, p3, h3, _dot(h2, _sub(z, _sub(o3, o2))))
+    q3s, exact = sinusoid(A, B, C)
+    out = []
+    for q3, sign in _signs(q3s):
+        v = _sub(_about(h3, o3, q3, k.c0), o2)
+        out.append((q1, _sp1(v, z, h2), q3, dict(labels, elbow=sign),
+                    note or (None if exact and len(q3s) == 2 else _EDGE)))
+    return out
+
+
+def _arm_parallel_23(k, pc):
+    (h1, h2), o1 = k.h[:2], k.o[0]
+    r = _sub(pc, o1)
+    if _axis1_free(k, pc):
+        return _last_two(k, pc, -k.offsets[0], {"shoulder": "+"}, _ON_AXIS1)
+    A, B, C = _sp4_coefficients(h2, r, (-h1[0], -h1[1], -h1[2]), _dot(h2, _sub(k.c0, o1)))
+    q1s, exact = sinusoid(A, B, C)
+    note = None if exact and len(q1s) == 2 else _EDGE
+    out = []
+    for q1, sign in _signs(q1s):
+        out += _last_two(k, pc, q1, {"shoulder": sign}, note)
+    return out
+
+
+def _arm_parallel_12(k, pc):
+    (h1, h2, h3), (o1, o2, o3) = k.h[:3], k.o
+    p3 = _sub(k.c0, o3)
+    A, B, C = _sp4_coefficients(h1, p3, h3, _dot(h1, _sub(pc, o3)))
+    q3s, exact = sinusoid(A, B, C)
+    note = None if exact and len(q3s) == 2 else _EDGE
+    r = _sub(pc, o1)
+    free = _axis1_free(k, pc)
+    out = []
+    for q3, el in _signs(q3s):
+        v = _sub(_about(h3, o3, q3, k.c0), o2)
+        if free:
+            q1s, ok, why = [-k.offsets[0]], True, _ON_AXIS1
+        else:
+            A1, B1, C1 = _sp3_coefficients(r, _sub(o2, o1), (-h1[0], -h1[1], -h1[2]), _norm(v))
+            q1s, ok = sinusoid(A1, B1, C1)
+            why = note or (None if ok and len(q1s) == 2 else _EDGE)
+        for q1, sh in _signs(q1s):
+            z = _sub(_add(_back(h1, q1, r), o1), o2)
+            out.append((q1, _sp1(v, z, h2), q3, {"shoulder": sh, "elbow": el}, why))
+    return out
+
+
+def _arm_general(k, pc):
+    (h1, h2, h3), (o1, o2, o3) = k.h[:3], k.o
+    if _axis1_free(k, pc):
+        return [s[:3] + ({"arm": "1" if s[3]["elbow"] == "+" else "2"}, s[4])
+                for s in _last_two(k, pc, -k.offsets[0], {}, _ON_AXIS1)]
+    try:
+        sols = _sp5(_sub(o1, o2), _sub(pc, o1), _sub(o3, o2), _sub(k.c0, o3), (-h1[0], -h1[1], -h1[2]), h2, h3)
+    except ValueError:  # a degenerate instance of this target: no isolated solutions
+        return []
+    sols.sort(key=lambda s: math.remainder(s[0], 2 * math.pi))
+    return [(q1, q2, q3, {"arm": str(i + 1)}, None) for i, (q1, q2, q3) in enumerate(sols)]
+
+
+_ARM = {SHOULDER_FIRST: _arm_shoulder_first, ELBOW_FIRST: _arm_elbow_first, PARALLEL_23: _arm_parallel_23,
+        PARALLEL_12: _arm_parallel_12, GENERAL: _arm_general, PRISMATIC: _arm_prismatic}
+
+
+# ------------------------------------------------------------------------ the wrist
+def _wrist(k, q, Ru6, Rv, out, labels, note):
+    """Append the wrist solutions for the arm angles q = [q1, q2, q3] (POE); see step 3 of the module docstring."""
+    h = k.h
+    x6, xv = Ru6, Rv
+    for i in (0, 1, 2):
+        if k.case == PRISMATIC and i == 2:
+            continue
+        x6, xv = _back(h[i], q[i], x6), _back(h[i], q[i], xv)
+    off = k.offsets
+    base = [q[0] + off[0], q[1] + off[1], q[2] + off[2]]
+    if _norm(_cross(h[3], x6)) < SINGULAR_SIN:  # axis 6 in line with axis 4
+        q4 = -off[3]
+        q5 = _sp1(h[5], _back(h[3], q4, x6), h[4])
+        pairs, text = [(q4, q5)], ("wrist singular (axis 6 in line with axis 4): theta4 and theta6 are free, only their "
+                                   "combination is fixed; theta4 = 0 chosen")
+        exact = True
+    else:
+        pairs, exact = _sp2(x6, h[5], (-h[3][0], -h[3][1], -h[3][2]), h[4])
+        text = None
+    if not exact:
+        return False
+    for q4, q5 in pairs:
+        y = _back(h[4], q5, _back(h[3], q4, xv))
+        q6 = _sp1(k.v6, y, h[5])
+        t5 = q5 + off[4]
+        wrist = "noflip" if math.sin(t5) > 0.0 or text else "flip"
+        sing = "; ".join(s for s in (note, text) if s) or None
+        out.append((base + [q4 + off[3], t5, q6 + off[5]], dict(labels, wrist=wrist), sing))
+    return True
+
+
+def solve(consts, T):
+    """All candidates (up to 8) for the pose T (4, 4) of the chain's last frame: (values, branch, singular) rows."""
+    k = consts
+    (r11, r12, r13, px), (r21, r22, r23, py), (r31, r32, r33, pz), _ = T.tolist()
+    b = k.b
+    pc = (px - (r11 * b[0] + r12 * b[1] + r13 * b[2]), py - (r21 * b[0] + r22 * b[1] + r23 * b[2]),
+          pz - (r31 * b[0] + r32 * b[1] + r33 * b[2]))
+    arm = _ARM[k.case](k, pc)
+    u, v = k.u6, k.v6_tool
+    Ru6 = (r11 * u[0] + r12 * u[1] + r13 * u[2], r21 * u[0] + r22 * u[1] + r23 * u[2], r31 * u[0] + r32 * u[1] + r33 * u[2])
+    Rv = (r11 * v[0] + r12 * v[1] + r13 * v[2], r21 * v[0] + r22 * v[1] + r23 * v[2], r31 * v[0] + r32 * v[1] + r33 * v[2])
+    out = []
+    reached = False
+    for q1, q2, q3, labels, note in arm:
+        if _norm(_sub(_arm_point(k, q1, q2, q3), pc)) > k.tol:
+            continue
+        reached = True
+        _wrist(k, (q1, q2, q3), Ru6, Rv, out, labels, note)
+    if out:
+        return out, None
+    if not reached:
+        return [], "the wrist centre is out of reach of the positioning arm (axes 1-3)"
+    return [], "the wrist cannot reach this orientation (its axes are not all perpendicular)"
+
+
+def branches(consts):
+    """The branch labels of :func:`solve_batch`'s slots, arm branches x (noflip, flip)."""
+    arms = {SHOULDER_FIRST: [{"elbow": e, "shoulder": s} for e in "+-" for s in "+-"],
+            PRISMATIC: [{"d3": e, "shoulder": s} for e in "+-" for s in "+-"],
+            ELBOW_FIRST: [{"shoulder": s, "elbow": e} for s in "+-" for e in "+-"],
+            PARALLEL_23: [{"shoulder": s, "elbow": e} for s in "+-" for e in "+-"],
+            PARALLEL_12: [{"shoulder": s, "elbow": e} for s in "+-" for e in "+-"],
+            GENERAL: [{"arm": str(i)} for i in range(1, 5)]}[consts.case]
+    return [dict(a, wrist=w) for a in arms for w in ("noflip", "flip")]
+
+
+def solve_batch(consts, T):
+    """:func:`solve` for T (N, 4, 4), pose by pose: (values (N, 8, 6), valid (N, 8), branches)."""
+    T = np.asarray(T, dtype=float)
+    labels = branches(consts)
+    slot = {tuple(sorted(b.items())): i for i, b in enumerate(labels)}
+    values = np.full((len(T), len(labels), 6), np.nan)
+    valid = np.zeros((len(T), len(labels)), dtype=bool)
+    for n, Tn in enumerate(T):
+        for q, branch, _ in solve(consts, Tn)[0]:
+            i = slot.get(tuple(sorted(branch.items())))
+            if i is not None and not valid[n, i]:
+                values[n, i] = q
+                valid[n, i] = True
+    return values, valid, labels
