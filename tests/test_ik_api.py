@@ -211,5 +211,9 @@ def test_none_lists_only_classes_of_the_same_joint_types_and_pieper(rng):
     spec_alpha = puma.alpha.copy()
     spec_alpha[1] = 0.4  # axes 2 and 3 no longer parallel: not an elbow arm, but the wrist is still spherical
     odd = dhlab.Robot.from_dh(puma.a, spec_alpha, puma.d, puma.theta)
+    assert odd.geometry.name == "spherical-wrist-6R"  # issue 13: solved by the general spherical-wrist class
+    a, d = puma.a.copy(), puma.d.copy()
+    a[2] = d[3] = 0.0  # ... but not when the wrist centre lies on axis 3 (joint 3 cannot move it)
+    odd = dhlab.Robot.from_dh(a, spec_alpha, d, puma.theta)
     assert odd.geometry.name == "none"
     assert "Pieper" in odd.geometry.reasons[-1] and "4, 5, 6" in odd.geometry.reasons[-1]

@@ -26,7 +26,8 @@ from .._exercise import Case, Exercise, Task, compare_label
 NAME = "ex09_classify"
 TOL = 1e-9
 LABELS = ("R", "P", "planar-2R", "planar-3R", "elbow-3R", "cartesian-PPP", "cylindrical-RPP", "PRP",
-          "spherical-RRP", "scara-RRP", "scara-RRPR", "elbow-wrist-6R", "ur-6R", "stanford-6R", "none")
+          "spherical-RRP", "scara-RRP", "scara-RRPR", "elbow-wrist-6R", "ur-6R", "stanford-6R",
+          "spherical-wrist-6R", "none")
 RELATIONS = ("coincident", "parallel", "intersecting", "skew")
 ROBOTS = ("planar_2r", "planar_3r", "cartesian_ppp", "cylindrical_rpp", "spherical_rrp", "scara", "scara_rrp",
           "elbow_3r", "stanford_arm", "puma560", "puma560_mdh", "irb140", "kr5", "ur5", "ur10")
@@ -89,6 +90,14 @@ def classify_table(types, a, alpha, d, theta):
         return "ur-6R"
     if types == "RRPRRR" and spherical_arm() and zero(d[3] * math.sin(alpha[2])) and wrist():
         return "stanford-6R"
+    if types in ("RRRRRR", "RRPRRR") and zero(a[3]) and zero(a[4]) and zero(d[4]) and not par[3] and not par[4]:
+        if types == "RRPRRR":  # any spherical wrist after an R-R-P arm whose axes 1 and 2 meet
+            return "spherical-wrist-6R" if zero(a[0]) and not par[0] else "none"
+        degenerate = ((par[0] and par[1])  # axes 1-3 parallel
+                      or zero(math.hypot(a[2], d[3] * math.sin(alpha[2])))  # the wrist centre on axis 3
+                      or (par[0] and zero(a[0])) or (par[1] and zero(a[1]))  # two arm axes on one line
+                      or (zero(a[0]) and zero(a[1]) and zero(d[1]) and not par[0] and not par[1]))  # axes 1-3 meet
+        return "none" if degenerate else "spherical-wrist-6R"
     return "none"
 
 
@@ -123,6 +132,8 @@ def _random_tables(rng):
         ("RRRRRR", lambda: ([0.0, L(), L(), 0.0, 0.0, L()], [ortho(), par(), par(), ortho(), ortho(), any_()],
                             [L(), L(), L(), L(), L(), L()], th(6))),
         ("RRPRRR", lambda: ([0.0, 0.0, 0.0, 0.0, 0.0, L()], [ortho(), ortho(), par(), ortho(), ortho(), any_()],
+                            [L(), L(), L(), L(), 0.0, L()], th(6))),
+        ("RRRRRR", lambda: ([L(), L(), L(), 0.0, 0.0, L()], [any_() for _ in range(6)],
                             [L(), L(), L(), L(), 0.0, L()], th(6))),
     ]
     out = []
