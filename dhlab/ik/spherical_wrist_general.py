@@ -161,7 +161,9 @@ def _case(chain):
     c0 = _meeting_point(H[3], o[3], H[4], o[4])
     dist3 = _line_distance(H[2], o[2], c0)
     if chain.zero_length(dist3):
-        return None, ["the wrist centre lies on axis 3, so joint 3 does not move it"]
+        return None, ["the wrist centre lies on axis 3, so joint 3 does not move it "
+                      f"(a_3 = {fmt(chain.a[2], 'm')}, d_4 sin alpha_3 = {fmt(chain.d[3] * math.sin(chain.alpha[2]), 'm')})"]
+    off3 = f"the wrist centre is {fmt(dist3, 'm')} from axis 3 (sqrt(a_3^2 + (d_4 sin alpha_3)^2))"
     if chain.PAR(1) and chain.zero_length(chain.a[0]):
         return None, ["axes 1 and 2 are the same line (a_1 = 0, alpha_1 = 0° or 180°)"]
     if chain.PAR(2) and chain.zero_length(chain.a[1]):
@@ -170,19 +172,19 @@ def _case(chain):
         return None, ["axes 1, 2 and 3 meet in one point (a_1 = a_2 = d_2 = 0): the wrist centre keeps its distance "
                       "from it"]
     if chain.INT(1):
-        return SHOULDER_FIRST, [f"axes 1 and 2 intersect (a_1 = 0, alpha_1 = {deg(chain.alpha[0])}): theta3 by "
+        return SHOULDER_FIRST, [off3, f"axes 1 and 2 intersect (a_1 = 0, alpha_1 = {deg(chain.alpha[0])}): theta3 by "
                                 "subproblem 3 (distance from their common point to the wrist centre), theta1 and "
                                 "theta2 by subproblem 2"]
     if chain.INT(2):
-        return ELBOW_FIRST, [f"axes 2 and 3 intersect (a_2 = 0, alpha_2 = {deg(chain.alpha[1])}): theta1 by "
+        return ELBOW_FIRST, [off3, f"axes 2 and 3 intersect (a_2 = 0, alpha_2 = {deg(chain.alpha[1])}): theta1 by "
                              "subproblem 3, theta2 and theta3 by subproblem 2"]
     if chain.PAR(2):
-        return PARALLEL_23, [f"axes 2 and 3 are parallel (alpha_2 = {deg(chain.alpha[1])}): theta1 by subproblem 4, "
+        return PARALLEL_23, [off3, f"axes 2 and 3 are parallel (alpha_2 = {deg(chain.alpha[1])}): theta1 by subproblem 4, "
                              "theta3 by subproblem 3, theta2 by subproblem 1"]
     if chain.PAR(1):
-        return PARALLEL_12, [f"axes 1 and 2 are parallel (alpha_1 = {deg(chain.alpha[0])}): theta3 by subproblem 4, "
+        return PARALLEL_12, [off3, f"axes 1 and 2 are parallel (alpha_1 = {deg(chain.alpha[0])}): theta3 by subproblem 4, "
                              "theta1 by subproblem 3, theta2 by subproblem 1"]
-    return GENERAL, ["axes 1, 2, 3: no two meet or are parallel: theta1, theta2, theta3 by subproblem 5 "
+    return GENERAL, [off3, "axes 1, 2, 3: no two meet or are parallel: theta1, theta2, theta3 by subproblem 5 "
                      "(a quartic, closed form)"]
 
 

@@ -30,7 +30,7 @@ LABELS = ("R", "P", "planar-2R", "planar-3R", "elbow-3R", "cartesian-PPP", "cyli
           "spherical-wrist-6R", "none")
 RELATIONS = ("coincident", "parallel", "intersecting", "skew")
 ROBOTS = ("planar_2r", "planar_3r", "cartesian_ppp", "cylindrical_rpp", "spherical_rrp", "scara", "scara_rrp",
-          "elbow_3r", "stanford_arm", "puma560", "puma560_mdh", "irb140", "kr5", "ur5", "ur10")
+          "elbow_3r", "stanford_arm", "puma560", "puma560_mdh", "irb140", "kr5", "ur5", "ur10", "offset_wrist_6r")
 
 
 def axis_relation(a, alpha):
