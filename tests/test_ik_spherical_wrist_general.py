@@ -101,6 +101,23 @@ def test_ik_batch_agrees_with_ik_on_every_family():
                 assert min(joint_distance(s.q, b, robot.is_prismatic) for b in qs[ok]) < 1e-12
 
 
+def test_ik_batch_agrees_with_ik_at_wrist_singular_and_edge_poses():
+    puma = dhlab.load_robot("puma560")
+    odd = dhlab.Robot.from_dh(puma.a, [math.pi / 2, 0.4, -math.pi / 2, math.pi / 2, -math.pi / 2, 0], puma.d,
+                              puma.theta)
+    near = [0.0, 1e-12, 1e-10, 1e-9, 1e-8, 1e-6, 1e-4, 2e-3, np.pi, np.pi - 1e-9]  # theta5 at and near 0 and pi
+    Q = np.array([[0.3, -0.4, 0.5, 0.7, t5, -0.2] for t5 in near] + [[0.1, 0.2, 0.0, 0.3, 0.4, 0.5]])
+    Ts = odd.fk(Q)
+    batch = odd.ik_batch(Ts)
+    for T, qs, ok in zip(Ts, batch.q, batch.valid):
+        single = odd.ik(T)
+        assert ok.sum() == len(single) >= 1
+        for s in single:
+            assert min(joint_distance(s.q, b, odd.is_prismatic) for b in qs[ok]) < 1e-12
+            pos, rot = fk_residual(odd, s.q, T)
+            assert pos < 1e-9 and rot < 1e-9
+
+
 def test_skewed_puma_and_a_shoulder_offset_arm_are_solved_with_branch_names():
     puma = dhlab.load_robot("puma560")
     odd = dhlab.Robot.from_dh(puma.a, [math.pi / 2, 0.4, -math.pi / 2, math.pi / 2, -math.pi / 2, 0], puma.d,

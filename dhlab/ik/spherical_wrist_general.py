@@ -30,11 +30,25 @@ decompositions). At q = 0 joint i turns about the line through :math:`o_i` along
      :math:`q_3`), then SP3 for :math:`q_1` and SP1 for :math:`q_2`;
    * otherwise: subproblem 5 (a quartic, closed form).
 
-3. Wrist: :math:`R_{36} = R_{03}^T R\\, R_{6T}^T = R(h_4, q_4) R(h_5, q_5) R(h_6, q_6)`, so
-   :math:`R(-h_4, q_4)\\, R_{36} h_6 = R(h_5, q_5)\\, h_6` (SP2, two solutions) and :math:`q_6` by SP1 on a
-   vector perpendicular to :math:`h_6`. When axis 6 lines up with axis 4 (:math:`h_4 \\times R_{36} h_6 = 0`)
-   the wrist is singular: only a combination of :math:`\\theta_4, \\theta_6` is fixed, and one
-   representative with :math:`\\theta_4 = 0` is returned.
+3. Wrist, in DH frame 3 (cheaper than the POE rotations, and the same subproblems): with
+   :math:`R^0_3 = R_z(\\theta_1) R_x(\\alpha_1) R_z(\\theta_2) R_x(\\alpha_2) R_z(\\theta_3) R_x(\\alpha_3)`,
+   :math:`W = (R^0_3)^T R\\, R_x(-\\alpha_6) = R_z(\\theta_4) R_x(\\alpha_4) R_z(\\theta_5) R_x(\\alpha_5) R_z(\\theta_6)`.
+   Its third column is :math:`R_z(\\theta_4) R_x(\\alpha_4) (s_{\\alpha_5} s_5, -s_{\\alpha_5} c_5, c_{\\alpha_5})^T`, so
+   the entry :math:`w_{33} = c_{\\alpha_4} c_{\\alpha_5} - s_{\\alpha_4} s_{\\alpha_5} c_5` fixes :math:`\\cos\\theta_5`
+   (SP4, "rotate axis 6 onto the cone about axis 4"); :math:`x = s_{\\alpha_5} s_5 = \\pm\\sqrt{w_{13}^2 + w_{23}^2 - y^2}`
+   with :math:`y = -(c_{\\alpha_4} s_{\\alpha_5} c_5 + s_{\\alpha_4} c_{\\alpha_5})` gives the two solutions (for a
+   perpendicular wrist y = 0 and this is the robust :math:`\\operatorname{atan2}` of :mod:`dhlab.ik.wrist`);
+   then :math:`\\theta_4 = \\operatorname{atan2}(w_{23}, w_{13}) - \\operatorname{atan2}(y, x)` (SP1) and, from the third
+   row :math:`(w_{31}, w_{32}) = (r_1 c_6 + r_2 s_6,\\, r_2 c_6 - r_1 s_6)` with :math:`r_1 = s_5 s_{\\alpha_4}`,
+   :math:`r_2 = c_{\\alpha_5} c_5 s_{\\alpha_4} + s_{\\alpha_5} c_{\\alpha_4}`, :math:`\\theta_6 = \\operatorname{atan2}(r_2 w_{31} - r_1
+   w_{32},\\, r_1 w_{31} + r_2 w_{32})` (SP1); near the singularity (:math:`\\sqrt{w_{13}^2 + w_{23}^2} <` ``NEAR_SINGULAR``),
+   where theta4 is inaccurate, :math:`\\theta_6 = \\operatorname{atan2}(n_{21}, n_{11})` of
+   :math:`N = (R_z(\\theta_4) R_x(\\alpha_4) R_z(\\theta_5) R_x(\\alpha_5))^T W = R_z(\\theta_6)` instead, which
+   compensates the error of theta4 exactly as in :mod:`dhlab.ik.wrist`. This is the general-twist form of the ZYZ solution
+   (Siciliano et al. 2009 sec. 2.12.5). When axis 6 lines up with axis 4 (:math:`w_{13} = w_{23} = 0`) the
+   wrist is singular: only a combination of :math:`\\theta_4, \\theta_6` is fixed, and one representative with
+   :math:`\\theta_4 = 0` is returned. An orientation a wrist with twists other than ±90° cannot reach
+   (:math:`x^2 < 0`) gives no solution.
 
 Branches: ``shoulder`` and ``elbow`` are ``+`` or ``-``, the sign of the square root in the
 subproblem that fixed theta1 (shoulder) or theta3 (elbow), see :func:`dhlab.ik.subproblems.sinusoid`;
@@ -72,13 +86,15 @@ from ..poe import poe_from_dh
 from .chain import deg, fmt
 from .subproblems import (_add, _axpy, _cross, _dot, _norm, _rotate, _sp1, _sp2, _sp3_coefficients, _sp4_coefficients,
                           _sp5, _sub, sinusoid)
-from .wrist import SINGULAR_SIN
+from .wrist import SINGULAR_SIN, rotate_back, rotated_target
 
-__all__ = ["NAME", "CONTROLS", "COUNT", "WristArm", "recognise", "prepare", "solve", "solve_batch", "branches"]
+__all__ = ["NAME", "CONTROLS", "COUNT", "WristArm", "recognise", "prepare", "solve", "solve_rows", "solve_batch",
+           "branches"]
 
 NAME = "spherical-wrist-6R"
 CONTROLS = "pose"
 COUNT = 8
+NEAR_SINGULAR = 1e-3  # |(w13, w23)| below this: theta6 from the whole wrist matrix (step 3)
 ACCEPT = 1e-10  # a positioning-arm solution is kept when it puts the wrist centre within ACCEPT x scale of p_c
 
 SHOULDER_FIRST = "shoulder-first"  # axes 1, 2 meet: SP3 (theta3), SP2 (theta1, theta2)
@@ -99,9 +115,12 @@ class WristArm:
     meet: tuple  # o12 or o23 where two arm axes meet, else None
     c0: tuple  # wrist centre
     b: tuple  # wrist centre to the tool origin, in last-frame coordinates: p = p_c + R b
-    u6: tuple  # R_6T^T h6
-    v6: tuple  # a unit vector perpendicular to h6 ...
-    v6_tool: tuple  # ... and R_6T^T of it
+    twists: tuple  # (cos, sin) of alpha1, alpha2, alpha3
+    c3: float  # cos, sin of theta3 (the constant of a prismatic joint 3)
+    s3: float
+    wrist: tuple  # cos alpha4, sin alpha4, cos alpha5, sin alpha5
+    cb: float  # cos, sin of alpha6
+    sb: float
     offsets: tuple  # DH offsets: full joint value = POE angle + offset
     tol: float  # acceptance tolerance for the wrist centre (metres)
 
@@ -215,13 +234,13 @@ def prepare(chain):
     R6T = arm.R_nT
     tool = tuple(arm.P.sum(axis=1).tolist())
     b = tuple((R6T.T @ np.subtract(tool, c0)).tolist())
-    h6 = np.array(H[5])
-    v6 = np.cross(h6, H[4])  # perpendicular to h6 (h5 is not parallel to h6 in a spherical wrist)
-    v6 /= np.linalg.norm(v6)
     offsets = tuple(d if t == "P" else th for t, d, th in zip(chain.types, chain.d, chain.theta))
     scale = max(1.0, sum(abs(v) for v in chain.a) + sum(abs(v) for v in chain.d))
-    return WristArm(case, tuple(H), tuple(o[:3]), meet, c0, b, tuple((R6T.T @ h6).tolist()), tuple(v6.tolist()),
-                    tuple((R6T.T @ v6).tolist()), offsets, ACCEPT * scale)
+    al = chain.alpha
+    return WristArm(case, tuple(H), tuple(o[:3]), meet, c0, b,
+                    tuple((math.cos(v), math.sin(v)) for v in al[:3]), math.cos(chain.theta[2]),
+                    math.sin(chain.theta[2]), (math.cos(al[3]), math.sin(al[3]), math.cos(al[4]), math.sin(al[4])),
+                    math.cos(al[5]), math.sin(al[5]), offsets, ACCEPT * scale)
 
 
 # ------------------------------------------------------------------------ the arm
@@ -396,55 +415,87 @@ _ARM = {SHOULDER_FIRST: _arm_shoulder_first, ELBOW_FIRST: _arm_elbow_first, PARA
 
 
 # ------------------------------------------------------------------------ the wrist
-def _wrist(k, q, Ru6, Rv, out, labels, note):
-    """Append the wrist solutions for the arm angles q = [q1, q2, q3] (POE); see step 3 of the module docstring."""
-    h = k.h
-    x6, xv = Ru6, Rv
-    for i in (0, 1, 2):
-        if k.case == PRISMATIC and i == 2:
-            continue
-        x6, xv = _back(h[i], q[i], x6), _back(h[i], q[i], xv)
-    off = k.offsets
-    base = [q[0] + off[0], q[1] + off[1], q[2] + off[2]]
-    if _norm(_cross(h[3], x6)) < SINGULAR_SIN:  # axis 6 in line with axis 4
-        q4 = -off[3]
-        q5 = _sp1(h[5], _back(h[3], q4, x6), h[4])
-        pairs, text = [(q4, q5)], ("wrist singular (axis 6 in line with axis 4): theta4 and theta6 are free, only their "
-                                   "combination is fixed; theta4 = 0 chosen")
-        exact = True
-    else:
-        pairs, exact = _sp2(x6, h[5], (-h[3][0], -h[3][1], -h[3][2]), h[4])
-        text = None
-    if not exact:
+_WRIST_SINGULAR = ("wrist singular (axis 6 in line with axis 4): theta4 and theta6 are free, only their combination "
+                   "is fixed; theta4 = 0 chosen")
+
+
+def _wrist(k, W, base, out, labels, note):
+    """Append the wrist solutions for :math:`W = R_{36} R_x(-\\alpha_6)` (9 floats, row by row); see step 3.
+
+    ``base`` holds the DH angles theta1..theta3 (or d3). Returns False when the wrist cannot reach W.
+    """
+    w11, w12, w13, w21, w22, w23, w31, w32, w33 = W
+    ca4, sa4, ca5, sa5 = k.wrist
+    c5 = (ca4 * ca5 - w33) / (sa4 * sa5)  # SP4: the (3, 3) entry fixes cos theta5
+    y = -(ca4 * sa5 * c5 + sa4 * ca5)
+    rho = math.hypot(w13, w23)
+    sing = note
+    if rho < SINGULAR_SIN:  # axis 6 in line with axis 4: theta4 = 0, theta6 from the rest (SP1)
+        t5 = math.atan2(0.0, c5)
+        n = rotate_back(rotate_back(W, 1.0, 0.0, ca4, sa4), math.cos(t5), math.sin(t5), ca5, sa5)
+        sing = "; ".join(s for s in (note, _WRIST_SINGULAR) if s)
+        out.append((base + [0.0, t5, math.atan2(n[3], n[0])], dict(labels, wrist="noflip"), sing))
+        return True
+    ay = abs(y)
+    gap = (rho - ay) * (rho + ay)  # (sin(alpha5) sin(theta5))^2
+    if gap < -1e-15:
         return False
-    for q4, q5 in pairs:
-        y = _back(h[4], q5, _back(h[3], q4, xv))
-        q6 = _sp1(k.v6, y, h[5])
-        t5 = q5 + off[4]
-        wrist = "noflip" if math.sin(t5) > 0.0 or text else "flip"
-        sing = "; ".join(s for s in (note, text) if s) or None
-        out.append((base + [q4 + off[3], t5, q6 + off[5]], dict(labels, wrist=wrist), sing))
+    x = math.sqrt(gap) if gap > 0.0 else 0.0
+    phi = math.atan2(w23, w13)
+    for xs in ((x, -x) if x > 0.0 else (x,)):
+        s5 = xs / sa5
+        t5 = math.atan2(s5, c5)
+        t4 = phi - math.atan2(y, xs)  # SP1: Rz(theta4) turns (x, y) onto (w13, w23)
+        if rho > NEAR_SINGULAR:
+            r1, r2 = s5 * sa4, ca5 * c5 * sa4 + sa5 * ca4  # row 3 of W = (r1, r2, r3) Rz(theta6) (SP1)
+            t6 = math.atan2(r2 * w31 - r1 * w32, r1 * w31 + r2 * w32)
+        else:  # near the singularity theta4 is inaccurate: theta6 from all of W, which compensates it
+            n = rotate_back(rotate_back(W, math.cos(t4), math.sin(t4), ca4, sa4), math.cos(t5), math.sin(t5), ca5, sa5)
+            t6 = math.atan2(n[3], n[0])
+        out.append((base + [t4, t5, t6], dict(labels, wrist="noflip" if s5 > 0.0 else "flip"), sing))
     return True
 
 
 def solve(consts, T):
     """All candidates (up to 8) for the pose T (4, 4) of the chain's last frame: (values, branch, singular) rows."""
-    k = consts
-    (r11, r12, r13, px), (r21, r22, r23, py), (r31, r32, r33, pz), _ = T.tolist()
+    return solve_rows(consts, T.tolist())
+
+
+def solve_rows(consts, rows, wrap=False):
+    """:func:`solve` for T given as its 4 rows of floats; with ``wrap=True`` every angle comes as
+    :math:`\\operatorname{remainder}(\\theta_i, 2\\pi)` (the fast path of :func:`dhlab.ik.solve`)."""
+    out, reason = _solve_rows(consts, rows)
+    if wrap:
+        rem, two_pi = math.remainder, 2.0 * math.pi
+        out = [([rem(v, two_pi) for v in q], branch, sing) for q, branch, sing in out]
+    return out, reason
+
+
+def _solve_rows(k, rows):
+    (r11, r12, r13, px), (r21, r22, r23, py), (r31, r32, r33, pz), _ = rows
     b = k.b
     pc = (px - (r11 * b[0] + r12 * b[1] + r13 * b[2]), py - (r21 * b[0] + r22 * b[1] + r23 * b[2]),
           pz - (r31 * b[0] + r32 * b[1] + r33 * b[2]))
     arm = _ARM[k.case](k, pc)
-    u, v = k.u6, k.v6_tool
-    Ru6 = (r11 * u[0] + r12 * u[1] + r13 * u[2], r21 * u[0] + r22 * u[1] + r23 * u[2], r31 * u[0] + r32 * u[1] + r33 * u[2])
-    Rv = (r11 * v[0] + r12 * v[1] + r13 * v[2], r21 * v[0] + r22 * v[1] + r23 * v[2], r31 * v[0] + r32 * v[1] + r33 * v[2])
+    Rb = rotated_target((r11, r12, r13, r21, r22, r23, r31, r32, r33), k.cb, k.sb)
+    (ca1, sa1), (ca2, sa2), (ca3, sa3) = k.twists
+    off = k.offsets
+    cos, sin = math.cos, math.sin
     out = []
     reached = False
+    last = None
     for q1, q2, q3, labels, note in arm:
-        if _norm(_sub(_arm_point(k, q1, q2, q3), pc)) > k.tol:
-            continue
+        if note is not None:  # an edge or singular solution: check it reaches p_c (subproblem 5 checks its own)
+            if _norm(_sub(_arm_point(k, q1, q2, q3), pc)) > k.tol:
+                continue
         reached = True
-        _wrist(k, (q1, q2, q3), Ru6, Rv, out, labels, note)
+        t1, t2, t3 = q1 + off[0], q2 + off[1], q3 + off[2]
+        if t1 != last:
+            M1 = rotate_back(Rb, cos(t1), sin(t1), ca1, sa1)
+            last = t1
+        M2 = rotate_back(M1, cos(t2), sin(t2), ca2, sa2)
+        W = rotate_back(M2, k.c3, k.s3, ca3, sa3) if k.case == PRISMATIC else rotate_back(M2, cos(t3), sin(t3), ca3, sa3)
+        _wrist(k, W, [t1, t2, t3], out, labels, note)
     if out:
         return out, None
     if not reached:

@@ -49,6 +49,7 @@ __all__ = ["sp1", "sp2", "sp3", "sp4", "sp5", "quartic_roots", "sinusoid", "EXAC
 
 EXACT_TOL = 1e-12  # relative: an equation error below EXACT_TOL x (size of the vectors) counts as exact
 REAL_ROOT_TOL = 1e-7  # a quartic root with |imag| below this (relative) is a (double) real root split by rounding
+SP5_TOL = 1e-13  # ... and it is kept when SP5's equation holds to SP5_TOL x (|p0| + |p1| + |p2| + |p3|)
 
 
 # --------------------------------------------------------------------- vectors (plain floats)
@@ -433,19 +434,26 @@ def _sp5(p0, p1, p2, p3, k1, k2, k3):
     # tan-half-angle tau: c = (1 - tau^2)/(1 + tau^2), s = 2 tau/(1 + tau^2), times (1 + tau^2)^2
     coeffs = (A11 - 2 * q1 + K, 4 * q2 - 4 * A12, -2 * A11 + 4 * A22 + 2 * K, 4 * A12 + 4 * q2, A11 + 2 * q1 + K)
     out = []
+    tol = SP5_TOL * (_norm(p0) + _norm(p1) + _norm(p2) + _norm(p3))
     for tau in quartic_roots(*coeffs):
         if abs(tau.imag) > REAL_ROOT_TOL * (1.0 + abs(tau.real)):
             continue
         t = phi + 2.0 * math.atan(tau.real)
         c, s = math.cos(t), math.sin(t)
         cu, su = m[0] + n11 * c + n12 * s, m[1] + n21 * c + n22 * s
-        if abs(math.hypot(cu, su) - 1.0) > 1e-6:  # a complex pair's real part, not a root: no solution
+        gap = abs(math.hypot(cu, su) - 1.0)
+        if gap > 1e-6:  # a complex pair's real part, not a root: no solution
             continue
         u_angle = math.atan2(su, cu)
         t1, t3 = (t, u_angle) if free == 1 else (u_angle, t)
-        u = _add(p0, _rotate(k1, math.cos(t1), math.sin(t1), p1))
-        w = _add(p2, _rotate(k3, math.cos(t3), math.sin(t3), p3))
-        out.append((t1, _sp1(w, u, k2), t3))
+        c1, s1, c3, s3 = (c, s, math.cos(t3), math.sin(t3)) if free == 1 else (math.cos(t1), math.sin(t1), c, s)
+        u = _add(p0, _rotate(k1, c1, s1, p1))
+        w = _add(p2, _rotate(k3, c3, s3, p3))
+        t2 = _sp1(w, u, k2)
+        if tau.imag != 0.0 or gap > 1e-12:  # a doubtful (near-double) root: keep it only if it solves SP5
+            if _norm(_sub(u, _rotate(k2, math.cos(t2), math.sin(t2), w))) > tol:
+                continue
+        out.append((t1, t2, t3))
     return out
 
 
@@ -470,7 +478,9 @@ def sp5(p0, p1, p2, p3, k1, k2, k3):
     reduction is dhlab's; IK-Geo (Elias & Wen 2022, sec. III-E) reaches a quartic by another route.
 
     Up to 4 solutions; only exact ones are returned (an empty list when there is none), so
-    there is no least-squares flag. Raises ValueError for a degenerate instance where the two
+    there is no least-squares flag. A root that rounding moved off the real axis (a near-double
+    root, |imag| < ``REAL_ROOT_TOL``) is kept when the equation holds to ``SP5_TOL`` times the
+    size of the vectors. Raises ValueError for a degenerate instance where the two
     conditions do not fix an angle (e.g. :math:`k_2 \\parallel k_3` and :math:`k_2 \\parallel k_1`
     both, or zero vectors so that a side is constant): such arms take SP3/SP4 instead.
 
