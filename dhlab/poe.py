@@ -41,7 +41,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["POE", "rot", "fk_poe", "poe_from_robot", "poe_from_dh", "robot_from_poe", "PARALLEL_TOL"]
+__all__ = ["POE", "rot", "fk_poe", "poe_from_robot", "poe_from_dh", "common_normal", "robot_from_poe", "PARALLEL_TOL"]
 
 PARALLEL_TOL = 1e-10  # |h_i x h_j| below this: the axes are treated as parallel in robot_from_poe
 
@@ -194,6 +194,26 @@ def _any_perpendicular(h):
     return _unit(np.cross(h, e))
 
 
+def common_normal(h1, r1, h2, r2):
+    """The feet of the common normal of two non-parallel lines :math:`r_1 + s h_1` and :math:`r_2 + t h_2` (unit h).
+
+    The closest points satisfy :math:`(r_2 + t h_2 - r_1 - s h_1) \\cdot h_1 = 0` and :math:`\\cdot h_2 = 0`, so with
+    :math:`w = r_2 - r_1`, :math:`b = h_1 \\cdot h_2`: :math:`s = (w \\cdot h_1 - b\\, w \\cdot h_2) / (1 - b^2)`,
+    :math:`t = (b\\, w \\cdot h_1 - w \\cdot h_2) / (1 - b^2)`. Intersecting lines give the same point twice.
+
+    >>> f1, f2 = common_normal(np.array([1.0, 0, 0]), np.zeros(3), np.array([0, 1.0, 0]), np.array([0, 0, 2.0]))
+    >>> f1.tolist(), f2.tolist()
+    ([0.0, 0.0, 0.0], [0.0, 0.0, 2.0])
+    """
+    h1, r1, h2, r2 = (np.asarray(v, dtype=float) for v in (h1, r1, h2, r2))
+    w = r2 - r1
+    b = h1 @ h2
+    den = 1.0 - b * b
+    s = ((w @ h1) - b * (w @ h2)) / den
+    t = (b * (w @ h1) - (w @ h2)) / den
+    return r1 + s * h1, r2 + t * h2
+
+
 def _dh_frames(arm: POE):
     """Standard DH frames 0..n (as 4x4 poses in the base frame at q = 0) for the axes of ``arm``.
 
@@ -227,13 +247,7 @@ def _dh_frames(arm: POE):
                     x_i = _unit(perp)
                     o_i = o_prev + perp
             else:
-                # closest points: ri + s hi and rj + t hj with (rj + t hj - ri - s hi) . hi = . hj = 0
-                w = rj - ri
-                b = hi @ hj
-                den = 1.0 - b * b
-                s = ((w @ hi) - b * (w @ hj)) / den
-                t = (b * (w @ hi) - (w @ hj)) / den
-                foot_i, foot_j = ri + s * hi, rj + t * hj
+                foot_i, foot_j = common_normal(hi, ri, hj, rj)
                 normal = foot_j - foot_i
                 x_i = _unit(normal) if np.linalg.norm(normal) > PARALLEL_TOL else _unit(c)
                 o_i = foot_j

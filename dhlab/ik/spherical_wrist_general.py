@@ -82,7 +82,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..poe import poe_from_dh
+from ..poe import common_normal, poe_from_dh
 from .chain import deg, fmt
 from .subproblems import (_add, _axpy, _cross, _dot, _norm, _rotate, _sp1, _sp2, _sp3_coefficients, _sp4_coefficients,
                           _sp5, _sub, sinusoid)
@@ -156,14 +156,9 @@ def _geometry(chain):
 
 
 def _meeting_point(h1, r1, h2, r2):
-    """The point where two intersecting, non-parallel lines meet (midpoint of the feet of their normal)."""
-    w = _sub(r2, r1)
-    b = _dot(h1, h2)
-    den = 1.0 - b * b
-    s = (_dot(w, h1) - b * _dot(w, h2)) / den
-    t = (b * _dot(w, h1) - _dot(w, h2)) / den
-    f1, f2 = _axpy(s, h1, r1), _axpy(t, h2, r2)
-    return tuple(0.5 * (x + y) for x, y in zip(f1, f2))
+    """The point where two intersecting, non-parallel lines meet (midpoint of the feet of their common normal)."""
+    f1, f2 = common_normal(h1, r1, h2, r2)
+    return tuple((0.5 * (f1 + f2)).tolist())
 
 
 def _case(chain):
