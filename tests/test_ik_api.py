@@ -17,7 +17,7 @@ EXPECTED_CLASS = {
     "cylindrical_rpp": "cylindrical-RPP", "spherical_rrp": "spherical-RRP", "scara": "scara-RRPR",
     "scara_rrp": "scara-RRP", "elbow_3r": "elbow-3R", "stanford_arm": "stanford-6R", "puma560": "elbow-wrist-6R",
     "puma560_mdh": "elbow-wrist-6R", "irb140": "elbow-wrist-6R", "kr5": "elbow-wrist-6R", "ur5": "ur-6R",
-    "ur10": "ur-6R",
+    "ur10": "ur-6R", "offset_wrist_6r": "spherical-wrist-6R",
 }
 
 

@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from dhlab.ik.subproblems import quartic_roots, sinusoid, sp1, sp2, sp3, sp4, sp5
+from dhlab.ik.subproblems import quartic_roots, sinusoid, sp1, sp2, sp3, sp4, sp5, sp6
 
 N = 300
 
@@ -176,3 +176,35 @@ def test_quartic_roots_closed_form_matches_numpy_on_random_quartics():
     assert sorted(r.real for r in quartic_roots(1, 0, -5, 0, 4)) == pytest.approx([-2, -1, 1, 2], abs=1e-14)
     with pytest.raises(ValueError, match="leading coefficient"):
         quartic_roots(0.0, 1, 1, 1, 1)
+
+
+def sp6_residual(sol, h, k, p, d1, d2):
+    t1, t2 = sol
+    r1 = h[0] @ R(k[0], t1) @ p[0] + h[1] @ R(k[1], t2) @ p[1] - d1
+    r2 = h[2] @ R(k[2], t1) @ p[2] + h[3] @ R(k[3], t2) @ p[3] - d2
+    return math.hypot(r1, r2)
+
+
+def test_sp6_recovers_both_angles_and_every_solution_satisfies_both_equations():
+    rng = np.random.default_rng(8)
+    worst = 0.0
+    for _ in range(N):
+        h = np.array([unit(rng) for _ in range(4)])
+        k = np.array([unit(rng) for _ in range(4)])
+        p = rng.normal(size=(4, 3))
+        t1, t2 = rng.uniform(-np.pi, np.pi, 2)
+        d1 = h[0] @ R(k[0], t1) @ p[0] + h[1] @ R(k[1], t2) @ p[1]
+        d2 = h[2] @ R(k[2], t1) @ p[2] + h[3] @ R(k[3], t2) @ p[3]
+        sols = sp6(h, k, p, d1, d2)
+        assert min(angle_gap(a, t1) + angle_gap(b, t2) for a, b in sols) < 1e-7
+        worst = max(worst, max(sp6_residual(s, h, k, p, d1, d2) for s in sols))
+    assert worst < 1e-12
+
+
+def test_sp6_degenerate_and_malformed_instances_are_clear_errors():
+    z = np.array([0.0, 0, 1])
+    h = np.array([z, z, z, z])
+    with pytest.raises(ValueError, match="sp6"):
+        sp6(h, h, np.ones((4, 3)), 1.0, 1.0)  # every axis along h: no term depends on an angle
+    with pytest.raises(ValueError, match="shape"):
+        sp6(h[:3], h, np.ones((4, 3)), 1.0, 1.0)

@@ -85,7 +85,7 @@ import numpy as np
 from ..poe import common_normal, poe_from_dh
 from .chain import deg, fmt
 from .subproblems import (_add, _axpy, _cross, _dot, _norm, _rotate, _sp1, _sp2, _sp3_coefficients, _sp4_coefficients,
-                          _sp5, _sub, sinusoid)
+                          _sp5, _sp5_terms, _sub, sinusoid)
 from .wrist import SINGULAR_SIN, rotate_back, rotated_target
 
 __all__ = ["NAME", "CONTROLS", "COUNT", "WristArm", "recognise", "prepare", "solve", "solve_rows", "solve_batch",
@@ -122,6 +122,7 @@ class WristArm:
     cb: float  # cos, sin of alpha6
     sb: float
     offsets: tuple  # DH offsets: full joint value = POE angle + offset
+    sp5_w: tuple  # subproblem 5's terms of w = (o3 - o2) + R(h3, q3)(c0 - o3), constant (general case only)
     tol: float  # acceptance tolerance for the wrist centre (metres)
 
 
@@ -235,7 +236,9 @@ def prepare(chain):
     return WristArm(case, tuple(H), tuple(o[:3]), meet, c0, b,
                     tuple((math.cos(v), math.sin(v)) for v in al[:3]), math.cos(chain.theta[2]),
                     math.sin(chain.theta[2]), (math.cos(al[3]), math.sin(al[3]), math.cos(al[4]), math.sin(al[4])),
-                    math.cos(al[5]), math.sin(al[5]), offsets, ACCEPT * scale)
+                    math.cos(al[5]), math.sin(al[5]), offsets,
+                    _sp5_terms(_sub(o[2], o[1]), _sub(c0, o[2]), H[2], H[1]) if case == GENERAL else None,
+                    ACCEPT * scale)
 
 
 # ------------------------------------------------------------------------ the arm
@@ -398,7 +401,8 @@ def _arm_general(k, pc):
         return [s[:3] + ({"arm": "1" if s[3]["elbow"] == "+" else "2"}, s[4])
                 for s in _last_two(k, pc, -k.offsets[0], {}, _ON_AXIS1)]
     try:
-        sols = _sp5(_sub(o1, o2), _sub(pc, o1), _sub(o3, o2), _sub(k.c0, o3), (-h1[0], -h1[1], -h1[2]), h2, h3)
+        sols = _sp5(_sub(o1, o2), _sub(pc, o1), _sub(o3, o2), _sub(k.c0, o3), (-h1[0], -h1[1], -h1[2]), h2, h3,
+                    k.sp5_w)
     except ValueError:  # a degenerate instance of this target: no isolated solutions
         return []
     sols.sort(key=lambda s: math.remainder(s[0], 2 * math.pi))

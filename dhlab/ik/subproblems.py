@@ -19,6 +19,7 @@ SP2      :math:`R(k_1, \\theta_1) p_1 = R(k_2, \\theta_2) p_2`                0,
 SP3      :math:`\\lVert R(k, \\theta) p_1 - p_2 \\rVert = d`                     0, 1, 2
 SP4      :math:`h \\cdot R(k, \\theta) p = d`                                   0, 1, 2
 SP5      :math:`p_0 + R(k_1, \\theta_1) p_1 = R(k_2, \\theta_2)(p_2 + R(k_3, \\theta_3) p_3)`  0 to 4
+SP6      two equations :math:`h_1 \\cdot R(k_1, \\theta_1) p_1 + h_2 \\cdot R(k_2, \\theta_2) p_2 = d_1`, ...  0 to 4
 =======  ==================================================================  =========
 
 SP1 to SP3 are Paden's (1985, PhD thesis, UC Berkeley) and Kahan's; they are in Murray, Li &
@@ -45,7 +46,7 @@ import math
 
 import numpy as np
 
-__all__ = ["sp1", "sp2", "sp3", "sp4", "sp5", "quartic_roots", "sinusoid", "EXACT_TOL"]
+__all__ = ["sp1", "sp2", "sp3", "sp4", "sp5", "sp6", "quartic_roots", "sinusoid", "EXACT_TOL"]
 
 EXACT_TOL = 1e-12  # relative: an equation error below EXACT_TOL x (size of the vectors) counts as exact
 REAL_ROOT_TOL = 1e-7  # a quartic root with |imag| below this (relative) is a (double) real root split by rounding
@@ -375,37 +376,35 @@ def _sinusoid_terms(k, p, v):
     return kp * _dot(k, v), _dot(v, p) - kp * _dot(k, v), _dot(v, _cross(k, p))
 
 
-def _sp5(p0, p1, p2, p3, k1, k2, k3):
-    """SP5 on float tuples and unit axes: list of (theta1, theta2, theta3), exact solutions only.
+def _two_sinusoids(first, second, name):
+    """Angle pairs (t, t') with :math:`a_0 + a_1 c + a_2 s = g_0 + g_1 c' + g_2 s'` and
+    :math:`b_0 + b_1 c + b_2 s = e_0 + e_1 c' + e_2 s'` (the shared step of SP5 and SP6).
 
-    Needs :math:`k_2 \\cdot w` and :math:`\\lVert w \\rVert^2` of :math:`w = p_2 + R(k_3, \\theta_3) p_3`
-    to be independent functions of theta3 (see :func:`sp5`); raises ValueError otherwise.
+    ``first = ((a0, a1, a2), (b0, b1, b2))`` for t, ``second = ((g0, g1, g2), (e0, e1, e2))`` for t'.
+    The 2x2 system is solved for the (cos, sin) of one angle, :math:`m + N x` with x the (cos, sin)
+    of the other, which must lie on the unit circle: :math:`x^T N^T N x + 2 m^T N x + m^T m - 1 = 0`,
+    a quartic in :math:`\\tan(t/2)` after a shift that keeps its roots finite (see :func:`sp5`).
+    Each pair then takes two Newton steps on the two equations themselves (a fixed polish, not an
+    iteration to convergence; skipped at a double root). Returns a list of ``(t, t', doubtful)``,
+    ``doubtful`` when the root came with a small imaginary part (a near-double root) and the
+    caller should check its equation.
     """
-    # k2 . u = a0 + a1 c1 + a2 s1 and |u|^2 = b0 + b1 c1 + b2 s1, u = p0 + R(k1, t1) p1
-    a0, a1, a2 = _sinusoid_terms(k1, p1, k2)
-    a0 += _dot(k2, p0)
-    b0, b1, b2 = _sinusoid_terms(k1, p1, p0)
-    b0, b1, b2 = _dot(p0, p0) + _dot(p1, p1) + 2.0 * b0, 2.0 * b1, 2.0 * b2
-    # k2 . w = g0 + g1 c3 + g2 s3 and |w|^2 = e0 + e1 c3 + e2 s3, w = p2 + R(k3, t3) p3
-    g0, g1, g2 = _sinusoid_terms(k3, p3, k2)
-    g0 += _dot(k2, p2)
-    e0, e1, e2 = _sinusoid_terms(k3, p3, p2)
-    e0, e1, e2 = _dot(p2, p2) + _dot(p3, p3) + 2.0 * e0, 2.0 * e1, 2.0 * e2
-    det3 = g1 * e2 - g2 * e1
+    (a0, a1, a2), (b0, b1, b2) = first
+    (g0, g1, g2), (e0, e1, e2) = second
+    det2 = g1 * e2 - g2 * e1
     det1 = a1 * b2 - a2 * b1
-    scale3 = math.hypot(g1, g2) * math.hypot(e1, e2)
+    scale2 = math.hypot(g1, g2) * math.hypot(e1, e2)
     scale1 = math.hypot(a1, a2) * math.hypot(b1, b2)
     # solve the 2x2 system for the (cos, sin) of one angle, keep the other one free: the better-conditioned way
-    if abs(det3) * max(scale1, 1e-300) >= abs(det1) * max(scale3, 1e-300):
-        if abs(det3) <= 1e-12 * max(scale3, 1e-300) or scale3 == 0.0:
-            raise ValueError("sp5: k2 . w and |w| do not fix theta3 (k2 parallel to k3, p3 on k3, or axes 2 and 3 "
-                             "intersecting); decompose differently")
-        free, M, rhs0, rhs = 1, (g1, g2, e1, e2), (a0 - g0, b0 - e0), (a1, a2, b1, b2)
-        det = det3
+    if abs(det2) * max(scale1, 1e-300) >= abs(det1) * max(scale2, 1e-300):
+        if scale2 == 0.0 or abs(det2) <= 1e-12 * scale2:
+            raise ValueError(f"{name}: the two equations do not fix the second angle; decompose differently")
+        free_first, M, rhs0, rhs = True, (g1, g2, e1, e2), (a0 - g0, b0 - e0), (a1, a2, b1, b2)
+        det = det2
     else:
-        if abs(det1) <= 1e-12 * max(scale1, 1e-300) or scale1 == 0.0:
-            raise ValueError("sp5: k2 . u and |u| do not fix theta1; decompose differently")
-        free, M, rhs0, rhs = 3, (a1, a2, b1, b2), (g0 - a0, e0 - b0), (g1, g2, e1, e2)
+        if scale1 == 0.0 or abs(det1) <= 1e-12 * scale1:
+            raise ValueError(f"{name}: the two equations do not fix the first angle; decompose differently")
+        free_first, M, rhs0, rhs = False, (a1, a2, b1, b2), (g0 - a0, e0 - b0), (g1, g2, e1, e2)
         det = det1
     m11, m12, m21, m22 = M
     # (cos, sin) of the dependent angle = m + N (cos, sin) of the free one, with M^-1 = adj(M) / det
@@ -419,12 +418,14 @@ def _sp5(p0, p1, p2, p3, k1, k2, k3):
     h1, h2 = n11 * m[0] + n21 * m[1], n12 * m[0] + n22 * m[1]
     K = m[0] * m[0] + m[1] * m[1] - 1.0
     # pick the shift phi (t = phi + t') whose t' = pi is farthest from a root: the leading coefficient
-    samples = ((G11 - 2.0 * h1 + K, 0.0), (G22 - 2.0 * h2 + K, 0.5 * math.pi),
-               (G11 + 2.0 * h1 + K, math.pi), (G22 + 2.0 * h2 + K, -0.5 * math.pi))
-    lead, phi = max(samples, key=lambda s: abs(s[0]))
+    lead, phi = G11 - 2.0 * h1 + K, 0.0
+    for value, shift in ((G22 - 2.0 * h2 + K, 0.5 * math.pi), (G11 + 2.0 * h1 + K, math.pi),
+                         (G22 + 2.0 * h2 + K, -0.5 * math.pi)):
+        if abs(value) > abs(lead):
+            lead, phi = value, shift
     size = abs(G11) + abs(G12) + abs(G22) + abs(h1) + abs(h2) + abs(K)
     if abs(lead) <= 1e-14 * size:
-        raise ValueError("sp5: the equation holds for every theta (a degenerate instance); decompose differently")
+        raise ValueError(f"{name}: the equations hold for every angle (a degenerate instance); decompose differently")
     cp, sp = math.cos(phi), math.sin(phi)
     # G' = R(phi)' G R(phi), g' = R(phi)' g
     A11 = cp * cp * G11 + 2 * cp * sp * G12 + sp * sp * G22
@@ -434,7 +435,6 @@ def _sp5(p0, p1, p2, p3, k1, k2, k3):
     # tan-half-angle tau: c = (1 - tau^2)/(1 + tau^2), s = 2 tau/(1 + tau^2), times (1 + tau^2)^2
     coeffs = (A11 - 2 * q1 + K, 4 * q2 - 4 * A12, -2 * A11 + 4 * A22 + 2 * K, 4 * A12 + 4 * q2, A11 + 2 * q1 + K)
     out = []
-    tol = SP5_TOL * (_norm(p0) + _norm(p1) + _norm(p2) + _norm(p3))
     for tau in quartic_roots(*coeffs):
         if abs(tau.imag) > REAL_ROOT_TOL * (1.0 + abs(tau.real)):
             continue
@@ -444,13 +444,45 @@ def _sp5(p0, p1, p2, p3, k1, k2, k3):
         gap = abs(math.hypot(cu, su) - 1.0)
         if gap > 1e-6:  # a complex pair's real part, not a root: no solution
             continue
-        u_angle = math.atan2(su, cu)
-        t1, t3 = (t, u_angle) if free == 1 else (u_angle, t)
-        c1, s1, c3, s3 = (c, s, math.cos(t3), math.sin(t3)) if free == 1 else (math.cos(t1), math.sin(t1), c, s)
-        u = _add(p0, _rotate(k1, c1, s1, p1))
-        w = _add(p2, _rotate(k3, c3, s3, p3))
+        other = math.atan2(su, cu)
+        t1, t2 = (t, other) if free_first else (other, t)
+        for _ in range(2):  # polish: two Newton steps on the two original equations in (t1, t2)
+            c1, s1, c2, s2 = math.cos(t1), math.sin(t1), math.cos(t2), math.sin(t2)
+            F1 = a0 + a1 * c1 + a2 * s1 - (g0 + g1 * c2 + g2 * s2)
+            F2 = b0 + b1 * c1 + b2 * s1 - (e0 + e1 * c2 + e2 * s2)
+            J11, J12 = a2 * c1 - a1 * s1, g1 * s2 - g2 * c2
+            J21, J22 = b2 * c1 - b1 * s1, e1 * s2 - e2 * c2
+            det = J11 * J22 - J12 * J21
+            if abs(det) <= 1e-12 * (J11 * J11 + J12 * J12 + J21 * J21 + J22 * J22):
+                break  # a double root: Newton would not help
+            t1 -= (F1 * J22 - F2 * J12) / det
+            t2 -= (J11 * F2 - J21 * F1) / det
+        doubtful = abs(tau.imag) > 1e-12 * (1.0 + abs(tau.real)) or gap > 1e-9
+        out.append((t1, t2, doubtful))
+    return out
+
+
+def _sp5_terms(p0, p1, k1, k2):
+    """((a0, a1, a2), (b0, b1, b2)) of :math:`k_2 \\cdot u` and :math:`\\lVert u \\rVert^2`, :math:`u = p_0 + R(k_1, t) p_1`."""
+    a0, a1, a2 = _sinusoid_terms(k1, p1, k2)
+    b0, b1, b2 = _sinusoid_terms(k1, p1, p0)
+    return (a0 + _dot(k2, p0), a1, a2), (_dot(p0, p0) + _dot(p1, p1) + 2.0 * b0, 2.0 * b1, 2.0 * b2)
+
+
+def _sp5(p0, p1, p2, p3, k1, k2, k3, w_terms=None):
+    """SP5 on float tuples and unit axes: list of (theta1, theta2, theta3), exact solutions only.
+
+    ``w_terms``: :func:`_sp5_terms` of (p2, p3, k3, k2), when the caller has it already (constant
+    for a robot). Raises ValueError when the instance is degenerate (see :func:`sp5`).
+    """
+    pairs = _two_sinusoids(_sp5_terms(p0, p1, k1, k2), w_terms or _sp5_terms(p2, p3, k3, k2), "sp5")
+    out = []
+    for t1, t3, doubtful in pairs:
+        u = _add(p0, _rotate(k1, math.cos(t1), math.sin(t1), p1))
+        w = _add(p2, _rotate(k3, math.cos(t3), math.sin(t3), p3))
         t2 = _sp1(w, u, k2)
-        if tau.imag != 0.0 or gap > 1e-12:  # a doubtful (near-double) root: keep it only if it solves SP5
+        if doubtful:  # a near-double root: keep it only if it solves SP5
+            tol = SP5_TOL * (_norm(p0) + _norm(p1) + _norm(p2) + _norm(p3))
             if _norm(_sub(u, _rotate(k2, math.cos(t2), math.sin(t2), w))) > tol:
                 continue
         out.append((t1, t2, t3))
@@ -500,3 +532,68 @@ def sp5(p0, p1, p2, p3, k1, k2, k3):
     vecs = [_vector(v, name) for v, name in ((p0, "p0"), (p1, "p1"), (p2, "p2"), (p3, "p3"))]
     axes = [_axis(k, name) for k, name in ((k1, "k1"), (k2, "k2"), (k3, "k3"))]
     return _sp5(*vecs, *axes)
+
+
+# --------------------------------------------------------------------- SP6
+def _sp6(h, k, p, d1, d2):
+    """SP6 on float tuples (h, k: 4 unit vectors each, p: 4 vectors): list of (theta1, theta2), exact only."""
+    def terms(i):
+        return _sinusoid_terms(k[i], p[i], h[i])
+
+    (x0, x1, x2), (y0, y1, y2) = terms(0), terms(2)
+    (z0, z1, z2), (w0, w1, w2) = terms(1), terms(3)
+    pairs = _two_sinusoids(((x0, x1, x2), (y0, y1, y2)), ((d1 - z0, -z1, -z2), (d2 - w0, -w1, -w2)), "sp6")
+    out = []
+    size = 1.0 + abs(d1) + abs(d2) + sum(_norm(v) for v in p)
+    for t1, t2, doubtful in pairs:
+        if doubtful:
+            c1, s1, c2, s2 = math.cos(t1), math.sin(t1), math.cos(t2), math.sin(t2)
+            r1 = _dot(h[0], _rotate(k[0], c1, s1, p[0])) + _dot(h[1], _rotate(k[1], c2, s2, p[1])) - d1
+            r2 = _dot(h[2], _rotate(k[2], c1, s1, p[2])) + _dot(h[3], _rotate(k[3], c2, s2, p[3])) - d2
+            if math.hypot(r1, r2) > SP5_TOL * size:
+                continue
+        out.append((t1, t2))
+    return out
+
+
+def sp6(h, k, p, d1, d2):
+    """Subproblem 6: two equations in two angles (Elias & Wen 2022, sec. III-F),
+
+    .. math::
+        h_1 \\cdot R(k_1, \\theta_1) p_1 + h_2 \\cdot R(k_2, \\theta_2) p_2 = d_1, \\qquad
+        h_3 \\cdot R(k_3, \\theta_1) p_3 + h_4 \\cdot R(k_4, \\theta_2) p_4 = d_2 .
+
+    Each term is a sinusoid (:func:`sp4`'s A, B and constant), so the pair is the linear system of
+    :func:`sp5`'s second step, :math:`a_0 + a \\cdot x_1 = g_0 + g \\cdot x_2`, :math:`b_0 + b \\cdot x_1 = e_0 + e
+    \\cdot x_2` for :math:`x_i = (\\cos\\theta_i, \\sin\\theta_i)`, and the unit circle of the dependent angle
+    gives a quartic, solved in closed form. Up to 4 solutions; exact ones only. Raises ValueError
+    for a degenerate instance (the equations do not fix an angle).
+
+    Parameters
+    ----------
+    h, k, p : array-like, shape (4, 3)
+        :math:`h_1..h_4`, the axes :math:`k_1..k_4` and :math:`p_1..p_4`, one per row.
+    d1, d2 : float
+
+    Returns
+    -------
+    list of (theta1, theta2)
+
+    >>> import numpy as np
+    >>> from dhlab.poe import rot
+    >>> rng = np.random.default_rng(0)
+    >>> h, k, p = rng.normal(size=(4, 3)), rng.normal(size=(4, 3)), rng.normal(size=(4, 3))
+    >>> h /= np.linalg.norm(h, axis=1, keepdims=True); k /= np.linalg.norm(k, axis=1, keepdims=True)
+    >>> t1, t2 = 0.7, -2.1
+    >>> d1 = h[0] @ rot(k[0], t1) @ p[0] + h[1] @ rot(k[1], t2) @ p[1]
+    >>> d2 = h[2] @ rot(k[2], t1) @ p[2] + h[3] @ rot(k[3], t2) @ p[3]
+    >>> any(np.allclose(s, (t1, t2), atol=1e-9) for s in sp6(h, k, p, d1, d2))
+    True
+    """
+    H, K, P = (np.asarray(v, dtype=float) for v in (h, k, p))
+    if H.shape != (4, 3) or K.shape != (4, 3) or P.shape != (4, 3):
+        raise ValueError(f"sp6: h, k and p must have shape (4, 3), got {H.shape}, {K.shape}, {P.shape}")
+    hs = tuple(_vector(v, f"h{i + 1}") for i, v in enumerate(H))
+    ks = tuple(_axis(v, f"k{i + 1}") for i, v in enumerate(K))
+    ps = tuple(_vector(v, f"p{i + 1}") for i, v in enumerate(P))
+    return _sp6(hs, ks, ps, float(d1), float(d2))
