@@ -51,6 +51,7 @@ __all__ = ["sp1", "sp2", "sp3", "sp4", "sp5", "sp6", "quartic_roots", "sinusoid"
 EXACT_TOL = 1e-12  # relative: an equation error below EXACT_TOL x (size of the vectors) counts as exact
 REAL_ROOT_TOL = 1e-7  # a quartic root with |imag| below this (relative) is a (double) real root split by rounding
 SP5_TOL = 1e-13  # ... and it is kept when SP5's equation holds to SP5_TOL x (|p0| + |p1| + |p2| + |p3|)
+NEWTON_STEPS = 1  # the fixed polish of SP5/SP6 roots on their own equations (a step, not a loop to convergence)
 
 
 # --------------------------------------------------------------------- vectors (plain floats)
@@ -384,7 +385,7 @@ def _two_sinusoids(first, second, name):
     The 2x2 system is solved for the (cos, sin) of one angle, :math:`m + N x` with x the (cos, sin)
     of the other, which must lie on the unit circle: :math:`x^T N^T N x + 2 m^T N x + m^T m - 1 = 0`,
     a quartic in :math:`\\tan(t/2)` after a shift that keeps its roots finite (see :func:`sp5`).
-    Each pair then takes two Newton steps on the two equations themselves (a fixed polish, not an
+    Each pair then takes ``NEWTON_STEPS`` Newton steps on the two equations themselves (a fixed polish, not an
     iteration to convergence; skipped at a double root). Returns a list of ``(t, t', doubtful)``,
     ``doubtful`` when the root came with a small imaginary part (a near-double root) and the
     caller should check its equation.
@@ -446,7 +447,7 @@ def _two_sinusoids(first, second, name):
             continue
         other = math.atan2(su, cu)
         t1, t2 = (t, other) if free_first else (other, t)
-        for _ in range(2):  # polish: two Newton steps on the two original equations in (t1, t2)
+        for _ in range(NEWTON_STEPS):  # polish: Newton steps on the two original equations in (t1, t2)
             c1, s1, c2, s2 = math.cos(t1), math.sin(t1), math.cos(t2), math.sin(t2)
             F1 = a0 + a1 * c1 + a2 * s1 - (g0 + g1 * c2 + g2 * s2)
             F2 = b0 + b1 * c1 + b2 * s1 - (e0 + e1 * c2 + e2 * s2)
