@@ -214,11 +214,12 @@ def test_counts_match_ik_geo_on_its_spherical_families(family):
             ours = robot.ik(T, limits=False)
             theirs = [np.asarray(s) for s, least_squares in peer.get_ik(T[:3, :3].T, T[:3, 3])  # R read row-major
                       if not least_squares and max(fk_residual(robot, s, T)) < 1e-9]
+            assert all(max(fk_residual(robot, o.q, T)) < 1e-9 for o in ours)
             for s in theirs:  # every exact ik-geo solution is one of ours
                 assert min(joint_distance(s, o.q, robot.is_prismatic) for o in ours) < 1e-7
             same += len(ours) == len(theirs)
             more += len(ours) > len(theirs)
     if family == "spherical":  # ik-geo's SP5 drops some exact roots; ours are all FK-exact (checked above)
-        assert same >= 80
+        assert same >= 90
     else:
         assert same == 100

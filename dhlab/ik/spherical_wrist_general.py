@@ -50,6 +50,12 @@ decompositions). At q = 0 joint i turns about the line through :math:`o_i` along
    :math:`\\theta_4 = 0` is returned. An orientation a wrist with twists other than ±90° cannot reach
    (:math:`x^2 < 0`) gives no solution.
 
+Rules (checked after every textbook class, so those keep their tables): n = 6, joints RRRRRR or
+RRPRRR; axes 4, 5, 6 meet in a point (:math:`a_4 = a_5 = d_5 = 0`, neither PAR(4) nor PAR(5); any
+twists). R-R-P: axes 1 and 2 meet (:math:`a_1 = 0`, not PAR(1)). R-R-R: not all of axes 1-3
+parallel; the wrist centre off axis 3 (:math:`\\sqrt{a_3^2 + (d_4 \\sin\\alpha_3)^2} \\ne 0`); no two arm
+axes on one line; axes 1, 2, 3 not through one point.
+
 Branches: ``shoulder`` and ``elbow`` are ``+`` or ``-``, the sign of the square root in the
 subproblem that fixed theta1 (shoulder) or theta3 (elbow), see :func:`dhlab.ik.subproblems.sinusoid`;
 for the SP2 step, the sign of c in :func:`dhlab.ik.subproblems.sp2`. With subproblem 5 the arm
