@@ -223,3 +223,59 @@ def test_counts_match_ik_geo_on_its_spherical_families(family):
         assert same >= 90
     else:
         assert same == 100
+
+
+def _skewed_shoulder_arm():
+    """A Puma-like arm (axes 1 and 2 meet) with a skewed elbow, no lateral offsets, no base or tool."""
+    puma = dhlab.load_robot("puma560")
+    return dhlab.Robot.from_dh(puma.a, [math.pi / 2, 0.4, -math.pi / 2, math.pi / 2, -math.pi / 2, 0],
+                               [0.67, 0.0, 0.0, 0.43, 0.0, 0.1], puma.theta)
+
+
+def _random_rotation(rng):
+    Q, _ = np.linalg.qr(rng.normal(size=(3, 3)))
+    return Q * np.sign(np.linalg.det(Q))
+
+
+def test_wrist_centre_on_axis_1_is_a_flagged_shoulder_singularity_and_fk_exact():
+    from dhlab.ik.spherical_wrist_general import _about
+    from dhlab.ik.subproblems import sp1
+
+    puma = dhlab.load_robot("puma560")  # elbow plane through axis 1 (d2 = d3 = 0), a skewed wrist (alpha4 = 1.2)
+    robot = dhlab.Robot.from_dh(puma.a, [math.pi / 2, 0, -math.pi / 2, 1.2, -math.pi / 2, 0],
+                                [0.67, 0.0, 0.0, 0.43, 0.0, 0.1], puma.theta)
+    k = robot.geometry.consts
+    assert robot.geometry.name == CLASS and k.case == "shoulder-first"
+    rng = np.random.default_rng(12)
+    for q in rng.uniform(-2.5, 2.5, (5, 6)):
+        v = np.subtract(_about(k.h[2], k.o[2], q[2], k.c0), k.meet)
+        q[1] = sp1(v, np.linalg.norm(v) * np.array(k.h[0]), k.h[1])[0]  # turn the wrist centre onto axis 1
+        T = robot.fk(q)
+        sols = robot.ik(T, limits=False)
+        assert len(sols) >= 1
+        assert all(s.singular and "shoulder singular" in s.singular for s in sols)
+        for s in sols:
+            pos, rot = fk_residual(robot, s.q, T)
+            assert pos < 1e-9 and rot < 1e-9
+
+
+@pytest.mark.parametrize("delta", [0.0, 1e-12, 1e-9, 1e-6, 1e-3])
+def test_at_and_near_the_edge_of_the_workspace_every_solution_is_fk_exact(delta):
+    from dhlab.ik.subproblems import _sp3_coefficients, _sub
+
+    robot = _skewed_shoulder_arm()
+    k = robot.geometry.consts
+    A, B, _ = _sp3_coefficients(_sub(k.c0, k.o[2]), _sub(k.meet, k.o[2]), k.h[2], 0.0)
+    q3_edge = math.atan2(B, A) + math.pi  # the elbow angle of the largest reach (SP3's extreme)
+    rng = np.random.default_rng(13)
+    for _ in range(5):
+        q = rng.uniform(-1.0, 1.0, 6)
+        q[2] = math.remainder(q3_edge + delta, 2 * math.pi)
+        T = robot.fk(q)
+        sols = robot.ik(T, limits=False)
+        assert len(sols) >= 1
+        for s in sols:
+            pos, rot = fk_residual(robot, s.q, T)
+            assert pos < 1e-9 and rot < 1e-9
+        # the original comes back to the accuracy the fold allows (sqrt of the rounding at the edge)
+        assert min(joint_distance(s.q, q, robot.is_prismatic) for s in sols) < 1e-6
