@@ -208,3 +208,17 @@ def test_sp6_degenerate_and_malformed_instances_are_clear_errors():
         sp6(h, h, np.ones((4, 3)), 1.0, 1.0)  # every axis along h: no term depends on an angle
     with pytest.raises(ValueError, match="shape"):
         sp6(h[:3], h, np.ones((4, 3)), 1.0, 1.0)
+
+
+def test_quartic_roots_batch_is_the_scalar_closed_form_on_arrays():
+    from dhlab.ik.subproblems import quartic_roots_batch
+
+    rng = np.random.default_rng(9)
+    C = rng.normal(size=(5, 500))
+    C[3, :50] = 0.0  # some biquadratic ones (q = 0 after depressing)
+    C[1, :50] = 0.0
+    B = quartic_roots_batch(*C)
+    assert B.shape == (4, 500)
+    for i in range(500):
+        ours = np.array(quartic_roots(*C[:, i]))
+        assert max(np.abs(B[:, i] - r).min() for r in ours) < 1e-10 * max(1.0, np.abs(ours).max())

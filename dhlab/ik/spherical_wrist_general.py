@@ -65,7 +65,8 @@ angle, in (-pi, pi]). For an R-R-P arm, ``d3`` is ``+`` or ``-`` (the root of th
 otherwise, as in :mod:`dhlab.ik.wrist`: the two wrist solutions have the same
 :math:`\\cos\\theta_5`, so they differ in this sign.
 
-``solve_batch`` runs the scalar :func:`solve` pose by pose (no vectorised path yet).
+``solve_batch`` is vectorised for the general case (subproblem 5) and runs the scalar :func:`solve`
+pose by pose for the other cases and for the singular poses of the general one.
 
 >>> import numpy as np, dhlab
 >>> from dhlab.ik.chain import chain_from_robot
@@ -91,8 +92,8 @@ import numpy as np
 from ..poe import common_normal, poe_from_dh
 from .chain import deg, fmt
 from .subproblems import (_add, _axpy, _cross, _dot, _norm, _rotate, _sp1, _sp2, _sp3_coefficients, _sp4_coefficients,
-                          _sp5, _sp5_terms, _sub, sinusoid)
-from .wrist import SINGULAR_SIN, rotate_back, rotated_target
+                          _sp5, _sp5_terms, _sub, _two_sinusoids_batch, sinusoid)
+from .wrist import SINGULAR_SIN, rotate_back, rotated_target, split_pose
 
 __all__ = ["NAME", "CONTROLS", "COUNT", "WristArm", "recognise", "prepare", "solve", "solve_rows", "solve_batch",
            "branches"]
@@ -520,16 +521,94 @@ def branches(consts):
 
 
 def solve_batch(consts, T):
-    """:func:`solve` for T (N, 4, 4), pose by pose: (values (N, 8, 6), valid (N, 8), branches)."""
+    """:func:`solve` for T (N, 4, 4): (values (N, 8, 6), valid (N, 8), branches).
+
+    The general case (subproblem 5) is vectorised (:func:`_general_block`, blocks of 4096 poses);
+    its poses at a singular, near-singular or doubtful step, and every other case, run the scalar
+    :func:`solve` pose by pose, so both paths give the same solutions in the same slots.
+    """
     T = np.asarray(T, dtype=float)
     labels = branches(consts)
+    if consts.case == GENERAL:
+        values, valid, redo = [], [], []
+        for start in range(0, len(T), 4096):
+            v, ok, again = _general_block(consts, T[start:start + 4096])
+            values.append(v)
+            valid.append(ok)
+            redo.append(np.flatnonzero(again) + start)
+        values, valid = np.concatenate(values), np.concatenate(valid)
+        rows = np.concatenate(redo)
+    else:
+        values = np.full((len(T), len(labels), 6), np.nan)
+        valid = np.zeros((len(T), len(labels)), dtype=bool)
+        rows = range(len(T))
     slot = {tuple(sorted(b.items())): i for i, b in enumerate(labels)}
-    values = np.full((len(T), len(labels), 6), np.nan)
-    valid = np.zeros((len(T), len(labels)), dtype=bool)
-    for n, Tn in enumerate(T):
-        for q, branch, _ in solve(consts, Tn)[0]:
+    for n in rows:
+        values[n] = np.nan
+        valid[n] = False
+        for q, branch, _ in solve(consts, T[n])[0]:
             i = slot.get(tuple(sorted(branch.items())))
             if i is not None and not valid[n, i]:
                 values[n, i] = q
                 valid[n, i] = True
     return values, valid, labels
+
+
+def _general_block(k, T):
+    """Vectorised general case: (values (N, 8, 6), valid (N, 8), redo (N,)) for T (N, 4, 4).
+
+    The steps of :func:`solve` for subproblem 5 on arrays: the wrist centre, SP5's terms and
+    :func:`dhlab.ik.subproblems._two_sinusoids_batch`, theta2 by SP1, the arm solutions sorted by
+    theta1 into slots ``arm`` 1-4, then the wrist. ``redo`` marks the poses the scalar path must
+    solve: wrist centre on axis 1, a degenerate or doubtful SP5 root, a wrist at or near its
+    singularity (``NEAR_SINGULAR``) or with a double root.
+    """
+    R, p = split_pose(T)
+    N = R.shape[2]
+    b = k.b
+    pc = tuple(p[i] - (R[i, 0] * b[0] + R[i, 1] * b[1] + R[i, 2] * b[2]) for i in range(3))
+    (h1, h2, h3), (o1, o2, o3) = k.h[:3], k.o
+    k1 = (-h1[0], -h1[1], -h1[2])
+    p0, p1 = _sub(o1, o2), _sub(pc, o1)
+    redo = np.sqrt(_dot(_cross(h1, p1), _cross(h1, p1))) <= k.tol  # the wrist centre on axis 1
+    t1, t3, ok, doubtful, degenerate = _two_sinusoids_batch(_sp5_terms(p0, p1, k1, h2), k.sp5_w)
+    redo |= degenerate | doubtful.any(axis=0)
+    p2, p3 = _sub(o3, o2), _sub(k.c0, o3)
+    u = _add(p0, _rotate(k1, np.cos(t1), np.sin(t1), p1))
+    w = _add(p2, _rotate(h3, np.cos(t3), np.sin(t3), p3))
+    kp = _dot(h2, w)
+    t2 = np.arctan2(_dot(u, _cross(h2, w)), _dot(u, _axpy(-kp, h2, w)))  # SP1: w -> u about h2
+    key = np.where(ok, np.remainder(t1 + math.pi, 2 * math.pi), np.inf)  # sort by theta1 in (-pi, pi]
+    order = np.argsort(key, axis=0, kind="stable")
+    t1, t2, t3, ok = (np.take_along_axis(v, order, axis=0) for v in (t1, t2, t3, ok))
+    off = k.offsets
+    Rb = rotated_target(tuple(R[i, j] for i in range(3) for j in range(3)), k.cb, k.sb)
+    (ca1, sa1), (ca2, sa2), (ca3, sa3) = k.twists
+    ca4, sa4, ca5, sa5 = k.wrist
+    values = np.full((N, 8, 6), np.nan)
+    valid = np.zeros((N, 8), dtype=bool)
+    for a in range(4):
+        th1, th2, th3 = t1[a] + off[0], t2[a] + off[1], t3[a] + off[2]
+        W = rotate_back(rotate_back(rotate_back(Rb, np.cos(th1), np.sin(th1), ca1, sa1),
+                                    np.cos(th2), np.sin(th2), ca2, sa2), np.cos(th3), np.sin(th3), ca3, sa3)
+        w11, w12, w13, w21, w22, w23, w31, w32, w33 = W
+        c5 = (ca4 * ca5 - w33) / (sa4 * sa5)
+        y = -(ca4 * sa5 * c5 + sa4 * ca5)
+        rho = np.hypot(w13, w23)
+        gap = (rho - np.abs(y)) * (rho + np.abs(y))
+        reach = ok[a] & (gap >= -1e-15)
+        redo |= ok[a] & ((rho <= NEAR_SINGULAR) | ((gap >= -1e-15) & (gap <= 0.0)))
+        x = np.sqrt(np.maximum(gap, 0.0))
+        phi = np.arctan2(w23, w13)
+        for xs in (x, -x):
+            s5 = xs / sa5
+            t5 = np.arctan2(s5, c5)
+            t4 = phi - np.arctan2(y, xs)
+            r1, r2 = s5 * sa4, ca5 * c5 * sa4 + sa5 * ca4
+            t6 = np.arctan2(r2 * w31 - r1 * w32, r1 * w31 + r2 * w32)
+            j = 2 * a + np.where(s5 > 0.0, 0, 1)  # noflip first
+            rows = np.flatnonzero(reach)
+            cols = j[rows]
+            values[rows, cols] = np.stack([th1, th2, th3, t4, t5, t6], axis=-1)[rows]
+            valid[rows, cols] = True
+    return values, valid, redo

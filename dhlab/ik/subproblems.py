@@ -598,3 +598,119 @@ def sp6(h, k, p, d1, d2):
     ks = tuple(_axis(v, f"k{i + 1}") for i, v in enumerate(K))
     ps = tuple(_vector(v, f"p{i + 1}") for i, v in enumerate(P))
     return _sp6(hs, ks, ps, float(d1), float(d2))
+
+
+# --------------------------------------------------------------------- batch twins (arrays of N instances)
+def quartic_roots_batch(c4, c3, c2, c1, c0):
+    """:func:`quartic_roots` for arrays of N quartics: the same Ferrari steps and Newton polish, shape (4, N) complex.
+
+    Bound to the scalar version by ``tests/test_subproblems.py``. ``c4`` must be nonzero everywhere.
+    """
+    c4 = np.asarray(c4, dtype=complex)
+    b, c, d, e = (np.asarray(v, dtype=complex) / c4 for v in (c3, c2, c1, c0))
+    p = c - 3.0 * b * b / 8.0
+    q = d - b * c / 2.0 + b ** 3 / 8.0
+    r = e - b * d / 4.0 + b * b * c / 16.0 - 3.0 * b ** 4 / 256.0
+    size = 1.0 + np.abs(p) + np.abs(r) ** 0.5
+    biquadratic = np.abs(q) <= 1e-14 * size ** 1.5
+    # resolvent cubic m^3 + A m^2 + B m + C = 0, its root of largest modulus (Cardano)
+    A, B, C = p, p * p / 4.0 - r, -q * q / 8.0
+    P = B - A * A / 3.0
+    Q = 2.0 * A ** 3 / 27.0 - A * B / 3.0 + C
+    disc = np.sqrt(Q * Q / 4.0 + P ** 3 / 27.0)
+    u3 = np.where(np.abs(-Q / 2.0 + disc) >= np.abs(-Q / 2.0 - disc), -Q / 2.0 + disc, -Q / 2.0 - disc)
+    triple = u3 == 0
+    u = np.where(triple, 1.0, u3) ** (1.0 / 3.0)
+    best = np.full(u.shape, np.nan, dtype=complex)
+    for w in (1.0, complex(-0.5, math.sqrt(3.0) / 2.0), complex(-0.5, -math.sqrt(3.0) / 2.0)):
+        z = u * w
+        m = z - P / (3.0 * z) - A / 3.0
+        best = np.where(np.isnan(best) | (np.abs(m) > np.abs(best)), m, best)
+    best = np.where(triple, -A / 3.0, best)
+    for _ in range(2):
+        f = ((best + A) * best + B) * best + C
+        df = (3.0 * best + 2.0 * A) * best + B
+        best = np.where(df == 0, best, best - f / np.where(df == 0, 1.0, df))
+    s = np.sqrt(2.0 * np.where(biquadratic, 1.0, best))
+    ys = []
+    for sign in (1.0, -1.0):
+        bq, cq = -sign * s, p / 2.0 + best + sign * q / (2.0 * s)
+        root = np.sqrt(bq * bq - 4.0 * cq)
+        ys += [(-bq + root) / 2.0, (-bq - root) / 2.0]
+    dq = np.sqrt(p * p - 4.0 * r)
+    z1, z2 = np.sqrt((-p + dq) / 2.0), np.sqrt((-p - dq) / 2.0)
+    ys = [np.where(biquadratic, zb, y) for y, zb in zip(ys, (z1, -z1, z2, -z2))]
+    roots = np.empty((4,) + np.shape(c4), dtype=complex)
+    for i, y in enumerate(ys):
+        x = y - b / 4.0
+        for _ in range(2):
+            f = (((x + b) * x + c) * x + d) * x + e
+            df = ((4.0 * x + 3.0 * b) * x + 2.0 * c) * x + d
+            x = np.where(df == 0, x, x - f / np.where(df == 0, 1.0, df))
+        roots[i] = x
+    return roots
+
+
+def _two_sinusoids_batch(first, second):
+    """:func:`_two_sinusoids` for N instances (coefficients floats or (N,) arrays).
+
+    Returns ``(t, t2, ok, doubtful, degenerate)``: angles (4, N), ``ok`` (4, N) where the root is a
+    solution, ``doubtful`` (4, N) where the scalar version would check its equation, and
+    ``degenerate`` (N,) where the scalar version raises. Same steps and the same choices.
+    """
+    (a0, a1, a2), (b0, b1, b2) = first
+    (g0, g1, g2), (e0, e1, e2) = second
+    shape = np.broadcast(a0, a1, a2, b0, b1, b2, g0, g1, g2, e0, e1, e2).shape
+    det2, det1 = g1 * e2 - g2 * e1, a1 * b2 - a2 * b1
+    scale2 = np.hypot(g1, g2) * np.hypot(e1, e2)
+    scale1 = np.hypot(a1, a2) * np.hypot(b1, b2)
+    free_first = np.abs(det2) * np.maximum(scale1, 1e-300) >= np.abs(det1) * np.maximum(scale2, 1e-300)
+    degenerate = np.where(free_first, (scale2 == 0.0) | (np.abs(det2) <= 1e-12 * scale2),
+                          (scale1 == 0.0) | (np.abs(det1) <= 1e-12 * scale1))
+    pick = lambda x, y: np.where(free_first, x, y)  # noqa: E731
+    m11, m12, m21, m22 = pick(g1, a1), pick(g2, a2), pick(e1, b1), pick(e2, b2)
+    r0, r1 = pick(a0 - g0, g0 - a0), pick(b0 - e0, e0 - b0)
+    s11, s12, s21, s22 = pick(a1, g1), pick(a2, g2), pick(b1, e1), pick(b2, e2)
+    det = np.where(degenerate, 1.0, pick(det2, det1))
+    mu = ((m22 * r0 - m12 * r1) / det, (-m21 * r0 + m11 * r1) / det)
+    n11, n12 = (m22 * s11 - m12 * s21) / det, (m22 * s12 - m12 * s22) / det
+    n21, n22 = (-m21 * s11 + m11 * s21) / det, (-m21 * s12 + m11 * s22) / det
+    G11, G12, G22 = n11 * n11 + n21 * n21, n11 * n12 + n21 * n22, n12 * n12 + n22 * n22
+    h1, h2 = n11 * mu[0] + n21 * mu[1], n12 * mu[0] + n22 * mu[1]
+    K = mu[0] * mu[0] + mu[1] * mu[1] - 1.0
+    lead, phi = G11 - 2.0 * h1 + K, np.zeros(shape)
+    for value, shift in ((G22 - 2.0 * h2 + K, 0.5 * math.pi), (G11 + 2.0 * h1 + K, math.pi),
+                         (G22 + 2.0 * h2 + K, -0.5 * math.pi)):
+        better = np.abs(value) > np.abs(lead)
+        lead, phi = np.where(better, value, lead), np.where(better, shift, phi)
+    size = np.abs(G11) + np.abs(G12) + np.abs(G22) + np.abs(h1) + np.abs(h2) + np.abs(K)
+    degenerate = degenerate | (np.abs(lead) <= 1e-14 * size)
+    cp, sp = np.cos(phi), np.sin(phi)
+    A11 = cp * cp * G11 + 2 * cp * sp * G12 + sp * sp * G22
+    A22 = sp * sp * G11 - 2 * cp * sp * G12 + cp * cp * G22
+    A12 = cp * sp * (G22 - G11) + (cp * cp - sp * sp) * G12
+    q1, q2 = cp * h1 + sp * h2, -sp * h1 + cp * h2
+    coeffs = (A11 - 2 * q1 + K, 4 * q2 - 4 * A12, -2 * A11 + 4 * A22 + 2 * K, 4 * A12 + 4 * q2, A11 + 2 * q1 + K)
+    coeffs = (np.where(degenerate, 1.0, coeffs[0]),) + coeffs[1:]
+    tau = quartic_roots_batch(*coeffs)
+    ok = (np.abs(tau.imag) <= REAL_ROOT_TOL * (1.0 + np.abs(tau.real))) & ~degenerate
+    t = phi + 2.0 * np.arctan(tau.real)
+    c, s = np.cos(t), np.sin(t)
+    cu, su = mu[0] + n11 * c + n12 * s, mu[1] + n21 * c + n22 * s
+    gap = np.abs(np.hypot(cu, su) - 1.0)
+    ok &= gap <= 1e-6
+    other = np.arctan2(su, cu)
+    t1, t2 = np.where(free_first, t, other), np.where(free_first, other, t)
+    for _ in range(NEWTON_STEPS):
+        c1, s1, c2, s2 = np.cos(t1), np.sin(t1), np.cos(t2), np.sin(t2)
+        F1 = a0 + a1 * c1 + a2 * s1 - (g0 + g1 * c2 + g2 * s2)
+        F2 = b0 + b1 * c1 + b2 * s1 - (e0 + e1 * c2 + e2 * s2)
+        J11, J12 = a2 * c1 - a1 * s1, g1 * s2 - g2 * c2
+        J21, J22 = b2 * c1 - b1 * s1, e1 * s2 - e2 * c2
+        dj = J11 * J22 - J12 * J21
+        step = np.abs(dj) > 1e-12 * (J11 * J11 + J12 * J12 + J21 * J21 + J22 * J22)
+        dj = np.where(step, dj, 1.0)
+        t1 = np.where(step, t1 - (F1 * J22 - F2 * J12) / dj, t1)
+        t2 = np.where(step, t2 - (J11 * F2 - J21 * F1) / dj, t2)
+    doubtful = ok & ((np.abs(tau.imag) > 1e-12 * (1.0 + np.abs(tau.real))) | (gap > 1e-9))
+    return t1, t2, ok, doubtful, degenerate
