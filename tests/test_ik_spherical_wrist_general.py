@@ -281,22 +281,25 @@ def test_at_and_near_the_edge_of_the_workspace_every_solution_is_fk_exact(delta)
         assert min(joint_distance(s.q, q, robot.is_prismatic) for s in sols) < 1e-6
 
 
-def test_vectorised_general_batch_agrees_with_the_scalar_path_pose_by_pose():
+@pytest.mark.parametrize("family", list(CASES))
+def test_vectorised_batch_agrees_with_the_scalar_path_pose_by_pose(family):
     from dhlab.ik import spherical_wrist_general as swg
 
-    rng = np.random.default_rng(14)
-    for robot in [dhlab.load_robot("offset_wrist_6r")] + [robot_from_poe(random_spherical_arm(rng, "spherical"))
-                                                          for _ in range(3)]:
+    rng = np.random.default_rng(list(CASES).index(family) + 300)
+    robots = [robot_from_poe(random_spherical_arm(rng, family)) for _ in range(3)]
+    if family == "spherical":
+        robots.append(dhlab.load_robot("offset_wrist_6r"))
+    for robot in robots:
         geo = robot.geometry
-        assert geo.consts.case == "general"
+        assert geo.consts.case == CASES[family]
         lo, hi = robot.limits[:, 0], robot.limits[:, 1]
         Q = rng.uniform(lo, hi, (300, 6))
         Q[:20, 4] = 0.0  # some wrist-singular poses (they take the scalar path)
         Ts = robot.fk(Q)
         Tc = np.array([T if geo.base_inv is None else geo.base_inv @ T for T in Ts])
         Tc = np.array([T if geo.tool_inv is None else T @ geo.tool_inv for T in Tc])
-        values, valid, redo = swg._general_block(geo.consts, Tc)
-        assert redo.sum() < 100  # most poses are solved by the vectorised path
+        values, valid, redo = swg._block(geo.consts, Tc)
+        assert redo.sum() < 60  # most poses are solved by the vectorised path (20 are wrist singular for the file)
         batch = robot.ik_batch(Ts, limits=False)
         for n, T in enumerate(Ts):
             single = robot.ik(T, limits=False)

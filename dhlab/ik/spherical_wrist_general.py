@@ -523,27 +523,23 @@ def branches(consts):
 def solve_batch(consts, T):
     """:func:`solve` for T (N, 4, 4): (values (N, 8, 6), valid (N, 8), branches).
 
-    The general case (subproblem 5) is vectorised (:func:`_general_block`, blocks of 4096 poses);
-    its poses at a singular, near-singular or doubtful step, and every other case, run the scalar
-    :func:`solve` pose by pose, so both paths give the same solutions in the same slots.
+    Vectorised in blocks of 4096 poses (:func:`_block`); the poses where the scalar path takes a
+    special step (a singular or edge pose, a double root, a doubtful quartic root) are solved by
+    the scalar :func:`solve` instead, so both paths give the same solutions in the same slots.
     """
     T = np.asarray(T, dtype=float)
     labels = branches(consts)
-    if consts.case == GENERAL:
-        values, valid, redo = [], [], []
-        for start in range(0, len(T), 4096):
-            v, ok, again = _general_block(consts, T[start:start + 4096])
-            values.append(v)
-            valid.append(ok)
-            redo.append(np.flatnonzero(again) + start)
-        values, valid = np.concatenate(values), np.concatenate(valid)
-        rows = np.concatenate(redo)
-    else:
-        values = np.full((len(T), len(labels), 6), np.nan)
-        valid = np.zeros((len(T), len(labels)), dtype=bool)
-        rows = range(len(T))
+    values, valid, redo = [], [], []
+    for start in range(0, len(T), 4096):
+        v, ok, again = _block(consts, T[start:start + 4096])
+        values.append(v)
+        valid.append(ok)
+        redo.append(np.flatnonzero(again) + start)
+    if not values:
+        return np.full((0, len(labels), 6), np.nan), np.zeros((0, len(labels)), dtype=bool), labels
+    values, valid = np.concatenate(values), np.concatenate(valid)
     slot = {tuple(sorted(b.items())): i for i, b in enumerate(labels)}
-    for n in rows:
+    for n in np.concatenate(redo):
         values[n] = np.nan
         valid[n] = False
         for q, branch, _ in solve(consts, T[n])[0]:
@@ -554,61 +550,209 @@ def solve_batch(consts, T):
     return values, valid, labels
 
 
-def _general_block(k, T):
-    """Vectorised general case: (values (N, 8, 6), valid (N, 8), redo (N,)) for T (N, 4, 4).
+# ------------------------------------------------------------------------ batch twins of the arm steps
+NEAR_EDGE = 1e-6  # a subproblem whose discriminant is within this (relative) of 0: the batch asks the scalar path
 
-    The steps of :func:`solve` for subproblem 5 on arrays: the wrist centre, SP5's terms and
-    :func:`dhlab.ik.subproblems._two_sinusoids_batch`, theta2 by SP1, the arm solutions sorted by
-    theta1 into slots ``arm`` 1-4, then the wrist. ``redo`` marks the poses the scalar path must
-    solve: wrist centre on axis 1, a degenerate or doubtful SP5 root, a wrist at or near its
+
+def _sinusoid_b(A, B, C):
+    """:func:`dhlab.ik.subproblems.sinusoid` on arrays: (plus, minus, ok, near).
+
+    ``ok`` where two distinct exact roots exist; ``near`` where the discriminant :math:`\\rho^2 - C^2` is
+    within ``NEAR_EDGE`` (relative) of 0 or the equation is constant: there the scalar path decides.
+    """
+    phi = np.arctan2(B, A)
+    rho = np.hypot(A, B)
+    gap = (rho - np.abs(C)) * (rho + np.abs(C))
+    half = np.arctan2(np.sqrt(np.maximum(gap, 0.0)), C)
+    near = (np.abs(gap) <= NEAR_EDGE * rho * rho) | (rho == 0.0) | ((gap > 0.0) & (half == 0.0))
+    return phi + half, phi - half, (gap > 0.0) & ~near, near
+
+
+def _sp1_b(p1, p2, k):
+    """SP1 on arrays: the angle turning p1 towards p2 about the unit k (floats)."""
+    return np.arctan2(_dot(p2, _cross(k, p1)), _dot(p2, _axpy(-_dot(k, p1), k, p1)))
+
+
+def _unit_b(v):
+    n = np.sqrt(_dot(v, v))
+    n = np.where(n > 0.0, n, 1.0)
+    return (v[0] / n, v[1] / n, v[2] / n)
+
+
+def _sp2_b(p1, p2, k1, k2):
+    """:func:`dhlab.ik.subproblems._sp2` on arrays (unit p1, p2): ((t1, t2) for c > 0, (t1, t2) for c < 0, ok, near)."""
+    k12 = _dot(k1, k2)
+    w = _cross(k1, k2)
+    ww = 1.0 - k12 * k12
+    b1, b2 = _dot(k1, p1), _dot(k2, p2)
+    a, b = (b1 - k12 * b2) / ww, (b2 - k12 * b1) / ww
+    in_plane = _axpy(a, k1, (b * k2[0], b * k2[1], b * k2[2]))
+    rest = 1.0 - _dot(in_plane, in_plane)
+    c = np.sqrt(np.maximum(rest, 0.0) / ww)
+    out = []
+    for sign in (1.0, -1.0):
+        x = _axpy(sign * c, w, in_plane)
+        out.append((_sp1_b(p1, x, k1), _sp1_b(p2, x, k2)))
+    near = np.abs(rest) <= NEAR_EDGE
+    return out[0], out[1], (rest > 0.0) & ~near, near
+
+
+def _neg(v):
+    return (-v[0], -v[1], -v[2])
+
+
+def _about_b(h, o, q, x):
+    return _add(o, _rotate(h, np.cos(q), np.sin(q), _sub(x, o)))
+
+
+def _back_b(h, q, x):
+    return _rotate(h, np.cos(q), -np.sin(q), x)
+
+
+def _arms_shoulder_first(k, pc, prismatic=False):
+    h1, h2, h3 = k.h[:3]
+    w = _sub(pc, k.meet)
+    D = np.sqrt(_dot(w, w))
+    if prismatic:
+        v0 = _sub(k.c0, k.meet)
+        hv = _dot(h3, v0)
+        gap = hv * hv - _dot(v0, v0) + D * D
+        root = np.sqrt(np.maximum(gap, 0.0))
+        near = np.abs(gap) <= NEAR_EDGE * (_dot(v0, v0) + D * D)
+        firsts, ok3 = (-hv + root, -hv - root), (gap > 0.0) & ~near
+    else:
+        A, B, C = _sp3_coefficients(_sub(k.c0, k.o[2]), _sub(k.meet, k.o[2]), h3, 0.0)
+        plus, minus, ok3, near = _sinusoid_b(A, B, C - 0.5 * D * D)  # C(d) = C(0) - d^2 / 2
+        firsts = (plus, minus)
+    out, redo = [], near | (D == 0.0)
+    for q3 in firsts:
+        v = _axpy(q3, h3, _sub(k.c0, k.meet)) if prismatic else _sub(_about_b(h3, k.o[2], q3, k.c0), k.meet)
+        first, second, ok, near2 = _sp2_b(_unit_b(w), _unit_b(v), _neg(h1), h2)
+        redo = redo | (ok3 & near2)
+        out += [(first[0], first[1], q3, ok3 & ok), (second[0], second[1], q3, ok3 & ok)]
+    return out, redo
+
+
+def _arms_elbow_first(k, pc):
+    h1, h2, h3 = k.h[:3]
+    o1, meet = k.o[0], k.meet
+    r = _sub(pc, o1)
+    A, B, C = _sp3_coefficients(r, _sub(meet, o1), _neg(h1), float(np.linalg.norm(np.subtract(k.c0, meet))))
+    plus, minus, ok1, redo = _sinusoid_b(A, B, C)
+    p2 = tuple(v / np.linalg.norm(np.subtract(k.c0, meet)) for v in _sub(k.c0, meet))
+    out = []
+    for q1 in (plus, minus):
+        y = _sub(_add(_back_b(h1, q1, r), o1), meet)
+        first, second, ok, near = _sp2_b(_unit_b(y), p2, _neg(h2), h3)
+        redo = redo | (ok1 & near)
+        out += [(q1, first[0], first[1], ok1 & ok), (q1, second[0], second[1], ok1 & ok)]
+    return out, redo
+
+
+def _arms_parallel_23(k, pc):
+    h1, h2, h3 = k.h[:3]
+    o1, o2, o3 = k.o
+    r = _sub(pc, o1)
+    A, B, C = _sp4_coefficients(h2, r, _neg(h1), _dot(h2, _sub(k.c0, o1)))
+    plus, minus, ok1, redo = _sinusoid_b(A, B, C)
+    p3 = _sub(k.c0, o3)
+    A3, B3, C3 = _sp3_coefficients(p3, _sub(o2, o3), h3, 0.0)
+    out = []
+    for q1 in (plus, minus):
+        z = _sub(_add(_back_b(h1, q1, r), o1), o2)
+        q3p, q3m, ok, near = _sinusoid_b(A3, B3, C3 - 0.5 * _dot(z, z))
+        redo = redo | (ok1 & near)
+        for q3 in (q3p, q3m):
+            out.append((q1, _sp1_b(_sub(_about_b(h3, o3, q3, k.c0), o2), z, h2), q3, ok1 & ok))
+    return out, redo
+
+
+def _arms_parallel_12(k, pc):
+    h1, h2, h3 = k.h[:3]
+    o1, o2, o3 = k.o
+    p3 = _sub(k.c0, o3)
+    A, B, C = _sp4_coefficients(h1, p3, h3, 0.0)
+    q3p, q3m, ok3, redo = _sinusoid_b(A, B, C + _dot(h1, _sub(pc, o3)))
+    r = _sub(pc, o1)
+    A1, B1, C1 = _sp3_coefficients(r, _sub(o2, o1), _neg(h1), 0.0)
+    slots = {}
+    for e, q3 in enumerate((q3p, q3m)):
+        v = _sub(_about_b(h3, o3, q3, k.c0), o2)
+        q1p, q1m, ok, near = _sinusoid_b(A1, B1, C1 - 0.5 * _dot(v, v))
+        redo = redo | (ok3 & near)
+        for s, q1 in enumerate((q1p, q1m)):
+            z = _sub(_add(_back_b(h1, q1, r), o1), o2)
+            slots[2 * s + e] = (q1, _sp1_b(v, z, h2), q3, ok3 & ok)
+    return [slots[i] for i in range(4)], redo
+
+
+def _arms_general(k, pc):
+    (h1, h2, h3), (o1, o2, o3) = k.h[:3], k.o
+    k1 = _neg(h1)
+    p0, p1 = _sub(o1, o2), _sub(pc, o1)
+    t1, t3, ok, doubtful, degenerate = _two_sinusoids_batch(_sp5_terms(p0, p1, k1, h2), k.sp5_w)
+    redo = degenerate | doubtful.any(axis=0)
+    u = _add(p0, _rotate(k1, np.cos(t1), np.sin(t1), p1))
+    w = _add(_sub(o3, o2), _rotate(h3, np.cos(t3), np.sin(t3), _sub(k.c0, o3)))
+    t2 = _sp1_b(w, u, h2)
+    key = np.where(ok, np.remainder(t1 + math.pi, 2 * math.pi), np.inf)  # sort by theta1 in (-pi, pi]
+    order = np.argsort(key, axis=0, kind="stable")
+    t1, t2, t3, ok = (np.take_along_axis(v, order, axis=0) for v in (t1, t2, t3, ok))
+    return [(t1[a], t2[a], t3[a], ok[a]) for a in range(4)], redo
+
+
+def _block(k, T):
+    """One vectorised block: (values (N, 8, 6), valid (N, 8), redo (N,)) for T (N, 4, 4).
+
+    The steps of :func:`solve` on arrays: the wrist centre, the positioning arm of the robot's case
+    (the arm solutions in the slot order of :func:`branches`), then the wrist. ``redo`` marks the
+    poses the scalar path must solve: the wrist centre on axis 1, a subproblem at a tangent or with
+    no exact solution (an edge), a degenerate or doubtful SP5 root, a wrist at or near its
     singularity (``NEAR_SINGULAR``) or with a double root.
     """
     R, p = split_pose(T)
     N = R.shape[2]
     b = k.b
     pc = tuple(p[i] - (R[i, 0] * b[0] + R[i, 1] * b[1] + R[i, 2] * b[2]) for i in range(3))
-    (h1, h2, h3), (o1, o2, o3) = k.h[:3], k.o
-    k1 = (-h1[0], -h1[1], -h1[2])
-    p0, p1 = _sub(o1, o2), _sub(pc, o1)
-    redo = np.sqrt(_dot(_cross(h1, p1), _cross(h1, p1))) <= k.tol  # the wrist centre on axis 1
-    t1, t3, ok, doubtful, degenerate = _two_sinusoids_batch(_sp5_terms(p0, p1, k1, h2), k.sp5_w)
-    redo |= degenerate | doubtful.any(axis=0)
-    p2, p3 = _sub(o3, o2), _sub(k.c0, o3)
-    u = _add(p0, _rotate(k1, np.cos(t1), np.sin(t1), p1))
-    w = _add(p2, _rotate(h3, np.cos(t3), np.sin(t3), p3))
-    kp = _dot(h2, w)
-    t2 = np.arctan2(_dot(u, _cross(h2, w)), _dot(u, _axpy(-kp, h2, w)))  # SP1: w -> u about h2
-    key = np.where(ok, np.remainder(t1 + math.pi, 2 * math.pi), np.inf)  # sort by theta1 in (-pi, pi]
-    order = np.argsort(key, axis=0, kind="stable")
-    t1, t2, t3, ok = (np.take_along_axis(v, order, axis=0) for v in (t1, t2, t3, ok))
+    h1 = k.h[0]
+    r1 = _cross(h1, _sub(pc, k.o[0]))
+    redo = np.sqrt(_dot(r1, r1)) <= k.tol  # the wrist centre on axis 1
+    if k.case == GENERAL:
+        arms, again = _arms_general(k, pc)
+    elif k.case in (SHOULDER_FIRST, PRISMATIC):
+        arms, again = _arms_shoulder_first(k, pc, k.case == PRISMATIC)  # (elbow +: shoulder +, -), (elbow -: ...)
+    else:
+        arms, again = {ELBOW_FIRST: _arms_elbow_first, PARALLEL_23: _arms_parallel_23,
+                       PARALLEL_12: _arms_parallel_12}[k.case](k, pc)
+    redo |= again
     off = k.offsets
     Rb = rotated_target(tuple(R[i, j] for i in range(3) for j in range(3)), k.cb, k.sb)
     (ca1, sa1), (ca2, sa2), (ca3, sa3) = k.twists
     ca4, sa4, ca5, sa5 = k.wrist
     values = np.full((N, 8, 6), np.nan)
     valid = np.zeros((N, 8), dtype=bool)
-    for a in range(4):
-        th1, th2, th3 = t1[a] + off[0], t2[a] + off[1], t3[a] + off[2]
-        W = rotate_back(rotate_back(rotate_back(Rb, np.cos(th1), np.sin(th1), ca1, sa1),
-                                    np.cos(th2), np.sin(th2), ca2, sa2), np.cos(th3), np.sin(th3), ca3, sa3)
+    for a, (q1, q2, q3, ok) in enumerate(arms):
+        th1, th2, th3 = q1 + off[0], q2 + off[1], q3 + off[2]
+        M2 = rotate_back(rotate_back(Rb, np.cos(th1), np.sin(th1), ca1, sa1), np.cos(th2), np.sin(th2), ca2, sa2)
+        W = rotate_back(M2, k.c3, k.s3, ca3, sa3) if k.case == PRISMATIC else \
+            rotate_back(M2, np.cos(th3), np.sin(th3), ca3, sa3)
         w11, w12, w13, w21, w22, w23, w31, w32, w33 = W
         c5 = (ca4 * ca5 - w33) / (sa4 * sa5)
         y = -(ca4 * sa5 * c5 + sa4 * ca5)
         rho = np.hypot(w13, w23)
         gap = (rho - np.abs(y)) * (rho + np.abs(y))
-        reach = ok[a] & (gap >= -1e-15)
-        redo |= ok[a] & ((rho <= NEAR_SINGULAR) | ((gap >= -1e-15) & (gap <= 0.0)))
+        reach = ok & (gap >= -1e-15)
+        redo |= ok & ((rho <= NEAR_SINGULAR) | ((gap >= -1e-15) & (gap <= 0.0)))
         x = np.sqrt(np.maximum(gap, 0.0))
         phi = np.arctan2(w23, w13)
+        rows = np.flatnonzero(reach)
         for xs in (x, -x):
             s5 = xs / sa5
             t5 = np.arctan2(s5, c5)
             t4 = phi - np.arctan2(y, xs)
             r1, r2 = s5 * sa4, ca5 * c5 * sa4 + sa5 * ca4
             t6 = np.arctan2(r2 * w31 - r1 * w32, r1 * w31 + r2 * w32)
-            j = 2 * a + np.where(s5 > 0.0, 0, 1)  # noflip first
-            rows = np.flatnonzero(reach)
-            cols = j[rows]
-            values[rows, cols] = np.stack([th1, th2, th3, t4, t5, t6], axis=-1)[rows]
+            cols = (2 * a + np.where(s5 > 0.0, 0, 1))[rows]  # noflip first
+            values[rows, cols] = np.stack(np.broadcast_arrays(th1, th2, th3, t4, t5, t6), axis=-1)[rows]
             valid[rows, cols] = True
     return values, valid, redo
