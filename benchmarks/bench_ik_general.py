@@ -1,9 +1,10 @@
 """Speed of the general spherical-wrist class (dhlab.ik.spherical_wrist_general).
 
 Per arm: median microseconds of one ``robot.ik`` call (all solutions, ``limits=True``) and of the
-class's raw ``solve``, poses per second of ``robot.ik_batch`` (which runs the scalar solver pose
-by pose for this class), and the worst FK residual (position in m, rotation in rad) of every
-returned solution. Arms: the teaching robot file, the skewed Puma, roboticstoolbox's Stanford
+class's raw ``solve``, poses per second of ``robot.ik_batch`` on 100,000 poses (vectorised in
+blocks of 4096; singular and edge poses go through the scalar solver), and the worst FK residual
+(position in m, rotation in rad) of every returned solution. The Puma 560's ``robot.ik`` median
+is printed first as a yardstick of the machine's load. Arms: the teaching robot file, the skewed Puma, roboticstoolbox's Stanford
 (a3 = 0.0203 m), and seeded random arms of each decomposition. Targets (issue 13): <= 30 us
 single, >= 0.5 M poses/s batch. Run:
 
@@ -53,7 +54,7 @@ def reference_us(poses=2000):
     return 1e6 * float(np.median(times))
 
 
-def main(poses=2000):
+def main(poses=2000, batch=100_000):
     rng = np.random.default_rng(1)
     print(f"yardstick: puma560 (elbow-wrist-6R) robot.ik median {reference_us():.1f} us in this run")
     print(f"{'arm':34s} {'case':15s} {'ik us':>8s} {'solve us':>9s} {'batch poses/s':>14s} {'mean sols':>9s} "
@@ -75,9 +76,11 @@ def main(poses=2000):
             t0 = time.perf_counter()
             geo.module.solve(geo.consts, Tc)
             raw.append(time.perf_counter() - t0)
+        Tb = robot.fk(rng.uniform(lo, hi, (batch, 6)))
+        robot.ik_batch(Tb[:100])
         t0 = time.perf_counter()
-        robot.ik_batch(Ts)
-        rate = len(Ts) / (time.perf_counter() - t0)
+        robot.ik_batch(Tb)
+        rate = len(Tb) / (time.perf_counter() - t0)
         worst_p = worst_r = 0.0
         for T in Ts[:300]:
             for s in robot.ik(T):
