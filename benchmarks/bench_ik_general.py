@@ -43,7 +43,7 @@ def arms():
 
 
 def reference_us(poses=2000):
-    """Median us of ``robot.ik`` on the Puma 560 (elbow-wrist-6R) in the same run: the machine's yardstick."""
+    """Median us of ``robot.ik`` and ``ik_batch`` poses/s on the Puma 560 (elbow-wrist-6R): the machine's yardstick."""
     puma = dhlab.load_robot("puma560")
     Ts = puma.fk(np.random.default_rng(2).uniform(puma.limits[:, 0], puma.limits[:, 1], (poses, 6)))
     times = []
@@ -51,12 +51,16 @@ def reference_us(poses=2000):
         t0 = time.perf_counter()
         puma.ik(T)
         times.append(time.perf_counter() - t0)
-    return 1e6 * float(np.median(times))
+    t0 = time.perf_counter()
+    Tb = np.concatenate([Ts] * 50)
+    puma.ik_batch(Tb)
+    return 1e6 * float(np.median(times)), len(Tb) / (time.perf_counter() - t0)
 
 
 def main(poses=2000, batch=100_000):
     rng = np.random.default_rng(1)
-    print(f"yardstick: puma560 (elbow-wrist-6R) robot.ik median {reference_us():.1f} us in this run")
+    us, rate = reference_us()
+    print(f"yardstick: puma560 (elbow-wrist-6R) robot.ik median {us:.1f} us, ik_batch {rate:,.0f} poses/s in this run")
     print(f"{'arm':34s} {'case':15s} {'ik us':>8s} {'solve us':>9s} {'batch poses/s':>14s} {'mean sols':>9s} "
           f"{'worst pos':>10s} {'worst rot':>10s}")
     for label, robot in arms():

@@ -93,7 +93,7 @@ from ..poe import common_normal, poe_from_dh
 from .chain import deg, fmt
 from .subproblems import (_add, _axpy, _cross, _dot, _norm, _rotate, _sp1, _sp2, _sp3_coefficients, _sp4_coefficients,
                           _sp5, _sp5_terms, _sub, _two_sinusoids_batch, sinusoid)
-from .wrist import SINGULAR_SIN, rotate_back, rotated_target, split_pose
+from .wrist import SINGULAR_SIN, nan_where_invalid, rotate_back, rotated_target, split_pose
 
 __all__ = ["NAME", "CONTROLS", "COUNT", "WristArm", "recognise", "prepare", "solve", "solve_rows", "solve_batch",
            "branches"]
@@ -729,8 +729,8 @@ def _block(k, T):
     Rb = rotated_target(tuple(R[i, j] for i in range(3) for j in range(3)), k.cb, k.sb)
     (ca1, sa1), (ca2, sa2), (ca3, sa3) = k.twists
     ca4, sa4, ca5, sa5 = k.wrist
-    values = np.full((N, 8, 6), np.nan)
-    valid = np.zeros((N, 8), dtype=bool)
+    values = np.empty((8, 6, N))  # structure of arrays: values[slot, joint] is a contiguous (N,) row
+    valid = np.empty((8, N), dtype=bool)
     for a, (q1, q2, q3, ok) in enumerate(arms):
         th1, th2, th3 = q1 + off[0], q2 + off[1], q3 + off[2]
         M2 = rotate_back(rotate_back(Rb, np.cos(th1), np.sin(th1), ca1, sa1), np.cos(th2), np.sin(th2), ca2, sa2)
@@ -745,14 +745,15 @@ def _block(k, T):
         redo |= ok & ((rho <= NEAR_SINGULAR) | ((gap >= -1e-15) & (gap <= 0.0)))
         x = np.sqrt(np.maximum(gap, 0.0))
         phi = np.arctan2(w23, w13)
-        rows = np.flatnonzero(reach)
-        for xs in (x, -x):
+        for sign in (1.0, -1.0):  # x > 0 (x = 0 is redone): sin(theta5) has the sign of sign * sin(alpha5)
+            xs = sign * x
             s5 = xs / sa5
-            t5 = np.arctan2(s5, c5)
-            t4 = phi - np.arctan2(y, xs)
+            slot = values[2 * a + (0 if (sign > 0) == (sa5 > 0) else 1)]  # noflip (sin theta5 > 0) first
+            slot[0], slot[1], slot[2] = th1, th2, th3
+            np.arctan2(s5, c5, out=slot[4])
+            np.subtract(phi, np.arctan2(y, xs), out=slot[3])
             r1, r2 = s5 * sa4, ca5 * c5 * sa4 + sa5 * ca4
-            t6 = np.arctan2(r2 * w31 - r1 * w32, r1 * w31 + r2 * w32)
-            cols = (2 * a + np.where(s5 > 0.0, 0, 1))[rows]  # noflip first
-            values[rows, cols] = np.stack(np.broadcast_arrays(th1, th2, th3, t4, t5, t6), axis=-1)[rows]
-            valid[rows, cols] = True
-    return values, valid, redo
+            np.arctan2(r2 * w31 - r1 * w32, r1 * w31 + r2 * w32, out=slot[5])
+            valid[2 * a + (0 if (sign > 0) == (sa5 > 0) else 1)] = reach
+    nan_where_invalid(values, valid)
+    return values.transpose(2, 0, 1), valid.T, redo
