@@ -4,9 +4,9 @@ Per arm: median microseconds of one ``robot.ik`` call (all solutions, ``limits=T
 class's raw ``solve``, poses per second of ``robot.ik_batch`` on 100,000 poses (vectorised in
 blocks of 4096; singular and edge poses go through the scalar solver), and the worst FK residual
 (position in m, rotation in rad) of every returned solution. The Puma 560's ``robot.ik`` median
-is printed first as a yardstick of the machine's load. Arms: the teaching robot file, the skewed Puma, roboticstoolbox's Stanford
-(a3 = 0.0203 m), and seeded random arms of each decomposition. Targets (issue 13): <= 30 us
-single, >= 0.5 M poses/s batch. Run:
+and ``ik_batch`` rate are printed first, as a yardstick of the machine's load. Arms: the teaching
+robot file, the skewed Puma, roboticstoolbox's Stanford (a3 = 0.0203 m), and seeded random arms of
+each decomposition. Targets (issue 13): <= 30 us single, >= 0.5 M poses/s batch. Run:
 
     .venv/bin/python benchmarks/bench_ik_general.py
 """
