@@ -18,7 +18,7 @@ EXPECTED_CLASS = {
     "cylindrical_rpp": "cylindrical-RPP", "spherical_rrp": "spherical-RRP", "scara": "scara-RRPR",
     "scara_rrp": "scara-RRP", "elbow_3r": "elbow-3R", "stanford_arm": "stanford-6R", "puma560": "elbow-wrist-6R",
     "puma560_mdh": "elbow-wrist-6R", "irb140": "elbow-wrist-6R", "kr5": "elbow-wrist-6R", "ur5": "ur-6R",
-    "ur10": "ur-6R",
+    "ur10": "ur-6R", "offset_wrist_6r": "spherical-wrist-6R",
 }
 
 
@@ -213,5 +213,9 @@ def test_none_lists_only_classes_of_the_same_joint_types_and_pieper(rng):
     spec_alpha = puma.alpha.copy()
     spec_alpha[1] = 0.4  # axes 2 and 3 no longer parallel: not an elbow arm, but the wrist is still spherical
     odd = dhlab.Robot.from_dh(puma.a, spec_alpha, puma.d, puma.theta)
+    assert odd.geometry.name == "spherical-wrist-6R"  # issue 13: solved by the general spherical-wrist class
+    a, d = puma.a.copy(), puma.d.copy()
+    a[2] = d[3] = 0.0  # ... but not when the wrist centre lies on axis 3 (joint 3 cannot move it)
+    odd = dhlab.Robot.from_dh(a, spec_alpha, d, puma.theta)
     assert odd.geometry.name == "none"
     assert "Pieper" in odd.geometry.reasons[-1] and "4, 5, 6" in odd.geometry.reasons[-1]

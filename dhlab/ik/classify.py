@@ -37,6 +37,7 @@ SOLVERS = (
     "elbow_wrist",    # elbow-wrist-6R
     "stanford",       # stanford-6R
     "ur",             # ur-6R
+    "spherical_wrist_general",  # spherical-wrist-6R: any other arm whose axes 4, 5, 6 meet in a point
 )
 
 
@@ -60,8 +61,8 @@ class Geometry:
     ----------
     name : str
         One of ``R, P, planar-2R, planar-3R, cartesian-PPP, cylindrical-RPP, PRP,
-        spherical-RRP, scara-RRP, scara-RRPR, elbow-3R, elbow-wrist-6R, stanford-6R, ur-6R``
-        or ``none``.
+        spherical-RRP, scara-RRP, scara-RRPR, elbow-3R, elbow-wrist-6R, stanford-6R, ur-6R,
+        spherical-wrist-6R`` or ``none``.
     reasons : list of str
         The rules that matched; for ``none``, the rules that failed, per candidate class.
     failed : dict
