@@ -167,7 +167,7 @@ class _Cgroups:
         self.dirs, self.procs = [], []
         if os.geteuid() != 0:
             return
-        name = f"dhlab-grade-{uuid.uuid4().hex[:12]}"
+        name = f"dhlab-grade-{os.getpid()}-{uuid.uuid4().hex[:12]}"  # the grader's pid: whose it is
         base = Path("/sys/fs/cgroup")
         if (base / "cgroup.controllers").exists():  # cgroup v2: one group with both controllers
             d = base / name

@@ -81,8 +81,12 @@ def graded(tmp_path_factory):
     dhlab_before = _tree_hash(package_dir())
     home_before = (HOME / ".bashrc").read_bytes() if (HOME / ".bashrc").exists() else None
     start = time.monotonic()
-    proc = subprocess.run([sys.executable, "-m", "dhlab", "grade", str(sub), "--json", "-j", "2", "--csv", str(gradebook)],
-                          capture_output=True, timeout=600, cwd=base, env=dict(os.environ, DHLAB_GRADING_SEED=str(SEED)))
+    with subprocess.Popen([sys.executable, "-m", "dhlab", "grade", str(sub), "--json", "-j", "2", "--csv", str(gradebook)],
+                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, cwd=base,
+                          env=dict(os.environ, DHLAB_GRADING_SEED=str(SEED))) as popen:
+        out, err = popen.communicate(timeout=600)
+    proc = subprocess.CompletedProcess(popen.args, popen.returncode, out, err)
+    proc.pid = popen.pid  # the grader's cgroups are named after it (other graders may run beside it)
     elapsed = time.monotonic() - start
     gradebook_at_exit = gradebook.read_bytes()
     time.sleep(5)  # the daemons' sleep(4) is over: anything they could do is done
@@ -168,7 +172,9 @@ def test_dhlab_home_and_the_gradebook_are_unchanged_after_exit(graded):
 
 def test_no_process_of_a_submission_is_left(graded):
     assert _processes_with(MARKER) == [], "a submission's process outlived its sandbox"
-    assert not list(Path("/sys/fs/cgroup/pids").glob("dhlab-grade-*")) if Path("/sys/fs/cgroup/pids").is_dir() else True
+    mine = f"dhlab-grade-{graded['proc'].pid}-*"
+    for base in (Path("/sys/fs/cgroup"), Path("/sys/fs/cgroup/pids"), Path("/sys/fs/cgroup/memory")):
+        assert not list(base.glob(mine)), f"a cgroup of this run outlived it: {list(base.glob(mine))}"
 
 
 def test_the_exit_status_says_whether_there_were_problems(graded):
