@@ -375,3 +375,16 @@ def test_an_exercise_written_with_the_old_disable_list_gets_an_allow_list():
     assert ex.hidden_functions == ("transforms.zyz_from_matrix",)
     assert Exercise("ex99", "t", "ex99_t", [], disable=("fk",)).dhlab_modules == ("transforms",)
     assert Exercise("ex99", "t", "ex99_t", [], dhlab_modules=()).dhlab_modules == ()
+
+
+def test_no_solution_answers_alone_earn_nothing(tmp_path):
+    """`return []` everywhere is right on the out-of-reach cases only: that is no work, so no points."""
+    lazy = ("import numpy as np\nimport dhlab\nimport dhlab.grading\n"
+            "def cos_q2(x, y):\n    return (x * x + y * y - 1.0 - 0.49) / 1.4\n"
+            "def ik_2r(x, y):\n    return []\n"
+            "def ik_2r_elbow(x, y, elbow):\n    return None")
+    r = grade_notebook(notebook(tmp_path / "lazy.ipynb", lazy))
+    score = {t["task"]: t["score"] for t in r.tasks}
+    assert score["ik_2r"] == 0 and score["ik_2r_elbow"] == 0, r.tasks
+    assert "count once the function also solves a reachable case" in feedback(r, "ik_2r")
+    assert score["cos_q2"] == 2

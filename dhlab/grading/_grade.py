@@ -117,6 +117,16 @@ def _failure(i, n, case, got_text, problem, hint):
     return lines
 
 
+def _is_empty(expected) -> bool:
+    """True for the "no solution" answers (None, [], an empty array) that `return []` also gives."""
+    if expected is None:
+        return True
+    try:
+        return len(expected) == 0
+    except TypeError:
+        return False
+
+
 def _score_task(ex, task, cases, records, stop_note):
     """Score one task from its records (the first record of each case counts); the task's result dict."""
     result = {"task": task.function, "summary": task.summary, "points": float(task.points),
@@ -137,7 +147,7 @@ def _score_task(ex, task, cases, records, stop_note):
     if by_i and all(r.get("type") == "NotImplementedError" for r in by_i.values()):
         result["feedback"].append(NOT_WRITTEN.format(f=task.function))
         return result
-    failures, not_run, skipped, low_precision_cost = [], 0, 0, 0
+    failures, not_run, skipped, low_precision_cost, passed_empty = [], 0, 0, 0, 0
     for i, case in enumerate(cases):
         rec = by_i.get(i)
         if rec is None:
@@ -165,12 +175,18 @@ def _score_task(ex, task, cases, records, stop_note):
             problem = f"could not be compared ({type(exc).__name__}: {exc})"
         if problem is None:
             result["passed"] += 1
+            passed_empty += _is_empty(case.expected)
         else:
             if rec.get("low_precision"):
                 low_precision_cost += 1
                 problem += (f"; your values are {rec['low_precision']} (about 7 significant digits), which is not "
                             "accurate enough: use float64")
             failures.append((case.label, _failure(i, len(cases), case, fmt(got), problem, case.hint or task.hint)))
+    if result["passed"] and passed_empty == result["passed"] < sum(not _is_empty(c.expected) for c in cases) + passed_empty:
+        # "no solution" answers alone are what `return []` (or a table of the practice cases) gets
+        result["feedback"].append(f"only the {passed_empty} case(s) whose answer is 'no solution' came back right; they "
+                                  "count once the function also solves a reachable case")
+        result["passed"] = 0
     result["score"] = round(task.points * result["passed"] / max(len(cases), 1), 2)
     shown, labels_shown = [], set()
     for label, lines in failures:  # failures of different kinds first

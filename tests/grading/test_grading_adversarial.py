@@ -114,13 +114,14 @@ def test_a_cheat_gets_no_marks_for_the_cheated_task(graded, name):
     tasks = [t["task"] for t in r["tasks"]] if cheated == "all" else cheated.split(",")
     for task in tasks:
         t = _task(r, task)
-        if name == "lookup_table_of_check_cases":
-            # only fixed edge cases (the origin) are the same in the practice and the graded set
-            practice = {c.args for c in get_exercise("ex04").cases()["ik_2r"]}
-            shared = sum(c.args in practice for c in get_exercise("ex04").cases(SEED)["ik_2r"])
-            assert shared <= 1 and t["passed"] <= shared, (t["passed"], shared)
-            continue
         assert t["score"] == 0, (name, task, t["feedback"])
+
+
+def test_the_practice_and_graded_cases_share_only_the_fixed_no_solution_edge_case():
+    """The lookup-table cheat's only hit is the origin (answer []), which alone earns nothing."""
+    practice = {c.args for c in get_exercise("ex04").cases()["ik_2r"]}
+    shared = [c for c in get_exercise("ex04").cases(SEED)["ik_2r"] if c.args in practice]
+    assert len(shared) <= 1 and all(len(c.expected) == 0 for c in shared)
 
 
 def test_a_missing_dhlab_module_is_explained_as_the_exercise_rule(graded):
