@@ -334,7 +334,6 @@ def test_point_on_axis_1_theta1_free_flagged(name, q):
         robot = load_robot(name)
         mod = elbow
         # o3 on axis 1: a2 cos t2 + a3 cos(t2 + t3) = 0
-        q = [0.3, math.acos(-0.4 / 0.5 * math.cos(0.0)) if False else 0.0, 0.0]
         t2 = 1.0
         t3 = math.acos(-0.5 * math.cos(t2) / 0.4) - t2
         q = [0.3, t2, t3]
