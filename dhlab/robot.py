@@ -4,6 +4,19 @@
 work to pure functions in :mod:`dhlab.dh` (FK), :mod:`dhlab.symbolic`, :mod:`dhlab.ik` and
 :mod:`dhlab.urdf`.
 
+A robot is immutable, so that FK, IK, the URDF, the DH table and ``save()`` can never
+disagree: its columns are read-only arrays, and a changed robot is a new one, made with
+:meth:`Robot.with_dh` or :meth:`Robot.replace`.
+
+>>> arm = Robot.from_dh(a=[1, 1], alpha=[0, 0], d=[0, 0], theta=[0, 0], name="2R")
+>>> arm.a[1] = 0.5
+Traceback (most recent call last):
+...
+dhlab.robot.ImmutableRobotError: 2R: robot.a is read-only (a robot cannot change under FK, IK and its file); make a changed copy with robot.with_dh(a=...), e.g. robot = robot.with_dh(a=[1.0, 0.5])
+>>> longer = arm.with_dh(a=[1, 0.5])
+>>> float(longer.fk([0, 0])[0, 3]), float(arm.fk([0, 0])[0, 3])
+(1.5, 2.0)
+
 >>> import dhlab
 >>> puma = dhlab.load_robot("puma560")
 >>> puma.n, puma.joint_types
@@ -18,6 +31,8 @@ import copy
 import math
 from functools import cached_property
 from pathlib import Path
+from types import MappingProxyType
+from typing import NamedTuple
 
 import numpy as np
 
@@ -25,7 +40,100 @@ from . import dh
 from .robot_file import ANGLE_UNITS, LENGTH_UNITS, RobotFileError, find_robot_file, parse_spec, read_spec, write_spec
 from .transforms import matrix_from_rpy, rotx
 
-__all__ = ["Robot", "load_robot"]
+__all__ = ["Robot", "load_robot", "DHTable", "ImmutableRobotError"]
+
+#: The fields of :meth:`Robot.replace`; the DH columns of them are also those of :meth:`Robot.with_dh`.
+DH_COLUMNS = ("a", "alpha", "d", "theta")
+FIELDS = DH_COLUMNS + ("types", "convention", "limits", "base", "tool", "name", "source", "configurations")
+
+
+class ImmutableRobotError(AttributeError, ValueError):
+    """A robot was changed in place. Make a changed copy with ``robot.with_dh(...)`` or ``robot.replace(...)``."""
+
+
+def _fix_hint(robot_name, field):
+    if field in DH_COLUMNS:
+        return f"robot.with_dh({field}=...)"
+    if field in FIELDS:
+        return f"robot.replace({field}=...)"
+    return "robot.with_dh(...) or robot.replace(...)"
+
+
+class FrozenArray(np.ndarray):
+    """A read-only ndarray of a :class:`Robot`: writing into it raises :class:`ImmutableRobotError`,
+    naming the method that makes a changed robot. Arithmetic on it returns plain ndarrays."""
+
+    _robot = "robot"
+    _field = "array"
+
+    def _refuse(self, *args, **kwargs):
+        raise ImmutableRobotError(self._message())
+
+    def __setitem__(self, key, value):
+        example = None
+        if self._field in DH_COLUMNS and self.ndim == 1:
+            try:
+                edited = np.array(self)
+                edited[key] = value
+                example = edited.tolist()
+            except Exception:  # noqa: BLE001 (the example is a courtesy; the error is raised anyway)
+                pass
+        raise ImmutableRobotError(self._message(example))
+
+    def _message(self, example=None):
+        hint = _fix_hint(self._robot, self._field)
+        text = (f"{self._robot}: robot.{self._field} is read-only (a robot cannot change under FK, IK and its "
+                f"file); make a changed copy with {hint}")
+        if example is not None:
+            text += f", e.g. robot = robot.with_dh({self._field}={example})"
+        return text
+
+    __iadd__ = __isub__ = __imul__ = __itruediv__ = __ifloordiv__ = __ipow__ = __imod__ = _refuse
+    __imatmul__ = __iand__ = __ior__ = __ixor__ = __ilshift__ = __irshift__ = fill = sort = put = _refuse
+
+    def __array_wrap__(self, obj, context=None, return_scalar=False):
+        if return_scalar:
+            return obj[()]
+        return obj.view(np.ndarray) if type(obj) is not np.ndarray else obj
+
+    def copy(self, order="C"):
+        """A plain, writable copy."""
+        return np.array(self, order=order, copy=True, subok=False)
+
+    def astype(self, *args, **kwargs):
+        return np.asarray(self).astype(*args, **kwargs)
+
+    def __reduce__(self):  # unpickles as a plain read-only array
+        return (_read_only, (np.asarray(self),))
+
+
+def _read_only(arr):
+    arr = np.array(arr)
+    arr.flags.writeable = False
+    return arr
+
+
+def _frozen(values, robot, field):
+    arr = np.array(values, dtype=float if field != "is_prismatic" else bool).view(FrozenArray)
+    arr._robot, arr._field = robot, field
+    arr.flags.writeable = False
+    return arr
+
+
+class DHTable(NamedTuple):
+    """A robot's DH table as plain floats, for the scalar hot paths (FK of one q, IK).
+
+    ``a, alpha, d, theta`` in metres and radians (``theta`` of a revolute joint and ``d`` of a
+    prismatic one are the offsets of the joint variable); ``prismatic[i]`` is True for a
+    prismatic joint i.
+    """
+
+    convention: str
+    a: tuple
+    alpha: tuple
+    d: tuple
+    theta: tuple
+    prismatic: tuple
 
 
 def load_robot(name_or_path) -> "Robot":
@@ -69,34 +177,43 @@ class Robot:
     """
 
     def __init__(self, spec: dict, path=None):
-        self._spec = spec
-        self.path = Path(path) if path is not None else None
+        spec = copy.deepcopy(spec)  # the caller's dict cannot change the robot afterwards
         L = LENGTH_UNITS[spec["units"]["length"]]
         A = ANGLE_UNITS[spec["units"]["angle"]]
         rows = spec["joints"]
-        self.name = spec["name"]
-        self.source = spec["source"]
-        self.convention = spec["convention"]
-        self.n = len(rows)
-        self.joint_types = "".join("P" if r["type"] == "prismatic" else "R" for r in rows)
-        self.is_prismatic = np.array([t == "P" for t in self.joint_types])
-        self.a = np.array([r["a"] * L for r in rows], dtype=float)
-        self.alpha = np.array([r["alpha"] * A for r in rows], dtype=float)
-        self.d = np.array([r["d"] * L for r in rows], dtype=float)
-        self.theta = np.array([r["theta"] * A for r in rows], dtype=float)
-        self._scale = np.where(self.is_prismatic, L, A)
-        self.limits = np.array([r["limits"] for r in rows], dtype=float) * self._scale[:, None]
-        self.base = _transform_from_spec(spec["base"], L, A)
-        self.tool = _transform_from_spec(spec["tool"], L, A)
-        confs = spec.get("configurations") or {}
-        self.configurations = {k: np.array(v, dtype=float) * self._scale for k, v in confs.items()}
-        # plain-float copies for the scalar hot paths (FK of one q, IK)
-        self._a = self.a.tolist()
-        self._alpha = self.alpha.tolist()
-        self._d = self.d.tolist()
-        self._theta = self.theta.tolist()
-        self._prismatic = self.is_prismatic.tolist()
-        self._tool_or_none = None if np.array_equal(self.tool, np.eye(4)) else self.tool
+        name = spec["name"]
+        types = "".join("P" if r["type"] == "prismatic" else "R" for r in rows)
+        prismatic = [t == "P" for t in types]
+        scale = np.where(prismatic, L, A)
+        fields = {
+            "_spec": spec, "path": Path(path) if path is not None else None,
+            "name": name, "source": spec["source"], "convention": spec["convention"],
+            "n": len(rows), "joint_types": types, "_scale": scale,
+            "is_prismatic": _frozen(prismatic, name, "is_prismatic"),
+            "a": _frozen([r["a"] * L for r in rows], name, "a"),
+            "alpha": _frozen([r["alpha"] * A for r in rows], name, "alpha"),
+            "d": _frozen([r["d"] * L for r in rows], name, "d"),
+            "theta": _frozen([r["theta"] * A for r in rows], name, "theta"),
+            "limits": _frozen(np.array([r["limits"] for r in rows], dtype=float) * scale[:, None], name, "limits"),
+            "base": _frozen(_transform_from_spec(spec["base"], L, A), name, "base"),
+            "tool": _frozen(_transform_from_spec(spec["tool"], L, A), name, "tool"),
+            "configurations": MappingProxyType({k: _frozen(np.array(v, dtype=float) * scale, name, "configurations")
+                                                for k, v in (spec.get("configurations") or {}).items()}),
+        }
+        fields["table"] = DHTable(spec["convention"], *(tuple(fields[k].tolist()) for k in DH_COLUMNS),
+                                  tuple(prismatic))
+        fields["_tool_or_none"] = None if np.array_equal(fields["tool"], np.eye(4)) else fields["tool"]
+        self.__dict__.update(fields)
+
+    def __setattr__(self, field, value):
+        raise ImmutableRobotError(f"{self.name}: a robot is immutable, so robot.{field} cannot be set; make a "
+                                  f"changed copy with {_fix_hint(self.name, field)}")
+
+    def __delattr__(self, field):
+        raise ImmutableRobotError(f"{self.name}: a robot is immutable, so robot.{field} cannot be deleted")
+
+    def __reduce__(self):
+        return (Robot, (self._spec, self.path))
 
     # ------------------------------------------------------------------ building
     @classmethod
@@ -143,6 +260,42 @@ class Robot:
         if configurations:
             data["configurations"] = {k: np.asarray(v, dtype=float).tolist() for k, v in configurations.items()}
         return cls(parse_spec(data, where=name))
+
+    def with_dh(self, a=None, alpha=None, d=None, theta=None) -> "Robot":
+        """A new robot with some DH columns replaced (metres and radians); this one is unchanged.
+
+        Parameters
+        ----------
+        a, alpha, d, theta : array-like, shape (n,), optional
+            The new columns; a column left out keeps its values. For a revolute joint
+            ``theta`` is the offset of the joint variable, for a prismatic joint ``d`` is.
+
+        >>> arm = Robot.from_dh(a=[1, 1], alpha=[0, 0], d=[0, 0], theta=[0, 0], name="2R")
+        >>> arm.with_dh(a=[1, 0.5]).a.tolist(), arm.a.tolist()
+        ([1.0, 0.5], [1.0, 1.0])
+        """
+        return self.replace(a=a, alpha=alpha, d=d, theta=theta)
+
+    def replace(self, **fields) -> "Robot":
+        """A new robot with some fields replaced; this one is unchanged.
+
+        Fields (values in metres and radians, as the attributes): ``a, alpha, d, theta``
+        (shape (n,)), ``types`` (e.g. ``"RRP"``), ``convention``, ``limits`` (shape (n, 2)),
+        ``base, tool`` (shape (4, 4)), ``name``, ``source`` and ``configurations`` (a dict of
+        name -> shape (n,)). A field given as None keeps its value. The new robot keeps this
+        robot's file units, so ``save()`` writes a file like the one it came from.
+
+        >>> arm = Robot.from_dh(a=[1, 1], alpha=[0, 0], d=[0, 0], theta=[0, 0], name="2R")
+        >>> arm.replace(name="short 2R", limits=[[-1, 1], [-2, 2]]).limits.tolist()
+        [[-1.0, 1.0], [-2.0, 2.0]]
+        """
+        unknown = sorted(set(fields) - set(FIELDS))
+        if unknown:
+            raise TypeError(f"{self.name}: replace() has no field(s) {unknown}; the fields are {', '.join(FIELDS)}")
+        given = {k: v for k, v in fields.items() if v is not None}
+        if not given:
+            return self
+        return Robot(_replaced_spec(self, given))
 
     def save(self, path) -> Path:
         """Write the robot as a YAML robot file, in its own units. ``load_robot`` reads it back exactly."""
@@ -213,14 +366,12 @@ class Robot:
         """
         q = self.check_q(q, copy=False)  # read only
         if q.ndim == 2:
-            return dh.fk_batch(self.convention, self._a, self._alpha, self._d, self._theta,
-                               self._prismatic, self.base, self.tool, q)
+            return dh.fk_batch(*self.table, self.base, self.tool, q)
         return self._fk_one(q.tolist())
 
     def _fk_one(self, q):
         """FK of one joint vector given as a list of floats (no checks; the IK hot path)."""
-        return dh.fk_one(self.convention, self._a, self._alpha, self._d, self._theta, self._prismatic,
-                         self.base, self._tool_or_none, q)
+        return dh.fk_one(*self.table, self.base, self._tool_or_none, q)
 
     def frames(self, q, tool=False):
         """Every DH frame for one joint vector: shape (n + 1, 4, 4).
@@ -231,8 +382,7 @@ class Robot:
         q = self.check_q(q)
         if q.ndim != 1:
             raise ValueError(f"frames() takes one joint vector of shape ({self.n},), got {q.shape}")
-        F = dh.fk_chain(self.convention, self._a, self._alpha, self._d, self._theta,
-                        self._prismatic, self.base, self.tool, q.tolist())
+        F = dh.fk_chain(*self.table, self.base, self.tool, q.tolist())
         if tool:
             F = np.concatenate([F, (F[-1] @ self.tool)[None]], axis=0)
         return F
@@ -268,7 +418,11 @@ class Robot:
     # ---------------------------------------------------------------- IK hooks
     @cached_property
     def geometry(self):
-        """The closed-form class of this robot (cached); see :func:`dhlab.classify`."""
+        """The closed-form class of this robot (computed once); see :func:`dhlab.classify`.
+
+        It also holds what the IK pipeline precomputes for this robot, so nothing outside
+        the robot and its geometry is ever cached.
+        """
         from .ik import classify
 
         return classify(self)
@@ -290,3 +444,59 @@ class Robot:
         from .urdf import to_urdf
 
         return to_urdf(self, path, **kwargs)
+
+
+def _replaced_spec(robot, given):
+    """The spec of ``robot`` with the fields ``given`` (SI units) replaced, in the robot's file units."""
+    spec = robot.to_spec()
+    L = LENGTH_UNITS[spec["units"]["length"]]
+    A = ANGLE_UNITS[spec["units"]["angle"]]
+    n = robot.n
+    where = robot.name
+    for key in ("name", "source", "convention"):
+        if key in given:
+            spec[key] = given[key]
+    types = given.get("types", robot.joint_types)
+    if len(types) != n or set(types) - {"R", "P"}:
+        raise RobotFileError(f"{where}: types must be {n} letters R or P (one per joint), got {types!r}")
+    rows = spec["joints"]
+
+    def column(key):
+        vals = np.asarray(given[key], dtype=float).ravel()
+        if vals.shape != (n,):
+            raise RobotFileError(f"{where}: {key} must have {n} values, one per joint; got {vals.size}")
+        return vals.tolist()
+
+    for key, unit in (("a", L), ("alpha", A), ("d", L), ("theta", A)):
+        if key in given:
+            for row, v in zip(rows, column(key)):
+                row[key] = v / unit
+    new_scale = [L if t == "P" else A for t in types]
+    changed = [t != old for t, old in zip(types, robot.joint_types)]
+    if "limits" in given:
+        lim = np.asarray(given["limits"], dtype=float)
+        if lim.shape != (n, 2):
+            raise RobotFileError(f"{where}: limits must have shape ({n}, 2), [min, max] per joint; got {lim.shape}")
+    else:
+        for i, ch in enumerate(changed):
+            if ch and types[i] == "P":
+                raise RobotFileError(f"{where}: joint {i + 1} becomes prismatic; give its limits in metres too: "
+                                     f"robot.replace(types={types!r}, limits=[[min, max], ...])")
+        lim = robot.limits
+    for i, (row, t) in enumerate(zip(rows, types)):
+        row["type"] = "prismatic" if t == "P" else "revolute"
+        if "limits" in given or changed[i]:
+            row["limits"] = ([-180.0, 180.0] if A != 1.0 else [-math.pi, math.pi]) if changed[i] and "limits" \
+                not in given else [float(v) / new_scale[i] for v in lim[i]]
+    for key in ("base", "tool"):
+        if key in given:
+            T = np.array(given[key], dtype=float)
+            if T.shape != (4, 4):
+                raise RobotFileError(f"{where}: {key} must be a 4x4 transform, got shape {T.shape}")
+            T[:3, 3] /= L
+            spec[key] = {"matrix": T.tolist()}
+    if "configurations" in given or any(changed):
+        confs = given.get("configurations", robot.configurations)
+        spec["configurations"] = {str(k): (np.asarray(v, dtype=float) / new_scale).tolist()
+                                  for k, v in confs.items()} or None
+    return parse_spec(spec, where=where)

@@ -1,6 +1,9 @@
 """Robot files: one YAML file per robot, validated field by field.
 
-Format (``robots/*.yaml``)::
+The robots that ship with dhlab live inside the package, in ``dhlab/robots/*.yaml``, and
+are found with :mod:`importlib.resources`, so a wheel installed anywhere loads them.
+
+Format::
 
     name: Puma 560
     convention: standard          # standard (Spong, Siciliano, Corke) or modified (Craig)
@@ -22,11 +25,14 @@ from __future__ import annotations
 
 import math
 import os
+from importlib.resources import files
 from pathlib import Path
 
-__all__ = ["RobotFileError", "parse_spec", "read_spec", "write_spec", "ROBOTS_DIR", "find_robot_file"]
+__all__ = ["RobotFileError", "parse_spec", "read_spec", "write_spec", "ROBOTS_DIR", "find_robot_file",
+           "robot_names"]
 
-ROBOTS_DIR = Path(__file__).resolve().parent.parent / "robots"
+#: The folder of the robot files shipped inside the package (``dhlab/robots``).
+ROBOTS_DIR = Path(str(files("dhlab") / "robots"))
 
 LENGTH_UNITS = {"m": 1.0, "mm": 1e-3}
 ANGLE_UNITS = {"deg": math.pi / 180.0, "rad": 1.0}
@@ -39,8 +45,18 @@ class RobotFileError(ValueError):
     """A robot description is malformed. The message names the file, the field and the fix."""
 
 
+def robot_names() -> list[str]:
+    """The names of the robots shipped with dhlab (the files in ``dhlab/robots/``).
+
+    >>> "puma560" in robot_names()
+    True
+    """
+    return sorted(f.name.rsplit(".", 1)[0] for f in (files("dhlab") / "robots").iterdir()
+                  if f.name.endswith((".yaml", ".yml")))
+
+
 def find_robot_file(name_or_path) -> Path:
-    """``"puma560"`` -> ``robots/puma560.yaml``; an existing path is returned as it is."""
+    """``"puma560"`` -> ``dhlab/robots/puma560.yaml``; an existing path is returned as it is."""
     p = Path(name_or_path)
     if p.suffix in (".yaml", ".yml") or os.sep in str(name_or_path) or p.exists():
         if not p.exists():
@@ -49,8 +65,9 @@ def find_robot_file(name_or_path) -> Path:
     for cand in (ROBOTS_DIR / f"{name_or_path}.yaml", ROBOTS_DIR / f"{name_or_path}.yml"):
         if cand.exists():
             return cand
-    known = ", ".join(sorted(f.stem for f in ROBOTS_DIR.glob("*.yaml")))
-    raise FileNotFoundError(f"no robot named {name_or_path!r} in {ROBOTS_DIR}; known robots: {known}")
+    raise FileNotFoundError(f"no robot named {name_or_path!r} among the robots shipped with dhlab "
+                            f"({', '.join(robot_names())}); give the path of a robot file instead, "
+                            f"e.g. ./{name_or_path}.yaml")
 
 
 def read_spec(path) -> dict:

@@ -42,6 +42,49 @@ PROFILES = ("quintic", "cubic", "trapezoid")
 
 
 # ----------------------------------------------------------------- the object
+#: SI unit suffixes of the CSV columns: joint quantities (revolute, prismatic) and the pose.
+JOINT_UNITS = {"q": ("rad", "m"), "qd": ("rad_s", "m_s"), "qdd": ("rad_s2", "m_s2")}
+POSE_UNITS = {"t": "s", "x": "m", "y": "m", "z": "m", "roll": "rad", "pitch": "rad", "yaw": "rad"}
+
+
+def _split_unit(column):
+    """``"qd3_m_s"`` -> ``("qd3", "m_s")``; ``"q1"`` (an older header) -> ``("q1", None)``."""
+    name, _, unit = column.strip().partition("_")
+    return name, unit or None
+
+
+def _joint_types_from_units(path, names, units, n):
+    """Check every unit of a CSV header; the joint types they imply ("RRP"), or None without units."""
+    types = [None] * n
+    for name, unit in zip(names, units):
+        if unit is None:
+            continue
+        kind = name.rstrip("0123456789")
+        if kind not in JOINT_UNITS:
+            if unit != POSE_UNITS[name]:
+                raise ValueError(f"{path}: column {name}_{unit}: {name} is in {POSE_UNITS[name]}, "
+                                 f"write {name}_{POSE_UNITS[name]}")
+            continue
+        i = int(name[len(kind):]) - 1
+        rev, pri = JOINT_UNITS[kind]
+        if unit not in (rev, pri):
+            raise ValueError(f"{path}: column {name}_{unit}: the unit of {name} is {rev} (revolute joint) "
+                             f"or {pri} (prismatic joint)")
+        t = "P" if unit == pri else "R"
+        if types[i] not in (None, t):
+            raise ValueError(f"{path}: the columns of joint {i + 1} disagree on its type (revolute "
+                             f"{'/'.join(JOINT_UNITS[k][0] for k in JOINT_UNITS)} or prismatic "
+                             f"{'/'.join(JOINT_UNITS[k][1] for k in JOINT_UNITS)})")
+        types[i] = t
+    if all(t is None for t in types):
+        return None
+    if any(t is None for t in types):
+        missing = [f"q{i + 1}" for i, t in enumerate(types) if t is None]
+        raise ValueError(f"{path}: some joint columns have units and {', '.join(missing)} have none; "
+                         "give every joint column its unit or none")
+    return "".join(types)
+
+
 class Trajectory:
     """Samples of a motion: ``t`` (N,), ``q, qd, qdd`` (N, n) and end-effector ``poses`` (N, 4, 4).
 
@@ -49,7 +92,7 @@ class Trajectory:
     rebuilds them from its x, y, z, roll, pitch, yaw columns.
     """
 
-    def __init__(self, t, q, qd, qdd, poses=None, robot=None, xyz_rpy=None):
+    def __init__(self, t, q, qd, qdd, poses=None, robot=None, xyz_rpy=None, joint_types=None):
         self.t = np.asarray(t, dtype=float)
         self.q = np.atleast_2d(np.asarray(q, dtype=float))
         self.qd = np.atleast_2d(np.asarray(qd, dtype=float))
@@ -59,6 +102,8 @@ class Trajectory:
             if getattr(self, name).shape[0] != N:
                 raise ValueError(f"{name} has {getattr(self, name).shape[0]} rows for {N} times")
         self.robot = robot
+        #: "R"/"P" per joint (from the robot, or given), for the units of the CSV header; None if unknown
+        self.joint_types = robot.joint_types if robot is not None else joint_types
         if poses is None and robot is not None:
             poses = robot.fk(self.q)
         self._poses = None if poses is None else np.asarray(poses, dtype=float)
@@ -114,36 +159,70 @@ class Trajectory:
         data = np.concatenate([self.t[:, None], self.q, self.qd, self.qdd, self.xyz_rpy], axis=1)
         return pd.DataFrame(data, columns=self.columns())
 
+    def csv_columns(self):
+        """The CSV header: :meth:`columns` with each SI unit appended, e.g. ``t_s, q1_rad, q3_m,
+        qd1_rad_s, qdd3_m_s2, x_m, roll_rad``.
+
+        The joint units come from the robot (or from the CSV the trajectory was read from);
+        without either, the joint columns carry no unit (``q1``).
+
+        >>> Trajectory([0.0], [[0.0, 0.1]], [[0, 0]], [[0, 0]], joint_types="RP").csv_columns()[:7]
+        ['t_s', 'q1_rad', 'q2_m', 'qd1_rad_s', 'qd2_m_s', 'qdd1_rad_s2', 'qdd2_m_s2']
+        """
+        types = self.joint_types
+        out = []
+        for name in self.columns():
+            kind = name.rstrip("0123456789")
+            if kind in JOINT_UNITS:
+                unit = None if types is None else JOINT_UNITS[kind][types[int(name[len(kind):]) - 1] == "P"]
+            else:
+                unit = POSE_UNITS[name]
+            out.append(name if unit is None else f"{name}_{unit}")
+        return out
+
     def to_csv(self, path):
-        """Write :meth:`to_dataframe` as CSV with 17 significant digits (bit-exact round trip)."""
+        """Write :meth:`to_dataframe` as CSV with 17 significant digits (bit-exact round trip),
+        with the units in the header (:meth:`csv_columns`)."""
         from .urdf import write_atomic
 
-        text = self.to_dataframe().to_csv(index=False, float_format="%.17g", lineterminator="\n")
+        df = self.to_dataframe()
+        df.columns = self.csv_columns()
+        text = df.to_csv(index=False, float_format="%.17g", lineterminator="\n")
         return write_atomic(path, text)
 
     @classmethod
     def from_csv(cls, path, robot=None):
         """Read a trajectory written by :meth:`to_csv` (values exactly as written).
 
-        ``robot``, if given, is attached, and its joint count must match.
+        Reads headers with units (``t_s, q1_rad, ...``) and the older ones without (``t, q1, ...``).
+        ``robot``, if given, is attached; its joint count, and its joint types where the header
+        has units, must match.
         """
         import pandas as pd
 
         df = pd.read_csv(path)  # pandas parses floats with correct rounding (bit-exact with %.17g)
-        cols = list(df.columns)
-        nq = sum(1 for c in cols if c.startswith("q") and c[1:].isdigit())
+        names, units = zip(*(_split_unit(str(c)) for c in df.columns)) if len(df.columns) else ((), ())
+        names = list(names)
+        nq = sum(1 for c in names if c.startswith("q") and c[1:].isdigit())
         expected = cls.columns_for(nq)
-        if cols != expected:
-            missing = [c for c in expected if c not in cols]
+        if names != expected:
+            missing = [c for c in expected if c not in names]
             raise ValueError(f"{path}: not a dhlab trajectory CSV; expected columns "
-                             f"{', '.join(expected)}" + (f" (missing {', '.join(missing)})" if missing else ""))
+                             f"{', '.join(expected)}, each optionally with its unit (t_s, q1_rad, ...)"
+                             + (f" (missing {', '.join(missing)})" if missing else ""))
+        joint_types = _joint_types_from_units(path, names, units, nq)
         if robot is not None and robot.n != nq:
             raise ValueError(f"{path} has {nq} joints (q1..q{nq}) but {robot.name} has {robot.n}")
+        if robot is not None and joint_types is not None and joint_types != robot.joint_types:
+            raise ValueError(f"{path}: the units of its joint columns say joint types {joint_types}, "
+                             f"but {robot.name} has {robot.joint_types}")
         A = df.to_numpy(dtype=float)
         n = nq
         traj = cls(A[:, 0], A[:, 1:1 + n], A[:, 1 + n:1 + 2 * n], A[:, 1 + 2 * n:1 + 3 * n],
-                   xyz_rpy=A[:, 1 + 3 * n:])
+                   xyz_rpy=A[:, 1 + 3 * n:], joint_types=joint_types)
         traj.robot = robot
+        if robot is not None:
+            traj.joint_types = robot.joint_types
         if np.all(np.isnan(traj._xyz_rpy)):
             traj._xyz_rpy = None
             if robot is not None:

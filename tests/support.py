@@ -5,8 +5,10 @@ from pathlib import Path
 
 import numpy as np
 
+from dhlab.robot_file import robot_names
+
 ROOT = Path(__file__).resolve().parent.parent
-ROBOT_NAMES = sorted(p.stem for p in (ROOT / "robots").glob("*.yaml"))
+ROBOT_NAMES = robot_names()  # the robots shipped in dhlab/robots/ (never a student's own file)
 
 
 def random_q(robot, rng, size=None):

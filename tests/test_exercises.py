@@ -12,6 +12,7 @@ from dhlab.grading import EXERCISES, grade_path
 from dhlab.grading._exercise import compare_solution_set
 from dhlab.grading.exercises import ex04_planar_2r, ex05_scara, ex06_elbow_3r, ex07_spherical_wrist, ex08_quintic
 from dhlab.robot import load_robot
+from dhlab.robot_file import robot_names
 
 ROOT = Path(__file__).resolve().parents[1]
 EXERCISE_DIR = ROOT / "exercises"
@@ -177,7 +178,7 @@ def test_classify_reference_uses_dhlab_names_and_agrees_with_dhlab_classify_on_e
 
     from dhlab.ik.classify import SOLVERS
 
-    assert set(ROBOTS) == {p.stem for p in (ROOT / "robots").glob("*.yaml")}
+    assert set(ROBOTS) == set(robot_names())
     modules = [importlib.import_module(f"dhlab.ik.{name}") for name in SOLVERS]
     dhlab_names = {m.NAME for mod in modules for m in getattr(mod, "VARIANTS", (mod,))}
     assert set(LABELS) == dhlab_names | {"none"}

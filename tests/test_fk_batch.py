@@ -24,14 +24,12 @@ def _random_transform(rng):
 
 
 def _batch(robot, Q, base=None, tool=None, chunk=CHUNK):
-    return dh.fk_batch(robot.convention, robot._a, robot._alpha, robot._d, robot._theta,
-                       robot._prismatic, robot.base if base is None else base,
+    return dh.fk_batch(*robot.table, robot.base if base is None else base,
                        robot.tool if tool is None else tool, Q, chunk=chunk)
 
 
 def _one(robot, q, base, tool):
-    frames = dh.fk_chain(robot.convention, robot._a, robot._alpha, robot._d, robot._theta,
-                         robot._prismatic, base, tool, q.tolist())
+    frames = dh.fk_chain(*robot.table, base, tool, q.tolist())
     return frames[-1] @ tool
 
 

@@ -13,8 +13,6 @@ from pathlib import Path
 
 import numpy as np
 
-from ..robot_file import ROBOTS_DIR
-
 __all__ = ["register"]
 
 DEG = 180.0 / math.pi
@@ -32,7 +30,9 @@ def register(subparsers):
     p.add_argument("--rad", action="store_true", help="revolute joint values are in radians")
     p.set_defaults(func=cmd_fk)
 
-    p = subparsers.add_parser("new", help="write a new robot file by answering questions")
+    p = subparsers.add_parser("new", help="write a new robot file by answering questions",
+                              description="Write a new robot file by answering questions. The file goes "
+                                          "to the current folder unless you name another path.")
     p.set_defaults(func=cmd_new)
 
 
@@ -199,8 +199,9 @@ def _yes(text):
 
 
 def _file_name(name):
+    """The default file of a new robot: ``<name>.yaml`` in the current folder (never inside dhlab)."""
     stem = "".join(c if c.isalnum() else "_" for c in name.lower()).strip("_") or "robot"
-    return ROBOTS_DIR / f"{stem}.yaml"
+    return Path(f"{stem}.yaml")
 
 
 def cmd_new(args):
@@ -248,6 +249,7 @@ def _new_dialogue():
         path = path.with_suffix(".yaml")
     path.parent.mkdir(parents=True, exist_ok=True)
     robot.save(path)
-    print(f"wrote {path}: {robot.n} joints {robot.joint_types}, {convention} DH. "
-          f"Try: dhlab show {path}")
+    shown = path if path.is_absolute() or path.parent != Path() else Path(".", path)
+    print(f"wrote {path.resolve()}: {robot.n} joints {robot.joint_types}, {convention} DH. "
+          f"Try: dhlab show {shown}  (or dhlab.load_robot({str(shown)!r}) in Python)")
     return 0

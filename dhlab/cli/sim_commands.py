@@ -8,7 +8,7 @@ import sys
 def register(subparsers):
     p = subparsers.add_parser("urdf", help="write the URDF of a robot",
                               description="Write the URDF of a robot (link frame_i = DH frame i).")
-    p.add_argument("robot", metavar="ROBOT", help="robot name (robots/NAME.yaml) or path to a robot file")
+    p.add_argument("robot", metavar="ROBOT", help="robot name (e.g. puma560) or path to a YAML robot file")
     p.add_argument("-o", "--output", metavar="FILE", help="where to write it (default: print it)")
     p.set_defaults(func=urdf)
 
@@ -16,7 +16,7 @@ def register(subparsers):
                               description="Play a trajectory CSV (from `dhlab traj` or `dhlab line`) in "
                                           "PyBullet; print the largest kinematic error (after reset) and "
                                           "tracking error (under position control).")
-    p.add_argument("robot", metavar="ROBOT")
+    p.add_argument("robot", metavar="ROBOT", help="robot name (e.g. puma560) or path to a YAML robot file")
     p.add_argument("--csv", required=True, metavar="TRAJ.csv", help="the trajectory to play")
     p.add_argument("--gui", action="store_true", help="also show it in PyBullet's GUI, in real time")
     p.add_argument("--report", metavar="REPORT.csv", help="write the per-sample errors as CSV")
@@ -45,8 +45,12 @@ def simulate(args):
     N = len(traj)
     every = max(1, N // 10)
 
+    from . import show_progress
+
+    shown = show_progress(args)
+
     def progress(k, total):
-        if total >= 200 and (k % every == 0 or k == total):
+        if shown and total >= 200 and (k % every == 0 or k == total):
             print(f"  {k}/{total} samples ({100 * k // total}%)", file=sys.stderr, flush=True)
 
     with Simulation(robot) as sim:

@@ -9,12 +9,13 @@
 
 One module per geometry (``planar``, ``prismatic``, ``scara``, ``spherical_arm``,
 ``elbow``, ``elbow_wrist``, ``stanford``, ``ur``, ``single``), registered in
-:mod:`dhlab.ik.classify`.
+:mod:`dhlab.ik.classify`. The steps every class shares (offsets, wrap, limits, duplicates,
+ordering) are in :mod:`dhlab.ik.pipeline`; its :func:`solve` is ``dhlab.ik.solve``.
 """
 
 from .classify import Geometry, classify
 from .solutions import IKBatch, IKSolution, IKSolutions, NoClosedForm
-from .solve import solve, solve_batch
+from .pipeline import solve, solve_batch
 
 __all__ = ["classify", "Geometry", "solve", "solve_batch", "IKSolution", "IKSolutions", "IKBatch",
            "NoClosedForm"]

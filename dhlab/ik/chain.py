@@ -91,7 +91,7 @@ def normalise(robot):
     import numpy as np
 
     std = robot.to_standard()
-    a, alpha, d, theta = list(std._a), list(std._alpha), list(std._d), list(std._theta)
+    a, alpha, d, theta = (list(col) for col in std.table[1:5])
     tool = std.tool
     R, p = tool[:3, :3], tool[:3, 3]
     last_is_bare = a[-1] == 0.0 and alpha[-1] == 0.0

@@ -18,6 +18,7 @@ one module and one line here.
 from __future__ import annotations
 
 import importlib
+from functools import cached_property
 
 import numpy as np
 
@@ -68,9 +69,15 @@ class Geometry:
         For every class tried whose n and joint types fit: the rules that failed.
     controls : str
         Which part of the target the class controls.
+    limits : tuple of (lo, hi)
+        The robot's joint limits (radians and metres), for the IK pipeline's step 3.
+
+    A geometry does not change once made: what the IK pipeline precomputes for the robot
+    (``joint_table``, ``fast_path``) is computed on first use by the geometry itself.
     """
 
-    def __init__(self, name, reasons, failed, module=None, chain=None, consts=None, base=None, tool=None):
+    def __init__(self, name, reasons, failed, module=None, chain=None, consts=None, base=None, tool=None,
+                 limits=()):
         self.name = name
         self.reasons = reasons
         self.failed = failed
@@ -83,7 +90,22 @@ class Geometry:
         self.tool = tool
         self.base_inv = None if np.array_equal(base, np.eye(4)) else inv_transform(base)
         self.tool_inv = None if np.array_equal(tool, np.eye(4)) else inv_transform(tool)
-        self.offsets = [d if t == "P" else th for t, d, th in zip(chain.types, chain.d, chain.theta)]
+        self.offsets = tuple(d if t == "P" else th for t, d, th in zip(chain.types, chain.d, chain.theta))
+        self.limits = tuple((float(lo), float(hi)) for lo, hi in limits)
+
+    @cached_property
+    def joint_table(self):
+        """The constants of step 3 of the IK pipeline (:class:`dhlab.ik.pipeline.JointTable`)."""
+        from .pipeline import JointTable
+
+        return JointTable(self.offsets, [t == "P" for t in self.chain.types], self.limits)
+
+    @cached_property
+    def fast_path(self):
+        """The IK pipeline's fast path for this class (:func:`dhlab.ik.pipeline.fast_path`), or False."""
+        from .pipeline import fast_path
+
+        return fast_path(self)
 
     def __repr__(self):
         why = "\n".join(f"  - {r}" for r in self.reasons)
@@ -123,7 +145,7 @@ def classify(robot) -> Geometry:
     for mod in _modules():
         ok, reasons = mod.recognise(chain)
         if ok:
-            return Geometry(mod.NAME, reasons, failed, mod, chain, mod.prepare(chain), base, tool)
+            return Geometry(mod.NAME, reasons, failed, mod, chain, mod.prepare(chain), base, tool, robot.limits)
         if reasons and not _only_wrong_types(reasons):
             failed[mod.NAME] = reasons
     if failed:
@@ -131,7 +153,7 @@ def classify(robot) -> Geometry:
     else:
         reasons = [f"no closed-form class in dhlab has {chain.n} joints of types {chain.types}"]
     reasons += _pieper_note(chain)
-    return Geometry("none", reasons, failed, None, chain, None, base, tool)
+    return Geometry("none", reasons, failed, None, chain, None, base, tool, robot.limits)
 
 
 def _pieper_note(chain):

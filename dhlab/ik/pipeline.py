@@ -38,8 +38,9 @@ def _geometry(robot):
     return geo
 
 
-class _JointTable:
-    """Per-robot constants of step 3 as plain floats (built once, cached on the robot).
+class JointTable:
+    """Per-robot constants of step 3 as plain floats (built once, held by the robot's
+    :class:`~dhlab.ik.classify.Geometry` as ``geometry.joint_table``).
 
     ``plain``: all joints revolute with zero offsets, so step 3 is just the wrap
     :math:`q_i = \\operatorname{remainder}(\\theta_i, 2\\pi)`. ``shifts[i]``: a ±2 pi shift can
@@ -71,15 +72,6 @@ class _JointTable:
                              if not (lo <= -math.pi and hi >= math.pi))
 
 
-def _joint_table(robot):
-    """The :class:`_JointTable` of a robot, cached on it."""
-    tab = robot.__dict__.get("_ik_joint_table")
-    if tab is None:
-        tab = _JointTable(robot.geometry.offsets, robot._prismatic, robot.limits.tolist())
-        robot.__dict__["_ik_joint_table"] = tab
-    return tab
-
-
 def _to_q(values, table, limits, near):
     """Joint values -> q (a list), or (None, index of the first joint out of limits)."""
     if table.plain:  # q_i = remainder(theta_i, 2 pi): all revolute, no offsets; = theta_i for |theta_i| <= pi
@@ -89,7 +81,7 @@ def _to_q(values, table, limits, near):
     if near is None:
         if not limits:
             return q, -1
-        if not table.any_shift:  # compare only (see _JointTable): the first joint outside lo - 1e-12, hi + 1e-12
+        if not table.any_shift:  # compare only (see JointTable): the first joint outside lo - 1e-12, hi + 1e-12
             bad = list(map(or_, map(lt, q, table.lo_tol), map(gt, q, table.hi_tol)))
             return (None, bad.index(True)) if True in bad else (q, -1)
         if all(map(le, table.lo, q)) and all(map(le, q, table.hi)):
@@ -159,14 +151,15 @@ def _fast_pose(target):
     return target if target.dtype == np.float64 else target.astype(float)
 
 
-class _FastPath:
-    """What the fast path of :func:`solve` needs, cached on the robot (built once).
+class FastPath:
+    """What the fast path of :func:`solve` needs (built once, held by the robot's
+    :class:`~dhlab.ik.classify.Geometry` as ``geometry.fast_path``).
 
     It applies to a robot whose class solver takes the target's rows and wraps the angles
     itself (``solve_rows(consts, rows, wrap=True)``, see
     :func:`dhlab.ik.elbow_wrist.solve_rows`), with no base or tool transform, and whose step 3
     is that plain wrap :math:`q_i = \\operatorname{remainder}(\\theta_i, 2\\pi)` followed by a
-    comparison with the limits (see :class:`_JointTable`), for a float64 (4, 4) target with
+    comparison with the limits (see :class:`JointTable`), for a float64 (4, 4) target with
     ``limits=True`` and no ``near``.
     """
 
@@ -179,21 +172,16 @@ class _FastPath:
         self.checked = table.checked
 
 
-def _fast_path(robot):
-    """The :class:`_FastPath` of a robot, or False when it does not apply (cached on the robot)."""
-    fast = robot.__dict__.get("_ik_fast_path")
-    if fast is None:
-        geo = robot.geometry
-        table = _joint_table(robot)
-        usable = (geo.name != "none" and geo.module is not None and hasattr(geo.module, "solve_rows")
-                  and geo.base_inv is None and geo.tool_inv is None and table.plain and not table.any_shift)
-        fast = _FastPath(geo, table) if usable else False
-        robot.__dict__["_ik_fast_path"] = fast
-    return fast
+def fast_path(geo):
+    """The :class:`FastPath` of a geometry, or False when it does not apply."""
+    table = geo.joint_table
+    usable = (geo.name != "none" and geo.module is not None and hasattr(geo.module, "solve_rows")
+              and geo.base_inv is None and geo.tool_inv is None and table.plain and not table.any_shift)
+    return FastPath(geo, table) if usable else False
 
 
 def _solve_fast(robot, fast, target, rows):
-    """:func:`solve` for the common case (see :class:`_FastPath`): steps 2-4 with
+    """:func:`solve` for the common case (see :class:`FastPath`): steps 2-4 with
     :math:`q_i = \\operatorname{remainder}(\\theta_i, 2\\pi)` (done by the solver) and
     :math:`lo_i - 10^{-12} \\le q_i \\le hi_i + 10^{-12}` for the joints whose limits do not
     hold all of [-pi, pi] (the others always pass). The same results as the general path."""
@@ -249,15 +237,13 @@ def solve(robot, target=None, *, position=None, orientation=None, rpy=None, zyz=
     >>> sorted(s.branch["elbow"] for s in sols)
     ['down', 'up']
     """
+    geo = robot.geometry
     if position is None and near is None and limits is True:
-        fast = robot.__dict__.get("_ik_fast_path")
-        if fast is None:
-            fast = _fast_path(robot)
+        fast = geo.fast_path
         if fast and type(target) is np.ndarray and target.dtype == np.float64:
             rows = _fast_rows(target)
             if rows is not None:
                 return _solve_fast(robot, fast, target, rows)
-    geo = robot.__dict__.get("geometry") or _geometry(robot)
     if geo.module is None:
         _geometry(robot)
     T = _fast_pose(target) if position is None else None
@@ -277,7 +263,7 @@ def solve(robot, target=None, *, position=None, orientation=None, rpy=None, zyz=
                              "position depends on the orientation; give a full 4x4 target pose")
         Tc = Tc @ geo.tool_inv
     candidates, reason = geo.module.solve(geo.consts, Tc)
-    table = robot.__dict__.get("_ik_joint_table") or _joint_table(robot)
+    table = geo.joint_table
     rows, out_of_limits = [], []
     check_dups = False
     compare_only = table.plain and not table.any_shift and limits and near is None
@@ -360,7 +346,7 @@ def solve_batch(robot, T, *, limits=True):
     T = np.asarray(T, dtype=float)
     if T.ndim != 3 or T.shape[1:] != (4, 4):
         raise ValueError(f"ik_batch takes targets of shape (N, 4, 4), got {T.shape}")
-    table = robot.__dict__.get("_ik_joint_table") or _joint_table(robot)
+    table = geo.joint_table
     N = T.shape[0]
     q = valid = branches = None
     for start in range(0, max(N, 1), BLOCK):
@@ -402,7 +388,7 @@ def _to_q_batch(q, valid, table, limits):
     if limits:
         for j, (rev_j, shifts, lo, hi) in enumerate(zip(table.rev, table.shifts, table.lo, table.hi)):
             qj = qs[:, j]
-            if shifts:  # a 2 pi shift may bring it inside (see _JointTable)
+            if shifts:  # a 2 pi shift may bring it inside (see JointTable)
                 qj[...] = np.where(qj < lo, qj + TWO_PI * np.ceil((lo - qj) / TWO_PI - 1e-12), qj)
                 qj[...] = np.where(qj > hi, qj - TWO_PI * np.ceil((qj - hi) / TWO_PI - 1e-12), qj)
             vs &= qj >= lo - 1e-12
