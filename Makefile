@@ -1,26 +1,35 @@
 # dhlab: two commands do everything on a fresh machine.
-#   make lab   - create/reuse .venv, open the course in JupyterLab
-#   make test  - create/reuse .venv, run the whole test suite (tests, notebooks, exercises)
-# The environment is rebuilt only when pyproject.toml changes (a stamp file).
+#   make lab   - create/reuse .venv with the runtime + JupyterLab only, open the course
+#   make test  - the same .venv plus the `dev` extra (pytest, nbval, hypothesis, playwright),
+#                then the whole test suite (tests, notebooks, exercises)
+# Each layer is installed once and redone when pyproject.toml changes (one stamp file each).
 
 SHELL := /bin/bash
 .SHELLFLAGS := -o pipefail -c
 PYTHON ?= python3.11
 VENV   := .venv
 BIN    := $(VENV)/bin
-STAMP  := $(VENV)/.installed
+LAB_STAMP := $(VENV)/.installed-lab
+# (the name that `make .venv/.installed` has always used: the full dev environment)
+DEV_STAMP := $(VENV)/.installed
 ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
 
 .PHONY: lab test bench notebooks browser-deps clean-venv
 
-$(STAMP): pyproject.toml
+# The runtime and JupyterLab: what a student following the course needs.
+$(LAB_STAMP): pyproject.toml
 	@command -v $(PYTHON) >/dev/null || { echo "dhlab needs $(PYTHON) (PyBullet has wheels up to CPython 3.11). Install Python 3.11, or use conda: conda env create -f environment.yml"; exit 1; }
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --upgrade pip 2>&1 | { grep -v 'is ignored: it is neither' || true; }
-	$(BIN)/python -m pip install --quiet -e '.[dev]' 2>&1 | { grep -v 'is ignored: it is neither' || true; }
-	@touch $(STAMP)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e .
+	@touch $(LAB_STAMP)
 
-lab: $(STAMP)
+# The test tools on top (the `dev` extra), in the same venv.
+$(DEV_STAMP): $(LAB_STAMP) pyproject.toml
+	$(BIN)/python -m pip install --quiet -e '.[dev]'
+	@touch $(DEV_STAMP)
+
+lab: $(LAB_STAMP)
 	$(BIN)/jupyter lab $(ROOT_FLAG) --LabApp.default_url=/lab/tree/notebooks/00_start_here.ipynb
 
 # Chromium (Debian's package) drives the browser tests; install it when it is missing.
@@ -31,14 +40,15 @@ browser-deps:
 	    || (sudo -n apt-get update -qq && sudo -n DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null) ) \
 	  || echo "!!!!! WARNING: could not install chromium; the browser tests in tests/browser will be SKIPPED !!!!!"; }
 
-test: $(STAMP) browser-deps
-	MPLBACKEND=Agg $(BIN)/python -m pytest -q --doctest-modules dhlab tests $(wildcard notebooks/*.ipynb) --nbval-lax
+# --hypothesis-profile=ci: derandomized property tests (registered in tests/conftest.py).
+test: $(DEV_STAMP) browser-deps
+	MPLBACKEND=Agg $(BIN)/python -m pytest -q --hypothesis-profile=ci --doctest-modules dhlab tests $(wildcard notebooks/*.ipynb) --nbval-lax
 
-bench: $(STAMP)
+bench: $(LAB_STAMP)
 	@for b in benchmarks/bench_*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done
 
 # Re-execute every notebook and save its outputs in place.
-notebooks: $(STAMP)
+notebooks: $(LAB_STAMP)
 	MPLBACKEND=Agg $(BIN)/jupyter nbconvert --to notebook --execute --inplace --ExecutePreprocessor.timeout=300 notebooks/*.ipynb
 
 clean-venv:
