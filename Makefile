@@ -12,6 +12,8 @@ BIN    := $(VENV)/bin
 LAB_STAMP := $(VENV)/.installed-lab
 # (the name that `make .venv/.installed` has always used: the full dev environment)
 DEV_STAMP := $(VENV)/.installed
+# pip's notes about find-links folders of this machine's pip.conf that do not exist
+PIP_QUIET := { grep -v 'is ignored: it is neither' || true; }
 ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
 
 .PHONY: lab test bench notebooks browser-deps clean-venv
@@ -20,13 +22,13 @@ ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
 $(LAB_STAMP): pyproject.toml
 	@command -v $(PYTHON) >/dev/null || { echo "dhlab needs $(PYTHON) (PyBullet has wheels up to CPython 3.11). Install Python 3.11, or use conda: conda env create -f environment.yml"; exit 1; }
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e .
+	$(BIN)/python -m pip install --quiet --upgrade pip 2>&1 | $(PIP_QUIET)
+	$(BIN)/python -m pip install --quiet -e . 2>&1 | $(PIP_QUIET)
 	@touch $(LAB_STAMP)
 
 # The test tools on top (the `dev` extra), in the same venv.
 $(DEV_STAMP): $(LAB_STAMP) pyproject.toml
-	$(BIN)/python -m pip install --quiet -e '.[dev]'
+	$(BIN)/python -m pip install --quiet -e '.[dev]' 2>&1 | $(PIP_QUIET)
 	@touch $(DEV_STAMP)
 
 lab: $(LAB_STAMP)

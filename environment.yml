@@ -1,5 +1,7 @@
-# conda / mamba / Binder environment for dhlab. Keep in step with pyproject.toml
-# (tests/test_packaging.py checks that both name the same packages).
+# conda / mamba / Binder environment for dhlab: the runtime and JupyterLab only, like
+# `make lab`. Keep in step with pyproject.toml's dependencies (tests/test_packaging.py checks
+# that both name the same packages with the same lower bounds). To run the tests as well:
+#   pip install -e '.[dev]'
 name: dhlab
 channels:
   - conda-forge
@@ -15,9 +17,5 @@ dependencies:
   - meshcat-python>=0.3.2
   - pyyaml>=6.0
   - jupyterlab>=4.0
-  - pytest>=8.0
-  - nbval>=0.11
-  - hypothesis>=6.90
-  - playwright>=1.40
   - pip:
       - -e .
