@@ -51,7 +51,9 @@ class ImmutableRobotError(AttributeError, ValueError):
     """A robot was changed in place. Make a changed copy with ``robot.with_dh(...)`` or ``robot.replace(...)``."""
 
 
-def _fix_hint(robot_name, field):
+def _fix_hint(field):
+    """The call that makes a robot with ``field`` changed, for the error messages."""
+    field = {"is_prismatic": "types", "joint_types": "types"}.get(field, field)
     if field in DH_COLUMNS:
         return f"robot.with_dh({field}=...)"
     if field in FIELDS:
@@ -81,7 +83,7 @@ class FrozenArray(np.ndarray):
         raise ImmutableRobotError(self._message(example))
 
     def _message(self, example=None):
-        hint = _fix_hint(self._robot, self._field)
+        hint = _fix_hint(self._field)
         text = (f"{self._robot}: robot.{self._field} is read-only (a robot cannot change under FK, IK and its "
                 f"file); make a changed copy with {hint}")
         if example is not None:
@@ -207,7 +209,7 @@ class Robot:
 
     def __setattr__(self, field, value):
         raise ImmutableRobotError(f"{self.name}: a robot is immutable, so robot.{field} cannot be set; make a "
-                                  f"changed copy with {_fix_hint(self.name, field)}")
+                                  f"changed copy with {_fix_hint(field)}")
 
     def __delattr__(self, field):
         raise ImmutableRobotError(f"{self.name}: a robot is immutable, so robot.{field} cannot be deleted")
