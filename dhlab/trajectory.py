@@ -200,7 +200,9 @@ class Trajectory:
         """
         import pandas as pd
 
-        df = pd.read_csv(path)  # pandas parses floats with correct rounding (bit-exact with %.17g)
+        # pandas parses floats with correct rounding (bit-exact with %.17g); dtype=float keeps the
+        # sign of a column of zeros ("-0"), which integer inference would lose
+        df = pd.read_csv(path, dtype=float)
         names, units = zip(*(_split_unit(str(c)) for c in df.columns)) if len(df.columns) else ((), ())
         names = list(names)
         nq = sum(1 for c in names if c.startswith("q") and c[1:].isdigit())

@@ -53,7 +53,11 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv=None) -> int:
     """Run one ``dhlab`` command; returns the exit status (see :data:`EXIT_CODES`)."""
     try:
-        return _run(argv)
+        try:
+            return _run(argv)
+        except SystemExit:  # argparse's --help and usage errors: their output is flushed here too
+            sys.stdout.flush()
+            raise
     except BrokenPipeError:
         # The reader of stdout went away (``dhlab ... | head``): end quietly. Point stdout at
         # /dev/null so that Python's final flush does not complain a second time.

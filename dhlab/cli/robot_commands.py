@@ -25,8 +25,8 @@ def register(subparsers):
 
     p = subparsers.add_parser("fk", help="forward kinematics: the end-effector pose for joint values")
     p.add_argument("robot", help="robot name (e.g. puma560) or path to a YAML robot file")
-    p.add_argument("q", nargs="+", help="one value per joint (degrees for revolute joints, metres for "
-                                        "prismatic), or the name of a configuration such as qn")
+    p.add_argument("q", nargs="+", help="one value per joint (degrees for revolute joints, or radians with "
+                                        "--rad; metres for prismatic), or the name of a configuration such as qn")
     p.add_argument("--rad", action="store_true", help="revolute joint values are in radians")
     p.set_defaults(func=cmd_fk)
 
@@ -249,7 +249,6 @@ def _new_dialogue():
         path = path.with_suffix(".yaml")
     path.parent.mkdir(parents=True, exist_ok=True)
     robot.save(path)
-    shown = path if path.is_absolute() or path.parent != Path() else Path(".", path)
     print(f"wrote {path.resolve()}: {robot.n} joints {robot.joint_types}, {convention} DH. "
-          f"Try: dhlab show {shown}  (or dhlab.load_robot({str(shown)!r}) in Python)")
+          f"Try: dhlab show {path}  (or dhlab.load_robot({str(path)!r}) in Python)")
     return 0
