@@ -14,9 +14,9 @@ matplotlib, pybullet and meshcat are imported by the features that need them.
 
 from . import transforms
 from .ik import IKSolution, IKSolutions, NoClosedForm, classify
-from .robot import Robot, load_robot
+from .robot import ImmutableRobotError, Robot, load_robot
 from .robot_file import RobotFileError
 
-__all__ = ["Robot", "load_robot", "RobotFileError", "NoClosedForm", "classify", "IKSolution",
+__all__ = ["Robot", "load_robot", "RobotFileError", "ImmutableRobotError", "NoClosedForm", "classify", "IKSolution",
            "IKSolutions", "transforms"]
 __version__ = "0.1.0"

@@ -139,7 +139,8 @@ class DHTable(NamedTuple):
 
 
 def load_robot(name_or_path) -> "Robot":
-    """Load a robot from ``robots/<name>.yaml`` or from a path.
+    """Load a robot shipped with dhlab by name (``dhlab/robots/<name>.yaml``, see
+    :func:`dhlab.robot_file.robot_names`) or a robot file of your own by its path.
 
     Raises :class:`dhlab.RobotFileError` (a ValueError) when the file is malformed.
     """
