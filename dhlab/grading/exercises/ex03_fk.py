@@ -1,6 +1,6 @@
 """Exercise 3: forward kinematics of a 3-joint arm (Spong et al. 2020 eq. 3.10; Siciliano sec. 2.9).
 
-Reference answers from :mod:`dhlab.dh` and ``robots/elbow_3r.yaml``; the student's code runs with
+Reference answers from :mod:`dhlab.dh` and ``dhlab/robots/elbow_3r.yaml``; the student's code runs with
 dhlab's FK disabled.
 """
 

@@ -1,4 +1,4 @@
-"""Exercise 5: SCARA inverse kinematics (Adept Cobra 600, ``robots/scara.yaml``; Spong et al. 2020
+"""Exercise 5: SCARA inverse kinematics (Adept Cobra 600, ``dhlab/robots/scara.yaml``; Spong et al. 2020
 Table 3.5 for the SCARA frames; ik-notes sec. 1).
 
 For this table (alpha2 = pi, so z2 points down): :math:`x, y` from a planar 2R,

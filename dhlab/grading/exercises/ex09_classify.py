@@ -9,7 +9,7 @@ not change any answer here: lengths are compared with an absolute tolerance (dhl
 to the arm's size) and the table is taken as given (dhlab also folds a tool of the form
 :math:`T_z T_x R_x` into the last link). ``tests/test_exercises.py`` checks that the two agree on
 every case. The student's code runs with ``dhlab.classify`` disabled. Cases: every robot in
-``robots/`` (in standard DH), seeded random tables built to sit on either side of each rule, and
+``dhlab/robots/`` (in standard DH), seeded random tables built to sit on either side of each rule, and
 a few named tables that break one rule of a course robot.
 """
 
