@@ -67,13 +67,18 @@ class FrozenArray(np.ndarray):
 
     _robot = "robot"
     _field = "array"
+    _whole = False  # the whole column (not a view of part of it), for the example in the message
+
+    def __array_finalize__(self, obj):
+        self._robot = getattr(obj, "_robot", "robot")
+        self._field = getattr(obj, "_field", "array")
 
     def _refuse(self, *args, **kwargs):
         raise ImmutableRobotError(self._message())
 
     def __setitem__(self, key, value):
         example = None
-        if self._field in DH_COLUMNS and self.ndim == 1:
+        if self._field in DH_COLUMNS and self._whole:
             try:
                 edited = np.array(self)
                 edited[key] = value
@@ -117,7 +122,7 @@ def _read_only(arr):
 
 def _frozen(values, robot, field):
     arr = np.array(values, dtype=float if field != "is_prismatic" else bool).view(FrozenArray)
-    arr._robot, arr._field = robot, field
+    arr._robot, arr._field, arr._whole = robot, field, True
     arr.flags.writeable = False
     return arr
 

@@ -48,6 +48,7 @@ def test_writing_into_a_dh_column_raises_and_names_with_dh(column):
     (lambda r: r.is_prismatic.__setitem__(0, True), r"replace\(types="),
     (lambda r: r.configurations["qr"].__setitem__(0, 1.0), r"replace\(configurations="),
     (lambda r: r.a.fill(0.0), r"with_dh\(a="),
+    (lambda r: r.limits[:, 0].__setitem__(0, 1.0), r"replace\(limits="),  # a view names its column too
 ])
 def test_every_array_of_a_robot_is_read_only(edit, fix):
     robot = dhlab.load_robot("planar_2r")
