@@ -3,8 +3,8 @@
 The wheel is built from a copy of the package (so only what the packaging ships is in it),
 installed with ``--no-deps`` into a fresh venv whose third-party packages come from this
 test's own environment through a ``.pth`` line (nothing is downloaded), and then used from
-another folder: the README's first example, ``dhlab show puma560``, and ``import dhlab``
-staying light. Each check first proves that the dhlab it runs is the installed wheel, not the
+another folder: the README's first example, ``dhlab show puma560``, the first notebook, and
+``import dhlab`` staying light. Each check first proves that the dhlab it runs is the installed wheel, not the
 repository's editable copy.
 """
 
@@ -57,9 +57,9 @@ def wheel_env(tmp_path_factory):
     return {"wheel": wheel, "python": python, "bin": env_dir / "bin", "site": site, "cwd": elsewhere}
 
 
-def _run(env, args, **kwargs):
+def _run(env, args, extra_env=None, **kwargs):
     clean = {"PATH": f"{env['bin']}:/usr/bin:/bin", "PYTHONNOUSERSITE": "1", "MPLBACKEND": "Agg",
-             "HOME": str(env["cwd"])}
+             "HOME": str(env["cwd"]), "JUPYTER_PLATFORM_DIRS": "1", **(extra_env or {})}
     return subprocess.run(args, cwd=env["cwd"], env=clean, capture_output=True, text=True, timeout=300, **kwargs)
 
 
@@ -102,3 +102,20 @@ def test_cli_show_runs_from_the_wheel(wheel_env):
     (file_line,) = [line for line in res.stdout.splitlines() if line.startswith("file:")]
     assert Path(file_line.split(None, 1)[1]).is_relative_to(wheel_env["site"])
     assert res.stdout.endswith("\n")
+
+
+def test_first_notebook_runs_from_the_wheel(wheel_env):
+    """notebooks/00_start_here (PyBullet, meshcat, matplotlib) in a kernel of the wheel's venv."""
+    import nbformat
+
+    nb = nbformat.read(ROOT / "notebooks" / "00_start_here.ipynb", as_version=4)
+    nb.cells.insert(0, nbformat.v4.new_code_cell(
+        "import sys, dhlab\nassert dhlab.__file__.startswith(sys.prefix), dhlab.__file__\nprint('wheel', sys.prefix)"))
+    path = wheel_env["cwd"] / "start.ipynb"
+    nbformat.write(nb, path)
+    code = ("import nbclient, nbformat; nb = nbformat.read('start.ipynb', as_version=4); "
+            "nbclient.NotebookClient(nb, timeout=300, kernel_name='python3').execute(); "
+            "print(nb.cells[0].outputs[0]['text'].strip())")
+    res = _run(wheel_env, [str(wheel_env["python"]), "-c", code], extra_env={"DHLAB_TESTING": "1"})
+    assert res.returncode == 0, res.stdout[-2000:] + res.stderr[-4000:]
+    assert res.stdout.strip().splitlines()[-1] == f"wheel {wheel_env['bin'].parent}"
