@@ -16,7 +16,7 @@ DEV_STAMP := $(VENV)/.installed
 PIP_QUIET := { grep -v 'is ignored: it is neither' || true; }
 ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
 
-.PHONY: lab test bench notebooks browser-deps clean-venv
+.PHONY: lab test bench notebooks browser-deps sandbox-deps clean-venv
 
 # The runtime and JupyterLab: what a student following the course needs.
 $(LAB_STAMP): pyproject.toml
@@ -42,8 +42,16 @@ browser-deps:
 	    || (sudo -n apt-get update -qq && sudo -n DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null) ) \
 	  || echo "!!!!! WARNING: could not install chromium; the browser tests in tests/browser will be SKIPPED !!!!!"; }
 
+# bubblewrap (Debian's package) isolates each graded notebook (dhlab grade); install it when it is missing.
+sandbox-deps:
+	@command -v bwrap >/dev/null 2>&1 || { \
+	  echo "bwrap not found: installing Debian's bubblewrap package for the grading sandbox"; \
+	  ( (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq bubblewrap >/dev/null) \
+	    || (sudo -n apt-get update -qq && sudo -n DEBIAN_FRONTEND=noninteractive apt-get install -y -qq bubblewrap >/dev/null) ) \
+	  || echo "!!!!! WARNING: could not install bubblewrap; the grading isolation tests will FAIL !!!!!"; }
+
 # --hypothesis-profile=ci: derandomized property tests (registered in tests/conftest.py).
-test: $(DEV_STAMP) browser-deps
+test: $(DEV_STAMP) browser-deps sandbox-deps
 	MPLBACKEND=Agg $(BIN)/python -m pytest -q --hypothesis-profile=ci --doctest-modules dhlab tests $(wildcard notebooks/*.ipynb) --nbval-lax
 
 bench: $(LAB_STAMP)

@@ -39,6 +39,7 @@ import numpy as np
 from . import dh
 from .robot_file import ANGLE_UNITS, LENGTH_UNITS, RobotFileError, find_robot_file, parse_spec, read_spec, write_spec
 from .transforms import matrix_from_rpy, rotx
+from .units import check_joint_values
 
 __all__ = ["Robot", "load_robot", "DHTable", "ImmutableRobotError"]
 
@@ -359,6 +360,7 @@ class Robot:
         if not np.isfinite(arr.sum()) and not np.all(np.isfinite(arr)):  # the sum is the cheap first test
             bad = np.argwhere(~np.isfinite(arr))[0]
             raise ValueError(f"{name} contains NaN or inf (at index {tuple(int(b) for b in bad)})")
+        check_joint_values(arr, self, name)  # degrees given as radians: a DegreesWarning
         return arr
 
     def within_limits(self, q, tol=1e-12):
@@ -400,6 +402,25 @@ class Robot:
         from .symbolic import fk_symbolic
 
         return fk_symbolic(self, symbolic_links=symbolic_links, simplify=simplify)
+
+    # ------------------------------------------------------------ velocity
+    def jacobian(self, q, frame="base"):
+        """Geometric Jacobian (6, n) or (N, 6, n); see :func:`dhlab.jacobian.jacobian`."""
+        from .jacobian import jacobian
+
+        return jacobian(self, q, frame=frame)
+
+    def jacobian_symbolic(self, simplify=True):
+        """The geometric Jacobian as a sympy Matrix; see :func:`dhlab.jacobian.jacobian_symbolic`."""
+        from .jacobian import jacobian_symbolic
+
+        return jacobian_symbolic(self, simplify=simplify)
+
+    def manipulability(self, q, rows=None):
+        """Yoshikawa's :math:`\\sqrt{\\det J J^T}`; see :func:`dhlab.jacobian.manipulability`."""
+        from .jacobian import manipulability
+
+        return manipulability(self, q, rows=rows)
 
     # ------------------------------------------------------------ conventions
     def to_standard(self) -> "Robot":

@@ -8,7 +8,7 @@ Format::
     name: Puma 560
     convention: standard          # standard (Spong, Siciliano, Corke) or modified (Craig)
     source: where the numbers come from
-    units: {length: m, angle: deg}
+    units: {length: m, angle: deg}   # required: m or mm, deg or rad
     joints:
       - {type: revolute,  a: 0, alpha: 90, d: 0.6718, theta: 0, limits: [-160, 160]}
       - {type: prismatic, a: 0, alpha: 0,  d: 0,      theta: -90, limits: [0.30, 1.27]}
@@ -27,6 +27,8 @@ import math
 import os
 from importlib.resources import files
 from pathlib import Path
+
+from .units import check_spec
 
 __all__ = ["RobotFileError", "parse_spec", "read_spec", "write_spec", "ROBOTS_DIR", "find_robot_file",
            "robot_names"]
@@ -175,10 +177,17 @@ def parse_spec(data, where="<robot>") -> dict:
     if convention not in CONVENTIONS:
         raise RobotFileError(f"{where}: convention {convention!r} is unknown; "
                              "use 'standard' (Spong, Siciliano, Corke) or 'modified' (Craig)")
-    units = data.get("units", {"length": "m", "angle": "rad"})
+    units = data.get("units")
+    if units is None:
+        raise RobotFileError(f"{where}: field 'units' is missing; add a line such as "
+                             "units: {length: m, angle: deg} (dhlab does not guess: a table in degrees "
+                             "read as radians is a different robot)")
     if not isinstance(units, dict) or set(units) - {"length", "angle"}:
         raise RobotFileError(f"{where}: units must be a mapping {{length: m|mm, angle: deg|rad}}")
-    units = {"length": units.get("length", "m"), "angle": units.get("angle", "rad")}
+    for field in ("length", "angle"):
+        if field not in units:
+            raise RobotFileError(f"{where}: units.{field} is missing; write units: {{length: m|mm, angle: deg|rad}}")
+    units = {"length": units["length"], "angle": units["angle"]}
     if units["length"] not in LENGTH_UNITS:
         raise RobotFileError(f"{where}: units.length {units['length']!r} is unknown; use m or mm")
     if units["angle"] not in ANGLE_UNITS:
@@ -234,4 +243,5 @@ def parse_spec(data, where="<robot>") -> dict:
                                   for k, v in confs.items()}
     else:
         spec["configurations"] = None
+    check_spec(spec, where)  # angles that look like degrees in radians: a DegreesWarning
     return spec
