@@ -22,8 +22,7 @@ def _residual(robot, q, T):
 def _with_limits(robot, joint, lo_deg, hi_deg):
     L = robot.limits.copy()
     L[joint] = np.radians([lo_deg, hi_deg])
-    return dhlab.Robot.from_dh(robot.a, robot.alpha, robot.d, robot.theta, types=robot.joint_types,
-                               convention=robot.convention, limits=L, base=robot.base, tool=robot.tool)
+    return robot.replace(limits=L)
 
 
 Q_SING = np.array([0.2, 0.3, -0.4, 0.5, 0.0, 0.1])
@@ -72,12 +71,12 @@ def test_no_member_inside_the_limits_is_still_rejected_with_a_reason():
     assert not sols and "limits" in sols.reason
 
 
-def _poses(robot, rng, k=4):
+def _poses(robot, name, rng, k=4):
     """Targets at, near (1e-7 and 1e-3 rad away) and away from singular poses."""
     qs = []
     for q in random_q(robot, rng, k):
         qs.append(q)
-        for qsing in CASES[robot.name_key](robot, q).values():
+        for qsing in CASES[name](robot, q).values():
             qs.append(qsing)
             for step in (1e-7, 1e-3):
                 qs.append(qsing + step * rng.standard_normal(robot.n))
@@ -88,12 +87,10 @@ def _poses(robot, rng, k=4):
 @pytest.mark.parametrize("name", sorted(CASES))
 def test_ik_batch_agrees_with_ik_at_near_and_away_from_singular_poses(name, limits):
     robot = dhlab.load_robot(name)
-    robot.name_key = name
     rng = np.random.default_rng(99)
-    Q = _poses(robot, rng)
+    Q = _poses(robot, name, rng)
     if limits:  # narrow one wrist/elbow joint so that singular representatives fall outside
         robot = _with_limits(robot, robot.n - 1 if robot.n < 6 else 3, 20, 60)
-        robot.name_key = name
     T = robot.fk(Q)
     batch = robot.ik_batch(T, limits=limits)
     for i in range(len(T)):
