@@ -14,10 +14,10 @@ matplotlib, pybullet and meshcat are imported by the features that need them.
 
 from . import transforms
 from .ik import IKSolution, IKSolutions, NoClosedForm, classify
-from .robot import Robot, load_robot
+from .robot import ImmutableRobotError, Robot, load_robot
 from .robot_file import RobotFileError
 from .units import DegreesWarning
 
-__all__ = ["Robot", "load_robot", "RobotFileError", "DegreesWarning", "NoClosedForm", "classify", "IKSolution",
-           "IKSolutions", "transforms"]
+__all__ = ["Robot", "load_robot", "RobotFileError", "ImmutableRobotError", "DegreesWarning", "NoClosedForm",
+           "classify", "IKSolution", "IKSolutions", "transforms"]
 __version__ = "0.1.0"

@@ -13,8 +13,6 @@ from pathlib import Path
 
 import numpy as np
 
-from ..robot_file import ROBOTS_DIR
-
 __all__ = ["register"]
 
 DEG = 180.0 / math.pi
@@ -27,12 +25,14 @@ def register(subparsers):
 
     p = subparsers.add_parser("fk", help="forward kinematics: the end-effector pose for joint values")
     p.add_argument("robot", help="robot name (e.g. puma560) or path to a YAML robot file")
-    p.add_argument("q", nargs="+", help="one value per joint (degrees for revolute joints, metres for "
-                                        "prismatic), or the name of a configuration such as qn")
+    p.add_argument("q", nargs="+", help="one value per joint (degrees for revolute joints, or radians with "
+                                        "--rad; metres for prismatic), or the name of a configuration such as qn")
     p.add_argument("--rad", action="store_true", help="revolute joint values are in radians")
     p.set_defaults(func=cmd_fk)
 
-    p = subparsers.add_parser("new", help="write a new robot file by answering questions")
+    p = subparsers.add_parser("new", help="write a new robot file by answering questions",
+                              description="Write a new robot file by answering questions. The file goes "
+                                          "to the current folder unless you name another path.")
     p.set_defaults(func=cmd_new)
 
 
@@ -199,8 +199,9 @@ def _yes(text):
 
 
 def _file_name(name):
+    """The default file of a new robot: ``<name>.yaml`` in the current folder (never inside dhlab)."""
     stem = "".join(c if c.isalnum() else "_" for c in name.lower()).strip("_") or "robot"
-    return ROBOTS_DIR / f"{stem}.yaml"
+    return Path(f"{stem}.yaml")
 
 
 def cmd_new(args):
@@ -248,6 +249,6 @@ def _new_dialogue():
         path = path.with_suffix(".yaml")
     path.parent.mkdir(parents=True, exist_ok=True)
     robot.save(path)
-    print(f"wrote {path}: {robot.n} joints {robot.joint_types}, {convention} DH. "
-          f"Try: dhlab show {path}")
+    print(f"wrote {path.resolve()}: {robot.n} joints {robot.joint_types}, {convention} DH. "
+          f"Try: dhlab show {path}  (or dhlab.load_robot({str(path)!r}) in Python)")
     return 0
