@@ -57,9 +57,11 @@ test: $(DEV_STAMP) browser-deps sandbox-deps
 bench: $(LAB_STAMP)
 	@for b in benchmarks/bench_*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done
 
-# Re-execute every notebook and save its outputs in place.
+# Re-execute every notebook and save its outputs in place (without the widget state: the live
+# view's widget would store meshcat's 0.9 MB viewer bundle in every notebook).
 notebooks: $(LAB_STAMP)
-	MPLBACKEND=Agg $(BIN)/jupyter nbconvert --to notebook --execute --inplace --ExecutePreprocessor.timeout=300 notebooks/*.ipynb
+	MPLBACKEND=Agg $(BIN)/jupyter nbconvert --to notebook --execute --inplace --ExecutePreprocessor.timeout=300 \
+	  --ExecutePreprocessor.store_widget_state=False notebooks/*.ipynb
 
 clean-venv:
 	rm -rf $(VENV)

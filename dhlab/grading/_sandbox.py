@@ -136,14 +136,15 @@ def _python_binds() -> list:
 
 def _bwrap_command(view: Path, notebook: Path | None, limits: Limits) -> list:
     size = str(limits.file_mb * 2**20)
+    # the empty /tmp and home come first: binds made after them show through, so a virtualenv or a
+    # clone that lives under /tmp (a CI checkout, say) is still there, read-only, inside the sandbox
     cmd = [shutil.which("bwrap"), "--unshare-all", "--die-with-parent", "--new-session",
-           "--hostname", "grader", *_system_binds(), *_python_binds(),
-           "--ro-bind", str(view / "dhlab"), str(package_dir())]
+           "--hostname", "grader", *_system_binds(), "--proc", "/proc", "--dev", "/dev",
+           "--size", size, "--tmpfs", "/tmp", "--size", size, "--tmpfs", SANDBOX_HOME,
+           *_python_binds(), "--ro-bind", str(view / "dhlab"), str(package_dir())]
     if (view / "robots").is_dir() and robots_dir() is not None:
         cmd += ["--ro-bind", str(view / "robots"), str(robots_dir())]
-    cmd += ["--ro-bind", str(view / "_grader"), "/grader",
-            "--proc", "/proc", "--dev", "/dev",
-            "--size", size, "--tmpfs", "/tmp", "--size", size, "--tmpfs", SANDBOX_HOME]
+    cmd += ["--ro-bind", str(view / "_grader"), "/grader"]
     if notebook is not None:
         cmd += ["--ro-bind", str(notebook), f"{SANDBOX_HOME}/{notebook.name}"]
     cmd += ["--chdir", SANDBOX_HOME, "--clearenv"]
