@@ -60,8 +60,8 @@ bench: $(LAB_STAMP)
 # Re-execute every notebook and save its outputs in place (without the widget state: the live
 # view's widget would store meshcat's 0.9 MB viewer bundle in every notebook).
 notebooks: $(LAB_STAMP)
-	MPLBACKEND=Agg $(BIN)/jupyter nbconvert --to notebook --execute --inplace --ExecutePreprocessor.timeout=300 \
-	  --ExecutePreprocessor.store_widget_state=False notebooks/*.ipynb
+	MPLBACKEND=Agg $(BIN)/jupyter nbconvert --to notebook --execute --inplace --ExecutePreprocessor.timeout=300 notebooks/*.ipynb
+	$(BIN)/python tools/strip_widget_state.py notebooks/*.ipynb
 
 clean-venv:
 	rm -rf $(VENV)
