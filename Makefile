@@ -16,7 +16,7 @@ DEV_STAMP := $(VENV)/.installed
 PIP_QUIET := { grep -v 'is ignored: it is neither' || true; }
 ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
 
-.PHONY: lab test bench notebooks browser-deps sandbox-deps clean-venv
+.PHONY: lab test bench notebooks mutation browser-deps sandbox-deps clean-venv
 
 # The runtime and JupyterLab: what a student following the course needs.
 $(LAB_STAMP): pyproject.toml
@@ -51,8 +51,15 @@ sandbox-deps:
 	  || echo "!!!!! WARNING: could not install bubblewrap; the grading isolation tests will FAIL !!!!!"; }
 
 # --hypothesis-profile=ci: derandomized property tests (registered in tests/conftest.py).
+# ruff: lint and the format check; then every test, doctest and notebook on every core
+# (--dist loadfile keeps a notebook's cells on one worker) with line coverage of dhlab/.
+LINTED := dhlab tests benchmarks tools
 test: $(DEV_STAMP) browser-deps sandbox-deps
-	MPLBACKEND=Agg $(BIN)/python -m pytest -q --hypothesis-profile=ci --doctest-modules dhlab tests $(wildcard notebooks/*.ipynb) --nbval-lax
+	$(BIN)/ruff check $(LINTED)
+	$(BIN)/ruff format --check $(LINTED)
+	MPLBACKEND=Agg $(BIN)/python -m pytest -q -n auto --dist loadfile --hypothesis-profile=ci \
+	  --cov=dhlab --cov-report=term-missing:skip-covered --cov-fail-under=92 \
+	  --doctest-modules dhlab tests $(wildcard notebooks/*.ipynb) --nbval-lax
 
 bench: $(LAB_STAMP)
 	@for b in benchmarks/bench_*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done
@@ -62,6 +69,11 @@ bench: $(LAB_STAMP)
 notebooks: $(LAB_STAMP)
 	MPLBACKEND=Agg $(BIN)/jupyter nbconvert --to notebook --execute --inplace --ExecutePreprocessor.timeout=300 notebooks/*.ipynb
 	$(BIN)/python tools/strip_widget_state.py notebooks/*.ipynb
+
+# Mutation testing (mutmut, configured in pyproject.toml [tool.mutmut]); slow, so not part of `make test`.
+# `.venv/bin/mutmut results` lists the survivors afterwards.
+mutation: $(DEV_STAMP)
+	$(BIN)/mutmut run --max-children 2
 
 clean-venv:
 	rm -rf $(VENV)

@@ -37,7 +37,7 @@ def main(argv=None):
     robot = dhlab.load_robot("puma560")
     rng = np.random.default_rng(2024)
     Q = rng.uniform(robot.limits[:, 0], robot.limits[:, 1], size=(args.n, robot.n))
-    sample = Q[:args.loop]
+    sample = Q[: args.loop]
 
     batch_best, batch_median = best_of(lambda: robot.fk(Q), args.repeat)
     loop_best, _ = best_of(lambda: [robot.fk(q) for q in sample], max(1, args.repeat // 2))
@@ -47,9 +47,11 @@ def main(argv=None):
     single_us = min(best_of(lambda: [robot.fk(q) for q in sample[:k]], 3)) / k * 1e6
     check = np.abs(robot.fk(sample[:1000]) - np.array([robot.fk(q) for q in sample[:1000]])).max()
 
-    rows = [("batch robot.fk(Q), best", args.n / batch_best, batch_best),
-            ("batch robot.fk(Q), median", args.n / batch_median, batch_median),
-            (f"Python loop robot.fk(q), {args.loop} (extrapolated)", loop_rate, args.n / loop_rate)]
+    rows = [
+        ("batch robot.fk(Q), best", args.n / batch_best, batch_best),
+        ("batch robot.fk(Q), median", args.n / batch_median, batch_median),
+        (f"Python loop robot.fk(q), {args.loop} (extrapolated)", loop_rate, args.n / loop_rate),
+    ]
     print(f"Puma 560 forward kinematics, N = {args.n:,}, default block {dh.fk_batch.__defaults__[0]}")
     print(f"{'method':<48} {'configs/s':>12} {'time for N (s)':>15}")
     for name, rate, t in rows:

@@ -39,9 +39,11 @@ def main(argv=None):
     zero = sum(r.score == 0 for r in reports)
     expected_zero = len(EXERCISES) * sum(s % 5 == 4 for s in range(args.students))
     assert full == len(reports) - expected_zero and zero == expected_zero, (full, zero)
-    print(f"{len(reports)} notebooks ({args.students} students x {len(EXERCISES)} exercises), -j{args.jobs}, "
-          f"isolated={bwrap_available()}: {elapsed:.1f} s, {len(reports) / elapsed:.1f} notebooks/s; "
-          f"{full} full marks, {zero} untouched at 0")
+    print(
+        f"{len(reports)} notebooks ({args.students} students x {len(EXERCISES)} exercises), -j{args.jobs}, "
+        f"isolated={bwrap_available()}: {elapsed:.1f} s, {len(reports) / elapsed:.1f} notebooks/s; "
+        f"{full} full marks, {zero} untouched at 0"
+    )
 
 
 if __name__ == "__main__":

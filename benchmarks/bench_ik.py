@@ -18,10 +18,23 @@ import time
 import numpy as np
 
 import dhlab
-from dhlab.transforms import rotation_error
 
-ROBOTS = ["planar_2r", "planar_3r", "cartesian_ppp", "cylindrical_rpp", "spherical_rrp", "scara_rrp", "scara",
-          "elbow_3r", "puma560", "puma560_mdh", "irb140", "kr5", "stanford_arm", "ur5"]
+ROBOTS = [
+    "planar_2r",
+    "planar_3r",
+    "cartesian_ppp",
+    "cylindrical_rpp",
+    "spherical_rrp",
+    "scara_rrp",
+    "scara",
+    "elbow_3r",
+    "puma560",
+    "puma560_mdh",
+    "irb140",
+    "kr5",
+    "stanford_arm",
+    "ur5",
+]
 
 
 def sample_targets(robot, n, rng):
@@ -83,6 +96,7 @@ def peers(puma, T, repeat):
         rows.append(("roboticstoolbox-python", None))
     try:
         import ik_geo  # noqa: F401
+
         rows.append(("ik-geo", "installed, but its Puma POE model is not wired here"))
     except ImportError:
         rows.append(("ik-geo", None))
@@ -95,8 +109,10 @@ def main(argv=None):
     args = ap.parse_args(argv)
     rng = np.random.default_rng(7)
     n_single, n_batch, n_acc = (2000, 100_000, 200) if args.quick else (20000, 1_000_000, 1000)
-    print(f"{'robot':14s} {'class':16s} {'ik median us':>12s} {'batch poses/s':>14s} {'sols/pose':>9s} "
-          f"{'worst resid':>11s}")
+    print(
+        f"{'robot':14s} {'class':16s} {'ik median us':>12s} {'batch poses/s':>14s} {'sols/pose':>9s} "
+        f"{'worst resid':>11s}"
+    )
     puma_us = None
     for name in ROBOTS:
         robot = dhlab.load_robot(name)
@@ -115,8 +131,10 @@ def main(argv=None):
     for _ in range(200):
         dhlab.classify(dhlab.load_robot("puma560"))
     print(f"classify (load + recognise) Puma 560: {(time.perf_counter() - t0) / 200 * 1e3:.2f} ms per robot")
-    print(f"Puma 560 goal: single call <= 15 us (measured {puma_us:.1f} us; ik-geo Rust 3.7 us -> ratio "
-          f"{puma_us / 3.7:.1f}x; roboticstoolbox ikine_a 267 us on this machine -> {267 / puma_us:.0f}x faster)")
+    print(
+        f"Puma 560 goal: single call <= 15 us (measured {puma_us:.1f} us; ik-geo Rust 3.7 us -> ratio "
+        f"{puma_us / 3.7:.1f}x; roboticstoolbox ikine_a 267 us on this machine -> {267 / puma_us:.0f}x faster)"
+    )
     for label, value in peers(dhlab.load_robot("puma560"), puma_T, 2000):
         if value is None:
             print(f"  {label}: not installed (optional)")

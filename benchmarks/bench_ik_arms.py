@@ -17,12 +17,19 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
-from dhlab import load_robot  # noqa: E402
-from dhlab.ik import elbow, elbow_wrist, spherical_arm, stanford, ur  # noqa: E402
 from helpers_ik import chain_and_fk, random_q, residual  # noqa: E402
 
-CASES = [("elbow_3r", elbow), ("spherical_rrp", spherical_arm), ("puma560", elbow_wrist),
-         ("kr5", elbow_wrist), ("stanford_arm", stanford), ("ur5", ur)]
+from dhlab import load_robot  # noqa: E402
+from dhlab.ik import elbow, elbow_wrist, spherical_arm, stanford, ur  # noqa: E402
+
+CASES = [
+    ("elbow_3r", elbow),
+    ("spherical_rrp", spherical_arm),
+    ("puma560", elbow_wrist),
+    ("kr5", elbow_wrist),
+    ("stanford_arm", stanford),
+    ("ur5", ur),
+]
 
 
 def worst_residual(mod, std, fk, consts, Q):
@@ -36,8 +43,10 @@ def worst_residual(mod, std, fk, consts, Q):
 
 def main():
     rng = np.random.default_rng(0)
-    print(f"{'class':16s} {'robot':14s} {'solve us':>9s} {'batch poses/s':>14s} {'ratio':>6s} "
-          f"{'worst random':>12s} {'worst sing.':>12s}")
+    print(
+        f"{'class':16s} {'robot':14s} {'solve us':>9s} {'batch poses/s':>14s} {'ratio':>6s} "
+        f"{'worst random':>12s} {'worst sing.':>12s}"
+    )
     for name, mod in CASES:
         robot = load_robot(name)
         chain, std, fk = chain_and_fk(robot)
@@ -62,8 +71,9 @@ def main():
             Qs[100:200, 4] = 0.0
         Qs[200:, 2] = 0.0 if mod is not spherical_arm else Qs[200:, 2]
         w_sing = worst_residual(mod, std, fk, consts, Qs)
-        print(f"{mod.NAME:16s} {name:14s} {us:9.2f} {rate:14,.0f} {rate * us * 1e-6:6.1f} "
-              f"{w_rand:12.1e} {w_sing:12.1e}")
+        print(
+            f"{mod.NAME:16s} {name:14s} {us:9.2f} {rate:14,.0f} {rate * us * 1e-6:6.1f} {w_rand:12.1e} {w_sing:12.1e}"
+        )
 
 
 if __name__ == "__main__":

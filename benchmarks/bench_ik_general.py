@@ -22,21 +22,32 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
+from test_ik_spherical_wrist_general import CASES, fk_residual, random_spherical_arm  # noqa: E402
+
 import dhlab  # noqa: E402
 from dhlab.poe import robot_from_poe  # noqa: E402
-from test_ik_spherical_wrist_general import CASES, fk_residual, random_spherical_arm  # noqa: E402
 
 
 def arms():
     puma = dhlab.load_robot("puma560")
     yield "offset_wrist_6r (file)", dhlab.load_robot("offset_wrist_6r")
-    yield "puma, alpha2 = 0.4", dhlab.Robot.from_dh(puma.a, [math.pi / 2, 0.4, -math.pi / 2, math.pi / 2,
-                                                             -math.pi / 2, 0], puma.d, puma.theta, limits=puma.limits)
+    yield (
+        "puma, alpha2 = 0.4",
+        dhlab.Robot.from_dh(
+            puma.a,
+            [math.pi / 2, 0.4, -math.pi / 2, math.pi / 2, -math.pi / 2, 0],
+            puma.d,
+            puma.theta,
+            limits=puma.limits,
+        ),
+    )
     st = dhlab.load_robot("stanford_arm")
     a = st.a.copy()
     a[2] = 0.0203
-    yield "rtb Stanford", dhlab.Robot.from_dh(a, st.alpha, st.d, st.theta, types="RRPRRR", limits=st.limits,
-                                              tool=st.tool)
+    yield (
+        "rtb Stanford",
+        dhlab.Robot.from_dh(a, st.alpha, st.d, st.theta, types="RRPRRR", limits=st.limits, tool=st.tool),
+    )
     rng = np.random.default_rng(0)
     for family in CASES:
         yield f"random {family}", robot_from_poe(random_spherical_arm(rng, family))
@@ -61,8 +72,10 @@ def main(poses=2000, batch=100_000):
     rng = np.random.default_rng(1)
     us, rate = reference_us()
     print(f"yardstick: puma560 (elbow-wrist-6R) robot.ik median {us:.1f} us, ik_batch {rate:,.0f} poses/s in this run")
-    print(f"{'arm':34s} {'case':15s} {'ik us':>8s} {'solve us':>9s} {'batch poses/s':>14s} {'mean sols':>9s} "
-          f"{'worst pos':>10s} {'worst rot':>10s}")
+    print(
+        f"{'arm':34s} {'case':15s} {'ik us':>8s} {'solve us':>9s} {'batch poses/s':>14s} {'mean sols':>9s} "
+        f"{'worst pos':>10s} {'worst rot':>10s}"
+    )
     for label, robot in arms():
         geo = robot.geometry
         lo, hi = robot.limits[:, 0], robot.limits[:, 1]
@@ -90,8 +103,10 @@ def main(poses=2000, batch=100_000):
             for s in robot.ik(T):
                 p, r = fk_residual(robot, s.q, T)
                 worst_p, worst_r = max(worst_p, p), max(worst_r, r)
-        print(f"{label:34s} {geo.consts.case:15s} {1e6 * np.median(times):8.1f} {1e6 * np.median(raw):9.1f} "
-              f"{rate:14,.0f} {np.mean(counts):9.2f} {worst_p:10.1e} {worst_r:10.1e}")
+        print(
+            f"{label:34s} {geo.consts.case:15s} {1e6 * np.median(times):8.1f} {1e6 * np.median(raw):9.1f} "
+            f"{rate:14,.0f} {np.mean(counts):9.2f} {worst_p:10.1e} {worst_r:10.1e}"
+        )
 
 
 if __name__ == "__main__":

@@ -64,17 +64,23 @@ def main(argv=None):
         n_out = sum(c and not robot.within_limits(q) for c, q in zip(n_conv, wrapped))
         iters = np.median([r.iterations for r in numeric])
         rows.append((name, ta, a_found, a_fail, tn, iters, n_fail, n_out))
-    head = (f"{'poses (' + robot.name + ', ' + str(args.n) + ' each)':<34} {'analytic us/pose':>16} "
-            f"{'solutions':>9} {'failed':>6} | {'numeric us/pose':>15} {'iters':>5} {'solutions':>9} "
-            f"{'failed':>6} {'out of limits':>13}")
+    head = (
+        f"{'poses (' + robot.name + ', ' + str(args.n) + ' each)':<34} {'analytic us/pose':>16} "
+        f"{'solutions':>9} {'failed':>6} | {'numeric us/pose':>15} {'iters':>5} {'solutions':>9} "
+        f"{'failed':>6} {'out of limits':>13}"
+    )
     print(head)
     print("-" * len(head))
     for name, ta, a_found, a_fail, tn, iters, n_fail, n_out in rows:
-        print(f"{name:<34} {ta * 1e6:>16.1f} {a_found:>9.2f} {a_fail:>6d} | {tn * 1e6:>15.1f} {iters:>5.0f} "
-              f"{1:>9d} {n_fail:>6d} {n_out:>13d}")
-    print("analytic: all closed-form solutions inside the limits (failed = none reproduces the pose "
-          "to 1e-9 m/rad);\nnumeric: damped least squares from a seeded start near mid-range, one "
-          "solution (failed = no convergence to 1e-9 in 200 iterations).")
+        print(
+            f"{name:<34} {ta * 1e6:>16.1f} {a_found:>9.2f} {a_fail:>6d} | {tn * 1e6:>15.1f} {iters:>5.0f} "
+            f"{1:>9d} {n_fail:>6d} {n_out:>13d}"
+        )
+    print(
+        "analytic: all closed-form solutions inside the limits (failed = none reproduces the pose "
+        "to 1e-9 m/rad);\nnumeric: damped least squares from a seeded start near mid-range, one "
+        "solution (failed = no convergence to 1e-9 in 200 iterations)."
+    )
 
 
 if __name__ == "__main__":

@@ -49,9 +49,11 @@ def in_kernel(timeout=300):
 
     km, kc = start_new_kernel(kernel_name="python3")
     try:
-        code = (f"import sys, json; sys.path.insert(0, {str(__import__('pathlib').Path(__file__).parent)!r})\n"
-                "import bench_view\nfrom dhlab.viz import _display\n"
-                "print(json.dumps({'mode': _display.display_mode(), 'rows': bench_view.bench_all()}))")
+        code = (
+            f"import sys, json; sys.path.insert(0, {str(__import__('pathlib').Path(__file__).parent)!r})\n"
+            "import bench_view\nfrom dhlab.viz import _display\n"
+            "print(json.dumps({'mode': _display.display_mode(), 'rows': bench_view.bench_all()}))"
+        )
         out = []
 
         def collect(msg):

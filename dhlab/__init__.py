@@ -18,6 +18,16 @@ from .robot import ImmutableRobotError, Robot, load_robot
 from .robot_file import RobotFileError
 from .units import DegreesWarning
 
-__all__ = ["Robot", "load_robot", "RobotFileError", "ImmutableRobotError", "DegreesWarning", "NoClosedForm",
-           "classify", "IKSolution", "IKSolutions", "transforms"]
+__all__ = [
+    "Robot",
+    "load_robot",
+    "RobotFileError",
+    "ImmutableRobotError",
+    "DegreesWarning",
+    "NoClosedForm",
+    "classify",
+    "IKSolution",
+    "IKSolutions",
+    "transforms",
+]
 __version__ = "0.1.0"

@@ -36,12 +36,14 @@ def standard_link(a, alpha, d, theta):
     """
     ct, st = math.cos(theta), math.sin(theta)
     ca, sa = math.cos(alpha), math.sin(alpha)
-    return np.array([
-        [ct, -st * ca, st * sa, a * ct],
-        [st, ct * ca, -ct * sa, a * st],
-        [0.0, sa, ca, d],
-        [0.0, 0.0, 0.0, 1.0],
-    ])
+    return np.array(
+        [
+            [ct, -st * ca, st * sa, a * ct],
+            [st, ct * ca, -ct * sa, a * st],
+            [0.0, sa, ca, d],
+            [0.0, 0.0, 0.0, 1.0],
+        ]
+    )
 
 
 def modified_link(a, alpha, d, theta):
@@ -52,12 +54,14 @@ def modified_link(a, alpha, d, theta):
     """
     ct, st = math.cos(theta), math.sin(theta)
     ca, sa = math.cos(alpha), math.sin(alpha)
-    return np.array([
-        [ct, -st, 0.0, a],
-        [st * ca, ct * ca, -sa, 0.0 - sa * d],
-        [st * sa, ct * sa, ca, ca * d],
-        [0.0, 0.0, 0.0, 1.0],
-    ])
+    return np.array(
+        [
+            [ct, -st, 0.0, a],
+            [st * ca, ct * ca, -sa, 0.0 - sa * d],
+            [st * sa, ct * sa, ca, ca * d],
+            [0.0, 0.0, 0.0, 1.0],
+        ]
+    )
 
 
 def link_batch(convention, a, alpha, d, theta):
@@ -189,15 +193,14 @@ def fk_batch(convention, a, alpha, d0, theta0, is_prismatic, base, tool, Q, chun
     out[:, 3, :3] = 0.0
     out[:, 3, 3] = 1.0
     standard = convention == "standard"
-    links = [(float(a[i]), _cos_sin(alpha[i]), float(d0[i]), float(theta0[i]), bool(is_prismatic[i]))
-             for i in range(n)]
+    links = [(float(a[i]), _cos_sin(alpha[i]), float(d0[i]), float(theta0[i]), bool(is_prismatic[i])) for i in range(n)]
     m_max = min(chunk, N)
     buf = np.empty((6, 3, m_max))  # x, y, z, p and two temporaries
     ang = np.empty(m_max)
     cq = np.empty(m_max)
     sq = np.empty(m_max)
     for start in range(0, N, chunk):
-        q = Q[start:start + chunk]
+        q = Q[start : start + chunk]
         m = q.shape[0]
         x, y, z, p, t1, t2 = (b[:, :m] for b in buf)
         for col, arr in enumerate((x, y, z, p)):
@@ -220,7 +223,7 @@ def fk_batch(convention, a, alpha, d0, theta0, is_prismatic, base, tool, Q, chun
                 y, z, t1, t2 = _rotate_pair(y, z, ca, sa, t1, t2)
         if not np.array_equal(tool, np.eye(4)):
             x, y, z, p = _times_constant(x, y, z, p, tool)
-        blk = out[start:start + m, :3]
+        blk = out[start : start + m, :3]
         for col, arr in enumerate((x, y, z, p)):
             blk[:, :, col] = arr.T
     return out

@@ -40,8 +40,18 @@ import numpy as np
 
 from .dh import link_batch
 
-__all__ = ["jacobian", "jacobian_symbolic", "joint_axes", "manipulability", "task_rows",
-           "singular_value_decomposition", "task_jacobian", "velocity_ellipse", "JacobianSVD", "TASK_ROWS"]
+__all__ = [
+    "jacobian",
+    "jacobian_symbolic",
+    "joint_axes",
+    "manipulability",
+    "task_rows",
+    "singular_value_decomposition",
+    "task_jacobian",
+    "velocity_ellipse",
+    "JacobianSVD",
+    "TASK_ROWS",
+]
 
 #: Rows of J (0-2 linear x, y, z; 3-5 angular x, y, z) that each IK class's ``CONTROLS``
 #: names, in the robot's frame 0: a reduced arm's manipulability uses only these.
@@ -181,8 +191,10 @@ def task_rows(robot):
 
     controls = classify(robot).controls
     if controls not in TASK_ROWS:
-        raise ValueError(f"{robot.name}: no closed-form class says which rows of J its {robot.n} joints "
-                         f"control; pass rows=, e.g. rows=(0, 1, 2) for the position")
+        raise ValueError(
+            f"{robot.name}: no closed-form class says which rows of J its {robot.n} joints "
+            f"control; pass rows=, e.g. rows=(0, 1, 2) for the position"
+        )
     return TASK_ROWS[controls]
 
 

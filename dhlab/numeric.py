@@ -106,8 +106,13 @@ def solve_dls(robot, T, q0=None, damping=0.01, tol=1e-10, max_iter=200, rows=Non
             return NumericResult(q, True, it - 1, err)
         J = task_jacobian(robot, q, rows)
         q = q + J.T @ np.linalg.solve(J @ J.T + lam2 * np.eye(len(idx)), e)
-    return NumericResult(q, False, max_iter, err, f"no convergence in {max_iter} iterations "
-                         f"(error {err:.3g}); near a singular pose or out of reach?")
+    return NumericResult(
+        q,
+        False,
+        max_iter,
+        err,
+        f"no convergence in {max_iter} iterations (error {err:.3g}); near a singular pose or out of reach?",
+    )
 
 
 def resolved_rate(robot, poses, t, q0, gain=10.0, damping=0.0, rows=None):

@@ -73,8 +73,10 @@ class POE:
         P = np.array(self.P, dtype=float)
         n = len(self.types)
         if H.shape != (3, n) or P.shape != (3, n + 1):
-            raise ValueError(f"POE: H must have shape (3, {n}) and P shape (3, {n + 1}) for types {self.types!r}, "
-                             f"got {H.shape} and {P.shape}")
+            raise ValueError(
+                f"POE: H must have shape (3, {n}) and P shape (3, {n + 1}) for types {self.types!r}, "
+                f"got {H.shape} and {P.shape}"
+            )
         norms = np.linalg.norm(H, axis=0)
         if np.any(np.abs(norms - 1.0) > 1e-9):
             bad = int(np.argmax(np.abs(norms - 1.0)))
@@ -144,8 +146,9 @@ def poe_from_robot(robot) -> POE:
     -------
     POE
     """
-    return poe_from_dh(robot.a, robot.alpha, robot.d, robot.theta, robot.joint_types, robot.convention,
-                       robot.base, robot.tool)
+    return poe_from_dh(
+        robot.a, robot.alpha, robot.d, robot.theta, robot.joint_types, robot.convention, robot.base, robot.tool
+    )
 
 
 def poe_from_dh(a, alpha, d, theta, types, convention="standard", base=None, tool=None) -> POE:
@@ -304,5 +307,15 @@ def robot_from_poe(arm: POE, name="POE arm", limits=None):
     tool = inv_transform(frames[-1]) @ T0
     if limits is None:
         limits = [[-math.pi, math.pi] if t == "R" else [-1.0, 1.0] for t in arm.types]
-    return Robot.from_dh(a, alpha, d, theta, types=arm.types, limits=limits, base=frames[0], tool=tool, name=name,
-                         source="converted from product-of-exponentials form (dhlab.poe.robot_from_poe)")
+    return Robot.from_dh(
+        a,
+        alpha,
+        d,
+        theta,
+        types=arm.types,
+        limits=limits,
+        base=frames[0],
+        tool=tool,
+        name=name,
+        source="converted from product-of-exponentials form (dhlab.poe.robot_from_poe)",
+    )

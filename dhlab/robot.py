@@ -90,8 +90,10 @@ class FrozenArray(np.ndarray):
 
     def _message(self, example=None):
         hint = _fix_hint(self._field)
-        text = (f"{self._robot}: robot.{self._field} is read-only (a robot cannot change under FK, IK and its "
-                f"file); make a changed copy with {hint}")
+        text = (
+            f"{self._robot}: robot.{self._field} is read-only (a robot cannot change under FK, IK and its "
+            f"file); make a changed copy with {hint}"
+        )
         if example is not None:
             text += f", e.g. robot = robot.with_dh({self._field}={example})"
         return text
@@ -195,9 +197,14 @@ class Robot:
         prismatic = [t == "P" for t in types]
         scale = np.where(prismatic, L, A)
         fields = {
-            "_spec": spec, "path": Path(path) if path is not None else None,
-            "name": name, "source": spec["source"], "convention": spec["convention"],
-            "n": len(rows), "joint_types": types, "_scale": scale,
+            "_spec": spec,
+            "path": Path(path) if path is not None else None,
+            "name": name,
+            "source": spec["source"],
+            "convention": spec["convention"],
+            "n": len(rows),
+            "joint_types": types,
+            "_scale": scale,
             "is_prismatic": _frozen(prismatic, name, "is_prismatic"),
             "a": _frozen([r["a"] * L for r in rows], name, "a"),
             "alpha": _frozen([r["alpha"] * A for r in rows], name, "alpha"),
@@ -206,17 +213,24 @@ class Robot:
             "limits": _frozen(np.array([r["limits"] for r in rows], dtype=float) * scale[:, None], name, "limits"),
             "base": _frozen(_transform_from_spec(spec["base"], L, A), name, "base"),
             "tool": _frozen(_transform_from_spec(spec["tool"], L, A), name, "tool"),
-            "configurations": MappingProxyType({k: _frozen(np.array(v, dtype=float) * scale, name, "configurations")
-                                                for k, v in (spec.get("configurations") or {}).items()}),
+            "configurations": MappingProxyType(
+                {
+                    k: _frozen(np.array(v, dtype=float) * scale, name, "configurations")
+                    for k, v in (spec.get("configurations") or {}).items()
+                }
+            ),
         }
-        fields["table"] = DHTable(spec["convention"], *(tuple(fields[k].tolist()) for k in DH_COLUMNS),
-                                  tuple(prismatic))
+        fields["table"] = DHTable(
+            spec["convention"], *(tuple(fields[k].tolist()) for k in DH_COLUMNS), tuple(prismatic)
+        )
         fields["_tool_or_none"] = None if np.array_equal(fields["tool"], np.eye(4)) else fields["tool"]
         self.__dict__.update(fields)
 
     def __setattr__(self, field, value):
-        raise ImmutableRobotError(f"{self.name}: a robot is immutable, so robot.{field} cannot be set; make a "
-                                  f"changed copy with {_fix_hint(field)}")
+        raise ImmutableRobotError(
+            f"{self.name}: a robot is immutable, so robot.{field} cannot be set; make a "
+            f"changed copy with {_fix_hint(field)}"
+        )
 
     def __delattr__(self, field):
         raise ImmutableRobotError(f"{self.name}: a robot is immutable, so robot.{field} cannot be deleted")
@@ -226,8 +240,21 @@ class Robot:
 
     # ------------------------------------------------------------------ building
     @classmethod
-    def from_dh(cls, a, alpha, d, theta, types=None, convention="standard", limits=None,
-                base=None, tool=None, name="robot", source="built in code", configurations=None):
+    def from_dh(
+        cls,
+        a,
+        alpha,
+        d,
+        theta,
+        types=None,
+        convention="standard",
+        limits=None,
+        base=None,
+        tool=None,
+        name="robot",
+        source="built in code",
+        configurations=None,
+    ):
         """Build a robot from DH columns in radians and metres.
 
         Parameters
@@ -243,12 +270,16 @@ class Robot:
         >>> r.joint_types
         'RR'
         """
-        cols = {k: np.asarray(v, dtype=float).ravel().tolist() for k, v in
-                (("a", a), ("alpha", alpha), ("d", d), ("theta", theta))}
+        cols = {
+            k: np.asarray(v, dtype=float).ravel().tolist()
+            for k, v in (("a", a), ("alpha", alpha), ("d", d), ("theta", theta))
+        }
         n = len(cols["a"])
         if any(len(v) != n for v in cols.values()):
-            raise RobotFileError(f"{name}: a, alpha, d and theta must have the same length, got "
-                                 + ", ".join(f"{k}: {len(v)}" for k, v in cols.items()))
+            raise RobotFileError(
+                f"{name}: a, alpha, d and theta must have the same length, got "
+                + ", ".join(f"{k}: {len(v)}" for k, v in cols.items())
+            )
         types = types or "R" * n
         if len(types) != n:
             raise RobotFileError(f"{name}: types {types!r} has {len(types)} letters for {n} joints")
@@ -263,9 +294,15 @@ class Robot:
         def as_matrix(T):
             return None if T is None else {"matrix": np.asarray(T, dtype=float).tolist()}
 
-        data = {"name": name, "convention": convention, "source": source,
-                "units": {"length": "m", "angle": "rad"}, "joints": joints,
-                "base": as_matrix(base), "tool": as_matrix(tool)}
+        data = {
+            "name": name,
+            "convention": convention,
+            "source": source,
+            "units": {"length": "m", "angle": "rad"},
+            "joints": joints,
+            "base": as_matrix(base),
+            "tool": as_matrix(tool),
+        }
         if configurations:
             data["configurations"] = {k: np.asarray(v, dtype=float).tolist() for k, v in configurations.items()}
         return cls(parse_spec(data, where=name))
@@ -331,13 +368,22 @@ class Robot:
         else:
             names = ["a_{i-1} (m)", "alpha_{i-1} (deg)", "d_i (m)", "theta_i (deg)"]
         lim = np.where(self.is_prismatic[:, None], self.limits, self.limits * deg)
-        df = pd.DataFrame({
-            "type": ["prismatic" if p else "revolute" for p in self.is_prismatic],
-            "variable": [f"d{i + 1} = q{i + 1} + d" if p else f"theta{i + 1} = q{i + 1} + theta"
-                         for i, p in enumerate(self.is_prismatic)],
-            names[0]: self.a, names[1]: self.alpha * deg, names[2]: self.d, names[3]: self.theta * deg,
-            "q min": lim[:, 0], "q max": lim[:, 1],
-        }, index=pd.RangeIndex(1, self.n + 1, name="joint"))
+        df = pd.DataFrame(
+            {
+                "type": ["prismatic" if p else "revolute" for p in self.is_prismatic],
+                "variable": [
+                    f"d{i + 1} = q{i + 1} + d" if p else f"theta{i + 1} = q{i + 1} + theta"
+                    for i, p in enumerate(self.is_prismatic)
+                ],
+                names[0]: self.a,
+                names[1]: self.alpha * deg,
+                names[2]: self.d,
+                names[3]: self.theta * deg,
+                "q min": lim[:, 0],
+                "q max": lim[:, 1],
+            },
+            index=pd.RangeIndex(1, self.n + 1, name="joint"),
+        )
         df.columns.name = f"{self.convention} DH"
         df.attrs["convention"] = self.convention
         df.attrs["robot"] = self.name
@@ -350,13 +396,19 @@ class Robot:
         With ``copy=False`` a float64 input is returned as it is (for read-only use).
         """
         arr = np.asarray(q)
-        if arr.dtype == object or not (np.issubdtype(arr.dtype, np.number) or arr.dtype == bool) \
-                or np.iscomplexobj(arr) or arr.dtype == bool:
+        if (
+            arr.dtype == object
+            or not (np.issubdtype(arr.dtype, np.number) or arr.dtype == bool)
+            or np.iscomplexobj(arr)
+            or arr.dtype == bool
+        ):
             raise ValueError(f"{name} must be real numbers (radians and metres), got dtype {arr.dtype}")
         arr = arr.astype(float, copy=copy)
         if arr.ndim not in (1, 2) or arr.shape[-1] != self.n:
-            raise ValueError(f"{name} must have {self.n} values, one per joint of {self.name} "
-                             f"({self.joint_types}), or shape (N, {self.n}); got shape {arr.shape}")
+            raise ValueError(
+                f"{name} must have {self.n} values, one per joint of {self.name} "
+                f"({self.joint_types}), or shape (N, {self.n}); got shape {arr.shape}"
+            )
         if not np.isfinite(arr.sum()) and not np.all(np.isfinite(arr)):  # the sum is the cheap first test
             bad = np.argwhere(~np.isfinite(arr))[0]
             raise ValueError(f"{name} contains NaN or inf (at index {tuple(int(b) for b in bad)})")
@@ -439,10 +491,20 @@ class Robot:
         B0 = np.eye(4)
         B0[:3, :3] = rotx(self.alpha[0])
         B0[:3, 3] = [self.a[0], 0.0, 0.0]
-        return Robot.from_dh(a, alpha, self.d, self.theta, types=self.joint_types, convention="standard",
-                             limits=self.limits, base=self.base @ B0, tool=self.tool,
-                             name=f"{self.name} (standard)", source=f"converted from modified DH: {self.source}",
-                             configurations=self.configurations if n else None)
+        return Robot.from_dh(
+            a,
+            alpha,
+            self.d,
+            self.theta,
+            types=self.joint_types,
+            convention="standard",
+            limits=self.limits,
+            base=self.base @ B0,
+            tool=self.tool,
+            name=f"{self.name} (standard)",
+            source=f"converted from modified DH: {self.source}",
+            configurations=self.configurations if n else None,
+        )
 
     # ---------------------------------------------------------------- IK hooks
     @cached_property
@@ -509,14 +571,19 @@ def _replaced_spec(robot, given):
     else:
         for i, ch in enumerate(changed):
             if ch and types[i] == "P":
-                raise RobotFileError(f"{where}: joint {i + 1} becomes prismatic; give its limits in metres too: "
-                                     f"robot.replace(types={types!r}, limits=[[min, max], ...])")
+                raise RobotFileError(
+                    f"{where}: joint {i + 1} becomes prismatic; give its limits in metres too: "
+                    f"robot.replace(types={types!r}, limits=[[min, max], ...])"
+                )
         lim = robot.limits
     for i, (row, t) in enumerate(zip(rows, types)):
         row["type"] = "prismatic" if t == "P" else "revolute"
         if "limits" in given or changed[i]:
-            row["limits"] = ([-180.0, 180.0] if A != 1.0 else [-math.pi, math.pi]) if changed[i] and "limits" \
-                not in given else [float(v) / new_scale[i] for v in lim[i]]
+            row["limits"] = (
+                ([-180.0, 180.0] if A != 1.0 else [-math.pi, math.pi])
+                if changed[i] and "limits" not in given
+                else [float(v) / new_scale[i] for v in lim[i]]
+            )
     for key in ("base", "tool"):
         if key in given:
             T = np.array(given[key], dtype=float)
@@ -526,6 +593,7 @@ def _replaced_spec(robot, given):
             spec[key] = {"matrix": T.tolist()}
     if "configurations" in given or any(changed):
         confs = given.get("configurations", robot.configurations)
-        spec["configurations"] = {str(k): (np.asarray(v, dtype=float) / new_scale).tolist()
-                                  for k, v in confs.items()} or None
+        spec["configurations"] = {
+            str(k): (np.asarray(v, dtype=float) / new_scale).tolist() for k, v in confs.items()
+        } or None
     return parse_spec(spec, where=where)

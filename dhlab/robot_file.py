@@ -30,8 +30,7 @@ from pathlib import Path
 
 from .units import check_spec
 
-__all__ = ["RobotFileError", "parse_spec", "read_spec", "write_spec", "ROBOTS_DIR", "find_robot_file",
-           "robot_names"]
+__all__ = ["RobotFileError", "parse_spec", "read_spec", "write_spec", "ROBOTS_DIR", "find_robot_file", "robot_names"]
 
 #: The folder of the robot files shipped inside the package (``dhlab/robots``).
 ROBOTS_DIR = Path(str(files("dhlab") / "robots"))
@@ -53,8 +52,9 @@ def robot_names() -> list[str]:
     >>> "puma560" in robot_names()
     True
     """
-    return sorted(f.name.rsplit(".", 1)[0] for f in (files("dhlab") / "robots").iterdir()
-                  if f.name.endswith((".yaml", ".yml")))
+    return sorted(
+        f.name.rsplit(".", 1)[0] for f in (files("dhlab") / "robots").iterdir() if f.name.endswith((".yaml", ".yml"))
+    )
 
 
 def find_robot_file(name_or_path) -> Path:
@@ -67,9 +67,11 @@ def find_robot_file(name_or_path) -> Path:
     for cand in (ROBOTS_DIR / f"{name_or_path}.yaml", ROBOTS_DIR / f"{name_or_path}.yml"):
         if cand.exists():
             return cand
-    raise FileNotFoundError(f"no robot named {name_or_path!r} among the robots shipped with dhlab "
-                            f"({', '.join(robot_names())}); give the path of a robot file instead, "
-                            f"e.g. ./{name_or_path}.yaml")
+    raise FileNotFoundError(
+        f"no robot named {name_or_path!r} among the robots shipped with dhlab "
+        f"({', '.join(robot_names())}); give the path of a robot file instead, "
+        f"e.g. ./{name_or_path}.yaml"
+    )
 
 
 def read_spec(path) -> dict:
@@ -101,8 +103,7 @@ def write_spec(spec: dict, path) -> None:
         lines.append("  - " + yaml.safe_dump(j, sort_keys=False, default_flow_style=True, width=200).strip())
     for key in ("base", "tool", "configurations"):
         if spec.get(key) is not None:
-            lines.append(yaml.safe_dump({key: spec[key]}, sort_keys=False, default_flow_style=None,
-                                        width=100).rstrip())
+            lines.append(yaml.safe_dump({key: spec[key]}, sort_keys=False, default_flow_style=None, width=100).rstrip())
     tmp = path.with_name(path.name + ".tmp")
     tmp.write_text("\n".join(lines) + "\n", encoding="utf-8")
     os.replace(tmp, path)
@@ -126,8 +127,10 @@ def _transform(value, where, field):
     if value is None:
         return None
     if not isinstance(value, dict):
-        raise RobotFileError(f"{where}: {field} must be a mapping {{xyz: [x, y, z], rpy: [r, p, y]}} "
-                             f"or {{matrix: 4x4 list}}, got {value!r}")
+        raise RobotFileError(
+            f"{where}: {field} must be a mapping {{xyz: [x, y, z], rpy: [r, p, y]}} "
+            f"or {{matrix: 4x4 list}}, got {value!r}"
+        )
     unknown = set(value) - {"xyz", "rpy", "matrix"}
     if unknown:
         raise RobotFileError(f"{where}: {field} has unknown keys {sorted(unknown)}; use xyz and rpy, or matrix")
@@ -151,22 +154,26 @@ def _check_rigid(rows, where, field):
 
     T = np.array(rows, dtype=float)
     R = T[:3, :3]
-    if np.max(np.abs(T[3] - [0, 0, 0, 1])) > 1e-9 or np.max(np.abs(R.T @ R - np.eye(3))) > 1e-6 \
-            or np.linalg.det(R) < 0:
-        raise RobotFileError(f"{where}: {field}.matrix is not a rigid transform "
-                             "(the rotation part must be orthonormal with det +1, last row [0, 0, 0, 1])")
+    if np.max(np.abs(T[3] - [0, 0, 0, 1])) > 1e-9 or np.max(np.abs(R.T @ R - np.eye(3))) > 1e-6 or np.linalg.det(R) < 0:
+        raise RobotFileError(
+            f"{where}: {field}.matrix is not a rigid transform "
+            "(the rotation part must be orthonormal with det +1, last row [0, 0, 0, 1])"
+        )
 
 
 def parse_spec(data, where="<robot>") -> dict:
     """Validate a robot description (a dict as read from YAML) and return it normalised."""
     if not isinstance(data, dict):
-        raise RobotFileError(f"{where}: a robot file must be a YAML mapping with name, convention, "
-                             f"units and joints; got {type(data).__name__}")
+        raise RobotFileError(
+            f"{where}: a robot file must be a YAML mapping with name, convention, "
+            f"units and joints; got {type(data).__name__}"
+        )
     known = {"name", "convention", "source", "units", "joints", "base", "tool", "configurations"}
     unknown = set(data) - known
     if unknown:
-        raise RobotFileError(f"{where}: unknown top-level field(s) {sorted(unknown)}; "
-                             f"allowed: {', '.join(sorted(known))}")
+        raise RobotFileError(
+            f"{where}: unknown top-level field(s) {sorted(unknown)}; allowed: {', '.join(sorted(known))}"
+        )
     for field in ("name", "convention", "joints"):
         if field not in data:
             raise RobotFileError(f"{where}: field '{field}' is missing")
@@ -175,13 +182,17 @@ def parse_spec(data, where="<robot>") -> dict:
         raise RobotFileError(f"{where}: name must be a non-empty string")
     convention = data["convention"]
     if convention not in CONVENTIONS:
-        raise RobotFileError(f"{where}: convention {convention!r} is unknown; "
-                             "use 'standard' (Spong, Siciliano, Corke) or 'modified' (Craig)")
+        raise RobotFileError(
+            f"{where}: convention {convention!r} is unknown; "
+            "use 'standard' (Spong, Siciliano, Corke) or 'modified' (Craig)"
+        )
     units = data.get("units")
     if units is None:
-        raise RobotFileError(f"{where}: field 'units' is missing; add a line such as "
-                             "units: {length: m, angle: deg} (dhlab does not guess: a table in degrees "
-                             "read as radians is a different robot)")
+        raise RobotFileError(
+            f"{where}: field 'units' is missing; add a line such as "
+            "units: {length: m, angle: deg} (dhlab does not guess: a table in degrees "
+            "read as radians is a different robot)"
+        )
     if not isinstance(units, dict) or set(units) - {"length", "angle"}:
         raise RobotFileError(f"{where}: units must be a mapping {{length: m|mm, angle: deg|rad}}")
     for field in ("length", "angle"):
@@ -215,8 +226,10 @@ def parse_spec(data, where="<robot>") -> dict:
         row = {"type": jtype}
         for field in ("a", "alpha", "d", "theta"):
             if field not in j:
-                raise RobotFileError(f"{jw}: field '{field}' is missing; every joint needs a, alpha, d and theta "
-                                     f"({'d' if jtype == 'prismatic' else 'theta'} is the offset of the joint variable)")
+                raise RobotFileError(
+                    f"{jw}: field '{field}' is missing; every joint needs a, alpha, d and theta "
+                    f"({'d' if jtype == 'prismatic' else 'theta'} is the offset of the joint variable)"
+                )
             row[field] = _number(j[field], jw, f"field '{field}'")
         if "limits" in j and j["limits"] is not None:
             lim = _numbers(j["limits"], jw, "limits", 2)
@@ -226,21 +239,28 @@ def parse_spec(data, where="<robot>") -> dict:
                 raise RobotFileError(f"{jw}: limits {lim} are reversed; write [min, max]")
             row["limits"] = lim
         elif jtype == "prismatic":
-            raise RobotFileError(f"{jw}: field 'limits' is missing; a prismatic joint needs [min, max] "
-                                 f"in {units['length']}")
+            raise RobotFileError(
+                f"{jw}: field 'limits' is missing; a prismatic joint needs [min, max] in {units['length']}"
+            )
         else:
             row["limits"] = [-half_turn, half_turn]
         out_joints.append(row)
-    spec = {"name": name, "convention": convention, "source": str(data.get("source", "") or ""),
-            "units": units, "joints": out_joints,
-            "base": _transform(data.get("base"), where, "base"),
-            "tool": _transform(data.get("tool"), where, "tool")}
+    spec = {
+        "name": name,
+        "convention": convention,
+        "source": str(data.get("source", "") or ""),
+        "units": units,
+        "joints": out_joints,
+        "base": _transform(data.get("base"), where, "base"),
+        "tool": _transform(data.get("tool"), where, "tool"),
+    }
     confs = data.get("configurations")
     if confs is not None:
         if not isinstance(confs, dict):
             raise RobotFileError(f"{where}: configurations must be a mapping name: [q1, ..., qn]")
-        spec["configurations"] = {str(k): _numbers(v, where, f"configurations.{k}", len(out_joints))
-                                  for k, v in confs.items()}
+        spec["configurations"] = {
+            str(k): _numbers(v, where, f"configurations.{k}", len(out_joints)) for k, v in confs.items()
+        }
     else:
         spec["configurations"] = None
     check_spec(spec, where)  # angles that look like degrees in radians: a DegreesWarning

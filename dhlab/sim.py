@@ -96,8 +96,9 @@ class Simulation:
     Several simulations can be open at once: every call passes this simulation's client id.
     """
 
-    def __init__(self, robot, gui=False, gravity=9.81, time_step=TIME_STEP, position_gain=0.5,
-                 velocity_gain=1.0, **urdf_kwargs):
+    def __init__(
+        self, robot, gui=False, gravity=9.81, time_step=TIME_STEP, position_gain=0.5, velocity_gain=1.0, **urdf_kwargs
+    ):
         self.robot = robot
         self.gui = bool(gui)
         self.gravity = float(gravity)
@@ -122,44 +123,59 @@ class Simulation:
         """Connect to PyBullet and load the robot (done by ``with``)."""
         p = _pybullet()
         if self.gui and not os.environ.get("DISPLAY"):
-            raise RuntimeError("Simulation(gui=True) needs a display, but DISPLAY is not set "
-                               "(a headless machine or a remote session). Use gui=False and "
-                               "sim.snapshot() for pictures, or run where a desktop is available.")
+            raise RuntimeError(
+                "Simulation(gui=True) needs a display, but DISPLAY is not set "
+                "(a headless machine or a remote session). Use gui=False and "
+                "sim.snapshot() for pictures, or run where a desktop is available."
+            )
         if self.gui:
             self.client = p.connect(p.GUI)
         else:
             with _quiet_c_output():  # a headless connect() prints only pybullet's build-time banner
                 self.client = p.connect(p.DIRECT)
         if self.client < 0:
-            raise RuntimeError("could not connect to PyBullet "
-                               f"({'GUI' if self.gui else 'DIRECT'} mode)")
+            raise RuntimeError(f"could not connect to PyBullet ({'GUI' if self.gui else 'DIRECT'} mode)")
         path = None
         try:
             path = write_temp_urdf(self.robot, **self.urdf_kwargs)
-            self.body = p.loadURDF(str(path), useFixedBase=True, flags=p.URDF_USE_INERTIA_FROM_FILE,
-                                   physicsClientId=self.client)
+            self.body = p.loadURDF(
+                str(path), useFixedBase=True, flags=p.URDF_USE_INERTIA_FROM_FILE, physicsClientId=self.client
+            )
             p.setGravity(0.0, 0.0, -self.gravity, physicsClientId=self.client)
             p.setTimeStep(self.time_step, physicsClientId=self.client)
-            info = [p.getJointInfo(self.body, j, physicsClientId=self.client)
-                    for j in range(p.getNumJoints(self.body, physicsClientId=self.client))]
+            info = [
+                p.getJointInfo(self.body, j, physicsClientId=self.client)
+                for j in range(p.getNumJoints(self.body, physicsClientId=self.client))
+            ]
             self.joint_indices = [j for j, inf in enumerate(info) if inf[2] in (p.JOINT_REVOLUTE, p.JOINT_PRISMATIC)]
             self.effort = np.array([info[j][10] for j in self.joint_indices])
             self.link_indices = frame_link_indices(self.robot)
             self.link_names = [info[j][12].decode() for j in self.link_indices]
             if len(self.joint_indices) != self.robot.n:
-                raise RuntimeError(f"PyBullet found {len(self.joint_indices)} moving joints, "
-                                   f"the robot has {self.robot.n}")
+                raise RuntimeError(
+                    f"PyBullet found {len(self.joint_indices)} moving joints, the robot has {self.robot.n}"
+                )
             # PyBullet's default velocity motors would brake the joints; switch them off
-            p.setJointMotorControlArray(self.body, self.joint_indices, p.VELOCITY_CONTROL,
-                                        forces=[0.0] * self.robot.n, physicsClientId=self.client)
+            p.setJointMotorControlArray(
+                self.body,
+                self.joint_indices,
+                p.VELOCITY_CONTROL,
+                forces=[0.0] * self.robot.n,
+                physicsClientId=self.client,
+            )
         except BaseException:
             self.close()
             raise
         finally:
             if path is not None and path.exists():
                 path.unlink()
-        log.info("PyBullet client %d: loaded %s (%d joints, %s mode)", self.client, self.robot.name,
-                 self.robot.n, "GUI" if self.gui else "DIRECT")
+        log.info(
+            "PyBullet client %d: loaded %s (%d joints, %s mode)",
+            self.client,
+            self.robot.name,
+            self.robot.n,
+            "GUI" if self.gui else "DIRECT",
+        )
         return self
 
     def close(self):
@@ -187,14 +203,12 @@ class Simulation:
     def q(self):
         """The joint positions now, shape (n,)."""
         p = self._need()
-        return np.array([s[0] for s in p.getJointStates(self.body, self.joint_indices,
-                                                         physicsClientId=self.client)])
+        return np.array([s[0] for s in p.getJointStates(self.body, self.joint_indices, physicsClientId=self.client)])
 
     def qd(self):
         """The joint velocities now, shape (n,)."""
         p = self._need()
-        return np.array([s[1] for s in p.getJointStates(self.body, self.joint_indices,
-                                                         physicsClientId=self.client)])
+        return np.array([s[1] for s in p.getJointStates(self.body, self.joint_indices, physicsClientId=self.client)])
 
     def drive(self, q, steps=240, qd=None):
         """Drive the joints towards q under POSITION_CONTROL for ``steps`` simulation steps.
@@ -206,12 +220,17 @@ class Simulation:
         p = self._need()
         q = self.robot.check_q(q)
         qd = np.zeros(self.robot.n) if qd is None else np.asarray(qd, dtype=float)
-        p.setJointMotorControlArray(self.body, self.joint_indices, p.POSITION_CONTROL,
-                                    targetPositions=q.tolist(), targetVelocities=qd.tolist(),
-                                    forces=self.effort.tolist(),
-                                    positionGains=[self.position_gain] * self.robot.n,
-                                    velocityGains=[self.velocity_gain] * self.robot.n,
-                                    physicsClientId=self.client)
+        p.setJointMotorControlArray(
+            self.body,
+            self.joint_indices,
+            p.POSITION_CONTROL,
+            targetPositions=q.tolist(),
+            targetVelocities=qd.tolist(),
+            forces=self.effort.tolist(),
+            positionGains=[self.position_gain] * self.robot.n,
+            velocityGains=[self.velocity_gain] * self.robot.n,
+            physicsClientId=self.client,
+        )
         for _ in range(int(steps)):
             p.stepSimulation(physicsClientId=self.client)
         self.sim_time += steps * self.time_step
@@ -245,10 +264,18 @@ class Simulation:
                     time.sleep(lag)
         wall = time.perf_counter() - start
         simulated = self.sim_time - sim0
-        log.info("played %d samples: simulated %.3f s in %.3f s wall time, real-time factor %.1f",
-                 len(t), simulated, wall, simulated / wall if wall > 0 else math.inf)
-        self.last_timing = {"simulated_s": simulated, "wall_s": wall,
-                            "real_time_factor": simulated / wall if wall > 0 else math.inf}
+        log.info(
+            "played %d samples: simulated %.3f s in %.3f s wall time, real-time factor %.1f",
+            len(t),
+            simulated,
+            wall,
+            simulated / wall if wall > 0 else math.inf,
+        )
+        self.last_timing = {
+            "simulated_s": simulated,
+            "wall_s": wall,
+            "real_time_factor": simulated / wall if wall > 0 else math.inf,
+        }
         return reached
 
     # ---------------------------------------------------------------- poses
@@ -260,8 +287,9 @@ class Simulation:
         """
         p = self._need()
         out = np.empty((len(self.link_indices), 4, 4))
-        states = p.getLinkStates(self.body, self.link_indices, computeForwardKinematics=True,
-                                 physicsClientId=self.client)
+        states = p.getLinkStates(
+            self.body, self.link_indices, computeForwardKinematics=True, physicsClientId=self.client
+        )
         for k, st in enumerate(states):
             x, y, z, w = st[5]
             out[k] = np.eye(4)
@@ -296,12 +324,15 @@ class Simulation:
         p = self._need()
         cam = self.default_camera()
         cam.update(camera or {})
-        view = p.computeViewMatrixFromYawPitchRoll(cam["target"], cam["distance"], cam["yaw"],
-                                                   cam["pitch"], 0.0, 2, physicsClientId=self.client)
-        proj = p.computeProjectionMatrixFOV(cam.get("fov", 50.0), width / height, 0.01,
-                                            100.0 * cam["distance"], physicsClientId=self.client)
-        img = p.getCameraImage(int(width), int(height), view, proj, renderer=p.ER_TINY_RENDERER,
-                               physicsClientId=self.client)
+        view = p.computeViewMatrixFromYawPitchRoll(
+            cam["target"], cam["distance"], cam["yaw"], cam["pitch"], 0.0, 2, physicsClientId=self.client
+        )
+        proj = p.computeProjectionMatrixFOV(
+            cam.get("fov", 50.0), width / height, 0.01, 100.0 * cam["distance"], physicsClientId=self.client
+        )
+        img = p.getCameraImage(
+            int(width), int(height), view, proj, renderer=p.ER_TINY_RENDERER, physicsClientId=self.client
+        )
         rgb = np.reshape(np.asarray(img[2], dtype=np.uint8), (img[1], img[0], 4))[:, :, :3].copy()
         if path is not None:
             import matplotlib.image
@@ -323,8 +354,7 @@ def _steps_between(t0, t1, time_step):
 def pose_errors(A, B):
     """Position (m) and orientation (rad) errors between pose stacks A and B, shape (..., 4, 4)."""
     A, B = np.asarray(A, dtype=float), np.asarray(B, dtype=float)
-    return (np.linalg.norm(A[..., :3, 3] - B[..., :3, 3], axis=-1),
-            rotation_error(A[..., :3, :3], B[..., :3, :3]))
+    return (np.linalg.norm(A[..., :3, 3] - B[..., :3, 3], axis=-1), rotation_error(A[..., :3, :3], B[..., :3, :3]))
 
 
 def validate(robot, Q, steps=None, sim=None, progress=None, **sim_kwargs):
@@ -361,16 +391,29 @@ def validate(robot, Q, steps=None, sim=None, progress=None, **sim_kwargs):
     N = len(Qa)
     outside = ~robot.within_limits(Qa)
     if outside.any():
-        log.warning("%d of %d samples are outside the joint limits of %s (first: sample %d); PyBullet's "
-                    "motors stop at the limits, so their tracking error is large", int(outside.sum()), N,
-                    robot.name, int(np.argmax(outside)))
+        log.warning(
+            "%d of %d samples are outside the joint limits of %s (first: sample %d); PyBullet's "
+            "motors stop at the limits, so their tracking error is large",
+            int(outside.sum()),
+            N,
+            robot.name,
+            int(np.argmax(outside)),
+        )
     if sim is None:
         with Simulation(robot, **sim_kwargs) as s:
             return validate(robot, traj if traj is not None else Qa, steps=steps, sim=s, progress=progress)
     t = traj.t if traj is not None else np.arange(N, dtype=float)
     Qd = traj.qd if traj is not None else np.zeros_like(Qa)
-    order = ["kin_pos_m", "kin_rot_rad", "track_pos_m", "track_rot_rad",
-             "kin_pos_all_m", "kin_rot_all_rad", "track_pos_all_m", "track_rot_all_rad"]
+    order = [
+        "kin_pos_m",
+        "kin_rot_rad",
+        "track_pos_m",
+        "track_rot_rad",
+        "kin_pos_all_m",
+        "kin_rot_all_rad",
+        "track_pos_all_m",
+        "track_rot_all_rad",
+    ]
     cols = {c: np.empty(N) for c in order}
     want = np.array([robot.frames(q, tool=True)[: len(sim.link_indices)] for q in Qa])
     # 1. kinematics: reset and compare
@@ -397,12 +440,22 @@ def validate(robot, Q, steps=None, sim=None, progress=None, **sim_kwargs):
             progress(k + 1, N)
     wall = time.perf_counter() - start
     simulated = sim.sim_time - sim0
-    sim.last_timing = {"simulated_s": simulated, "wall_s": wall,
-                       "real_time_factor": simulated / wall if wall > 0 else math.inf}
-    log.info("validated %d samples of %s: max kinematic error %.2e m, max tracking error %.2e m; "
-             "simulated %.3f s in %.3f s wall time (real-time factor %.1f)", N, robot.name,
-             cols["kin_pos_all_m"].max(), cols["track_pos_m"].max(), simulated, wall,
-             sim.last_timing["real_time_factor"])
+    sim.last_timing = {
+        "simulated_s": simulated,
+        "wall_s": wall,
+        "real_time_factor": simulated / wall if wall > 0 else math.inf,
+    }
+    log.info(
+        "validated %d samples of %s: max kinematic error %.2e m, max tracking error %.2e m; "
+        "simulated %.3f s in %.3f s wall time (real-time factor %.1f)",
+        N,
+        robot.name,
+        cols["kin_pos_all_m"].max(),
+        cols["track_pos_m"].max(),
+        simulated,
+        wall,
+        sim.last_timing["real_time_factor"],
+    )
     df = pd.DataFrame({"t": t, **{c: cols[c] for c in order}})
     df.index.name = "sample"
     df.attrs["robot"] = robot.name

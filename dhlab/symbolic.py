@@ -210,6 +210,7 @@ def _links_symbolic(robot, symbolic_links):
 
 # --------------------------------------------------------------------------- helpers
 
+
 def _simplify_entry(e):
     """Expand, then fold :math:`c_1 c_2 \\mp s_1 s_2` and :math:`s_1 c_2 \\pm c_1 s_2` into angle sums."""
     import sympy
@@ -272,8 +273,15 @@ def _exact_table(robot):
     spec = robot.to_spec()
     L = _length_scale(spec["units"])
     unit = spec["units"]["angle"]
-    return [(_exact_number(j["a"], L), _exact_angle(j["alpha"], unit), _exact_number(j["d"], L),
-             _exact_angle(j["theta"], unit)) for j in spec["joints"]]
+    return [
+        (
+            _exact_number(j["a"], L),
+            _exact_angle(j["alpha"], unit),
+            _exact_number(j["d"], L),
+            _exact_angle(j["theta"], unit),
+        )
+        for j in spec["joints"]
+    ]
 
 
 _NICE = None
@@ -285,8 +293,7 @@ def _exact_matrix_entry(v):
 
     global _NICE
     if _NICE is None:
-        _NICE = [sympy.Integer(0), sympy.Integer(1), sympy.Rational(1, 2), sympy.sqrt(2) / 2,
-                 sympy.sqrt(3) / 2]
+        _NICE = [sympy.Integer(0), sympy.Integer(1), sympy.Rational(1, 2), sympy.sqrt(2) / 2, sympy.sqrt(3) / 2]
     for nice in _NICE:
         if abs(abs(v) - float(nice)) < 1e-12:
             return nice if v >= 0 else -nice

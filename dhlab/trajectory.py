@@ -30,11 +30,9 @@ import math
 
 import numpy as np
 
-from .transforms import (axis_angle_from_matrix, matrix_from_axis_angle, matrix_from_rpy,
-                         rpy_from_matrices)
+from .transforms import axis_angle_from_matrix, matrix_from_axis_angle, matrix_from_rpy, rpy_from_matrices
 
-__all__ = ["Trajectory", "joint_trajectory", "via_trajectory", "line", "arc", "slerp",
-           "time_law", "PROFILES"]
+__all__ = ["Trajectory", "joint_trajectory", "via_trajectory", "line", "arc", "slerp", "time_law", "PROFILES"]
 
 log = logging.getLogger(__name__)
 
@@ -62,26 +60,32 @@ def _joint_types_from_units(path, names, units, n):
         kind = name.rstrip("0123456789")
         if kind not in JOINT_UNITS:
             if unit != POSE_UNITS[name]:
-                raise ValueError(f"{path}: column {name}_{unit}: {name} is in {POSE_UNITS[name]}, "
-                                 f"write {name}_{POSE_UNITS[name]}")
+                raise ValueError(
+                    f"{path}: column {name}_{unit}: {name} is in {POSE_UNITS[name]}, write {name}_{POSE_UNITS[name]}"
+                )
             continue
-        i = int(name[len(kind):]) - 1
+        i = int(name[len(kind) :]) - 1
         rev, pri = JOINT_UNITS[kind]
         if unit not in (rev, pri):
-            raise ValueError(f"{path}: column {name}_{unit}: the unit of {name} is {rev} (revolute joint) "
-                             f"or {pri} (prismatic joint)")
+            raise ValueError(
+                f"{path}: column {name}_{unit}: the unit of {name} is {rev} (revolute joint) or {pri} (prismatic joint)"
+            )
         t = "P" if unit == pri else "R"
         if types[i] not in (None, t):
-            raise ValueError(f"{path}: the columns of joint {i + 1} disagree on its type (revolute "
-                             f"{'/'.join(JOINT_UNITS[k][0] for k in JOINT_UNITS)} or prismatic "
-                             f"{'/'.join(JOINT_UNITS[k][1] for k in JOINT_UNITS)})")
+            raise ValueError(
+                f"{path}: the columns of joint {i + 1} disagree on its type (revolute "
+                f"{'/'.join(JOINT_UNITS[k][0] for k in JOINT_UNITS)} or prismatic "
+                f"{'/'.join(JOINT_UNITS[k][1] for k in JOINT_UNITS)})"
+            )
         types[i] = t
     if all(t is None for t in types):
         return None
     if any(t is None for t in types):
         missing = [f"q{i + 1}" for i, t in enumerate(types) if t is None]
-        raise ValueError(f"{path}: some joint columns have units and {', '.join(missing)} have none; "
-                         "give every joint column its unit or none")
+        raise ValueError(
+            f"{path}: some joint columns have units and {', '.join(missing)} have none; "
+            "give every joint column its unit or none"
+        )
     return "".join(types)
 
 
@@ -146,8 +150,13 @@ class Trajectory:
 
     def columns(self):
         n = self.n
-        return (["t"] + [f"q{i}" for i in range(1, n + 1)] + [f"qd{i}" for i in range(1, n + 1)]
-                + [f"qdd{i}" for i in range(1, n + 1)] + ["x", "y", "z", "roll", "pitch", "yaw"])
+        return (
+            ["t"]
+            + [f"q{i}" for i in range(1, n + 1)]
+            + [f"qd{i}" for i in range(1, n + 1)]
+            + [f"qdd{i}" for i in range(1, n + 1)]
+            + ["x", "y", "z", "roll", "pitch", "yaw"]
+        )
 
     def to_dataframe(self):
         """A pandas DataFrame with columns t, q1..qn, qd1..qdn, qdd1..qddn, x, y, z, roll, pitch, yaw.
@@ -174,7 +183,7 @@ class Trajectory:
         for name in self.columns():
             kind = name.rstrip("0123456789")
             if kind in JOINT_UNITS:
-                unit = None if types is None else JOINT_UNITS[kind][types[int(name[len(kind):]) - 1] == "P"]
+                unit = None if types is None else JOINT_UNITS[kind][types[int(name[len(kind) :]) - 1] == "P"]
             else:
                 unit = POSE_UNITS[name]
             out.append(name if unit is None else f"{name}_{unit}")
@@ -209,19 +218,29 @@ class Trajectory:
         expected = cls.columns_for(nq)
         if names != expected:
             missing = [c for c in expected if c not in names]
-            raise ValueError(f"{path}: not a dhlab trajectory CSV; expected columns "
-                             f"{', '.join(expected)}, each optionally with its unit (t_s, q1_rad, ...)"
-                             + (f" (missing {', '.join(missing)})" if missing else ""))
+            raise ValueError(
+                f"{path}: not a dhlab trajectory CSV; expected columns "
+                f"{', '.join(expected)}, each optionally with its unit (t_s, q1_rad, ...)"
+                + (f" (missing {', '.join(missing)})" if missing else "")
+            )
         joint_types = _joint_types_from_units(path, names, units, nq)
         if robot is not None and robot.n != nq:
             raise ValueError(f"{path} has {nq} joints (q1..q{nq}) but {robot.name} has {robot.n}")
         if robot is not None and joint_types is not None and joint_types != robot.joint_types:
-            raise ValueError(f"{path}: the units of its joint columns say joint types {joint_types}, "
-                             f"but {robot.name} has {robot.joint_types}")
+            raise ValueError(
+                f"{path}: the units of its joint columns say joint types {joint_types}, "
+                f"but {robot.name} has {robot.joint_types}"
+            )
         A = df.to_numpy(dtype=float)
         n = nq
-        traj = cls(A[:, 0], A[:, 1:1 + n], A[:, 1 + n:1 + 2 * n], A[:, 1 + 2 * n:1 + 3 * n],
-                   xyz_rpy=A[:, 1 + 3 * n:], joint_types=joint_types)
+        traj = cls(
+            A[:, 0],
+            A[:, 1 : 1 + n],
+            A[:, 1 + n : 1 + 2 * n],
+            A[:, 1 + 2 * n : 1 + 3 * n],
+            xyz_rpy=A[:, 1 + 3 * n :],
+            joint_types=joint_types,
+        )
         traj.robot = robot
         if robot is not None:
             traj.joint_types = robot.joint_types
@@ -247,12 +266,13 @@ class Trajectory:
         labels = [f"q{i}" for i in range(1, self.n + 1)]
         if self.robot is not None:
             labels = [f"q{i} ({'m' if p else 'rad'})" for i, p in enumerate(self.robot.is_prismatic, 1)]
-        for ax, data, name in zip(axes, (self.q, self.qd, self.qdd),
-                                  ("position", "velocity", "acceleration")):
+        for ax, data, name in zip(axes, (self.q, self.qd, self.qdd), ("position", "velocity", "acceleration")):
             for j in range(self.n):
                 ax.plot(self.t, data[:, j], label=labels[j])
-            ax.set_ylabel(name + {"position": "\n(rad | m)", "velocity": "\n(rad/s | m/s)",
-                                  "acceleration": "\n(rad/s² | m/s²)"}[name])
+            ax.set_ylabel(
+                name
+                + {"position": "\n(rad | m)", "velocity": "\n(rad/s | m/s)", "acceleration": "\n(rad/s² | m/s²)"}[name]
+            )
             ax.grid(True, alpha=0.3)
         axes[0].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize="small")
         axes[-1].set_xlabel("t (s)")
@@ -271,8 +291,7 @@ class Trajectory:
 
         if self.poses is None:
             raise ValueError("this trajectory has no end-effector poses; build it with robot=...")
-        ax = plot_path(self.poses,
-                       title="end-effector path" + (f": {self.robot.name}" if self.robot else ""))
+        ax = plot_path(self.poses, title="end-effector path" + (f": {self.robot.name}" if self.robot else ""))
         fig = ax.figure
         if path is not None:
             fig.savefig(path, dpi=100)
@@ -307,8 +326,8 @@ def cubic(q0, q1, T, t, v0=0.0, v1=0.0):
     """
     h = q1 - q0
     a0, a1 = q0, v0
-    a2 = (3 * h - (2 * v0 + v1) * T) / T ** 2
-    a3 = (-2 * h + (v0 + v1) * T) / T ** 3
+    a2 = (3 * h - (2 * v0 + v1) * T) / T**2
+    a3 = (-2 * h + (v0 + v1) * T) / T**3
     s = t[:, None]
     return (a0 + s * (a1 + s * (a2 + s * a3)), a1 + s * (2 * a2 + 3 * a3 * s), 2 * a2 + 6 * a3 * s)
 
@@ -328,9 +347,9 @@ def quintic(q0, q1, T, t, v0=0.0, v1=0.0):
     """
     h = q1 - q0
     a0, a1 = q0, v0
-    a3 = (20 * h - (8 * v1 + 12 * v0) * T) / (2 * T ** 3)
-    a4 = (-30 * h + (14 * v1 + 16 * v0) * T) / (2 * T ** 4)
-    a5 = (12 * h - 6 * (v1 + v0) * T) / (2 * T ** 5)
+    a3 = (20 * h - (8 * v1 + 12 * v0) * T) / (2 * T**3)
+    a4 = (-30 * h + (14 * v1 + 16 * v0) * T) / (2 * T**4)
+    a5 = (12 * h - 6 * (v1 + v0) * T) / (2 * T**5)
     s = t[:, None]
     q = a0 + s * (a1 + s * s * (a3 + s * (a4 + s * a5)))
     qd = a1 + s * s * (3 * a3 + s * (4 * a4 + 5 * a5 * s))
@@ -353,30 +372,35 @@ def blend_times(q0, q1, T, vmax=None, amax=None):
     n = len(h)
     if amax is not None:
         a = _broadcast(amax, n, "amax")
-        need = 4 * h / T ** 2
+        need = 4 * h / T**2
         bad = np.flatnonzero(a < need * (1 - 1e-12))
         if bad.size:
             j = bad[0]
-            raise ValueError(f"joint {j + 1}: amax = {a[j]:g} is too small to move {h[j]:g} in "
-                             f"{T:g} s with a trapezoidal profile; it needs at least 4|h|/T^2 = {need[j]:g}")
+            raise ValueError(
+                f"joint {j + 1}: amax = {a[j]:g} is too small to move {h[j]:g} in "
+                f"{T:g} s with a trapezoidal profile; it needs at least 4|h|/T^2 = {need[j]:g}"
+            )
         with np.errstate(invalid="ignore", divide="ignore"):
-            tb = np.where(h > 0, T / 2 - 0.5 * np.sqrt(np.maximum(T ** 2 * a - 4 * h, 0.0) / a), T / 3)
+            tb = np.where(h > 0, T / 2 - 0.5 * np.sqrt(np.maximum(T**2 * a - 4 * h, 0.0) / a), T / 3)
         if vmax is not None:
             V = h / (T - tb)
             vm = _broadcast(vmax, n, "vmax")
             bad = np.flatnonzero(V > vm * (1 + 1e-12))
             if bad.size:
                 j = bad[0]
-                raise ValueError(f"joint {j + 1}: with amax = {a[j]:g} the cruise speed {V[j]:g} "
-                                 f"exceeds vmax = {vm[j]:g}; give a longer duration")
+                raise ValueError(
+                    f"joint {j + 1}: with amax = {a[j]:g} the cruise speed {V[j]:g} "
+                    f"exceeds vmax = {vm[j]:g}; give a longer duration"
+                )
         return tb
     if vmax is not None:
         vm = _broadcast(vmax, n, "vmax")
         bad = np.flatnonzero((h > 0) & (vm <= h / T))
         if bad.size:
             j = bad[0]
-            raise ValueError(f"joint {j + 1}: vmax = {vm[j]:g} cannot move {h[j]:g} in {T:g} s; "
-                             f"it must exceed |h|/T = {h[j] / T:g}")
+            raise ValueError(
+                f"joint {j + 1}: vmax = {vm[j]:g} cannot move {h[j]:g} in {T:g} s; it must exceed |h|/T = {h[j] / T:g}"
+            )
         V = np.minimum(vm, 1.5 * h / T)
         with np.errstate(invalid="ignore", divide="ignore"):
             return np.where(h > 0, T - h / V, T / 3)
@@ -397,8 +421,9 @@ def trapezoid(q0, q1, T, t, tb):
     a = h / (tb * (T - tb))
     s = t[:, None]
     acc_phase, dec_phase = s < tb, s > T - tb
-    q = np.where(acc_phase, q0 + 0.5 * a * s ** 2,
-                 np.where(dec_phase, q1 - 0.5 * a * (T - s) ** 2, q0 + a * tb * (s - tb / 2)))
+    q = np.where(
+        acc_phase, q0 + 0.5 * a * s**2, np.where(dec_phase, q1 - 0.5 * a * (T - s) ** 2, q0 + a * tb * (s - tb / 2))
+    )
     qd = np.where(acc_phase, a * s, np.where(dec_phase, a * (T - s), a * tb))
     qdd = np.where(acc_phase, a, np.where(dec_phase, -a, 0.0)) * np.ones_like(s)
     q[-1] = q1 if t[-1] == T else q[-1]
@@ -415,7 +440,7 @@ def minimum_time(q0, q1, vmax, amax):
     v, a = _broadcast(vmax, len(h), "vmax"), _broadcast(amax, len(h), "amax")
     if np.any(v <= 0) or np.any(a <= 0):
         raise ValueError("vmax and amax must be positive")
-    T = np.where(h >= v ** 2 / a, h / v + v / a, 2 * np.sqrt(h / a))
+    T = np.where(h >= v**2 / a, h / v + v / a, 2 * np.sqrt(h / a))
     return float(T.max())
 
 
@@ -429,8 +454,9 @@ def time_law(profile, T, t, v0=None, v1=None, vmax=None, amax=None, q0=0.0, q1=1
         return quintic(q0, q1, T, t, _broadcast(v0, n, "v0"), _broadcast(v1, n, "v1"))
     if profile == "trapezoid":
         if (v0 is not None and np.any(np.asarray(v0) != 0)) or (v1 is not None and np.any(np.asarray(v1) != 0)):
-            raise ValueError("the trapezoid profile starts and ends at rest; v0 and v1 are for "
-                             "the cubic and quintic profiles")
+            raise ValueError(
+                "the trapezoid profile starts and ends at rest; v0 and v1 are for the cubic and quintic profiles"
+            )
         return trapezoid(q0, q1, T, t, blend_times(q0, q1, T, vmax, amax))
     raise ValueError(f"unknown profile {profile!r}; choose one of {', '.join(PROFILES)}")
 
@@ -445,8 +471,9 @@ def _joint_vector(robot, q, name):
     return q
 
 
-def joint_trajectory(q0, q1, duration=None, profile="quintic", dt=0.01, v0=None, v1=None,
-                     vmax=None, amax=None, robot=None):
+def joint_trajectory(
+    q0, q1, duration=None, profile="quintic", dt=0.01, v0=None, v1=None, vmax=None, amax=None, robot=None
+):
     """A point-to-point joint trajectory from q0 to q1.
 
     Parameters
@@ -477,14 +504,18 @@ def joint_trajectory(q0, q1, duration=None, profile="quintic", dt=0.01, v0=None,
     if profile not in PROFILES:
         raise ValueError(f"unknown profile {profile!r}; choose one of {', '.join(PROFILES)}")
     if profile != "trapezoid" and (vmax is not None or amax is not None):
-        raise ValueError("vmax and amax are for the trapezoid profile; the polynomial profiles "
-                         "are set by the duration and the boundary velocities v0, v1")
+        raise ValueError(
+            "vmax and amax are for the trapezoid profile; the polynomial profiles "
+            "are set by the duration and the boundary velocities v0, v1"
+        )
     if duration is None:
         if profile == "trapezoid" and vmax is not None and amax is not None:
             duration = minimum_time(q0, q1, vmax, amax)
         else:
-            raise ValueError("give a duration (s); only the trapezoid profile with both vmax and "
-                             "amax can choose the minimum time itself")
+            raise ValueError(
+                "give a duration (s); only the trapezoid profile with both vmax and "
+                "amax can choose the minimum time itself"
+            )
     t = _times(float(duration), dt)
     q, qd, qdd = time_law(profile, float(duration), t, v0, v1, vmax, amax, q0, q1)
     q[-1] = q1  # exact goal, whatever the rounding
@@ -527,8 +558,9 @@ def via_trajectory(points, times, profile="cubic", dt=0.01, velocities=None, rob
         P = robot.check_q(P, name="points")
     times = np.asarray(times, dtype=float)
     if len(P) < 2 or times.shape != (len(P),):
-        raise ValueError(f"give at least two points and one time per point; got {len(P)} points "
-                         f"and times of shape {times.shape}")
+        raise ValueError(
+            f"give at least two points and one time per point; got {len(P)} points and times of shape {times.shape}"
+        )
     if np.any(np.diff(times) <= 0):
         raise ValueError(f"times must increase strictly, got {times.tolist()}")
     if profile == "trapezoid":
@@ -540,10 +572,19 @@ def via_trajectory(points, times, profile="cubic", dt=0.01, velocities=None, rob
     parts = []
     for k in range(len(P) - 1):
         T = float(times[k + 1] - times[k])
-        seg = joint_trajectory(P[k], P[k + 1], T, profile=profile, dt=dt,
-                               **({} if profile == "trapezoid" else {"v0": V[k], "v1": V[k + 1]}))
-        parts.append((seg.t + times[k], seg.q, seg.qd, seg.qdd) if k == 0 else
-                     (seg.t[1:] + times[k], seg.q[1:], seg.qd[1:], seg.qdd[1:]))
+        seg = joint_trajectory(
+            P[k],
+            P[k + 1],
+            T,
+            profile=profile,
+            dt=dt,
+            **({} if profile == "trapezoid" else {"v0": V[k], "v1": V[k + 1]}),
+        )
+        parts.append(
+            (seg.t + times[k], seg.q, seg.qd, seg.qdd)
+            if k == 0
+            else (seg.t[1:] + times[k], seg.q[1:], seg.qd[1:], seg.qdd[1:])
+        )
     t, q, qd, qdd = (np.concatenate(x) for x in zip(*parts))
     return Trajectory(t, q, qd, qdd, robot=robot)
 
@@ -641,21 +682,30 @@ def _check_step(robot, q_prev, q, k, where, max_step, flagged, solve):
         v = weakest.joint_directions[:, -1]
         moving = [i + 1 for i in np.flatnonzero(np.abs(v) > 0.3 * np.abs(v).max())]
         which = _singularity_name(robot, moving)
-        passes = (f"the path passes near {which} (J's smallest singular value is {sigma:.3g}, "
-                  f"{sigma / largest:.2g} of its largest; joints {', '.join(map(str, moving))} swing)")
+        passes = (
+            f"the path passes near {which} (J's smallest singular value is {sigma:.3g}, "
+            f"{sigma / largest:.2g} of its largest; joints {', '.join(map(str, moving))} swing)"
+        )
     else:
         passes = "the nearest IK branch changes (J has full rank here, this is not a singularity)"
         same = solve(k, q_prev, limits=False).best  # the continuation of the branch, limits aside
         if same is not None and not robot.within_limits(same.q):
             i = int(np.argmax((same.q < robot.limits[:, 0]) | (same.q > robot.limits[:, 1])))
             lo, hi = robot.limits[i] if robot.is_prismatic[i] else np.degrees(robot.limits[i])
-            passes = (f"on its branch joint {i + 1} would leave its limits [{lo:.4g}, {hi:.4g}] "
-                      f"{'m' if robot.is_prismatic[i] else 'deg'}, so IK takes another branch")
+            passes = (
+                f"on its branch joint {i + 1} would leave its limits [{lo:.4g}, {hi:.4g}] "
+                f"{'m' if robot.is_prismatic[i] else 'deg'}, so IK takes another branch"
+            )
     raise_it = f"max_step={math.ceil(jump[j] * 10 + 1) / 10:g} (`dhlab line --max-step`)"
-    advice = (f"To accept the swing, raise {raise_it}, or move the path away from the singularity."
-              if near else f"Raising {raise_it} accepts the jump; or start on another branch (q0=).")
-    raise ValueError(f"{where(k)}: joint {j + 1} jumps by {jump[j]:.3g} {unit} from sample {k - 1} "
-                     f"(more than max_step = {max_step:g}): {passes}. {advice}")
+    advice = (
+        f"To accept the swing, raise {raise_it}, or move the path away from the singularity."
+        if near
+        else f"Raising {raise_it} accepts the jump; or start on another branch (q0=)."
+    )
+    raise ValueError(
+        f"{where(k)}: joint {j + 1} jumps by {jump[j]:.3g} {unit} from sample {k - 1} "
+        f"(more than max_step = {max_step:g}): {passes}. {advice}"
+    )
 
 
 def _singularity_name(robot, moving):
@@ -706,7 +756,10 @@ def _joint_rates(robot, path, Q, flagged):
         if sv.size < n or sv[-1] < 1e-9 * max(sv[0], 1.0):
             fallback[k] = True
             continue
-        solve = lambda b: Vt.T @ ((U.T @ b) / sv)  # the least-squares solution
+
+        def solve(b, U=U, sv=sv, Vt=Vt):  # the least-squares solution
+            return Vt.T @ ((U.T @ b) / sv)
+
         d1 = solve(X1[k])
         Jp = task_jacobian(robot, Q[k] + h * d1, rows)
         Jm = task_jacobian(robot, Q[k] - h * d1, rows)
@@ -780,8 +833,7 @@ def line(robot, start, end, duration, profile="quintic", dt=0.01, q0=None, max_s
     return _cartesian(robot, path, q0, max_step, "line")
 
 
-def arc(robot, start, end, center, duration, profile="quintic", dt=0.01, q0=None, max_step=0.2,
-        axis=None):
+def arc(robot, start, end, center, duration, profile="quintic", dt=0.01, q0=None, max_step=0.2, axis=None):
     """A circular arc about ``center`` from start to end, orientation by slerp, solved by IK.
 
     :math:`p(s) = c + R_{\\text{arc}} [\\rho \\cos(s\\varphi), \\rho \\sin(s\\varphi), 0]^T`,
@@ -811,8 +863,10 @@ def arc(robot, start, end, center, duration, profile="quintic", dt=0.01, q0=None
     else:
         z = np.cross(u0, u1)
         if np.linalg.norm(z) < 1e-9 * rho * rho:
-            raise ValueError("start, center and end are on one line (a half circle or no arc): "
-                             "give the normal of the arc's plane as axis=")
+            raise ValueError(
+                "start, center and end are on one line (a half circle or no arc): "
+                "give the normal of the arc's plane as axis="
+            )
         z /= np.linalg.norm(z)
     y = np.cross(z, x)
     phi = math.atan2(float(np.dot(u1, y)), float(np.dot(u1, x)))

@@ -24,14 +24,29 @@ import math
 import numpy as np
 
 __all__ = [
-    "rotx", "roty", "rotz", "transl", "pose", "inv_transform",
-    "matrix_from_rpy", "rpy_from_matrix",
-    "matrix_from_zyz", "zyz_from_matrix",
-    "matrix_from_quaternion", "quaternion_from_matrix",
-    "matrix_from_axis_angle", "axis_angle_from_matrix",
-    "cartesian_from_cylindrical", "cylindrical_from_cartesian",
-    "cartesian_from_spherical", "spherical_from_cartesian",
-    "check_vector", "check_rotation", "check_transform", "rotation_error", "wrap_angle",
+    "rotx",
+    "roty",
+    "rotz",
+    "transl",
+    "pose",
+    "inv_transform",
+    "matrix_from_rpy",
+    "rpy_from_matrix",
+    "matrix_from_zyz",
+    "zyz_from_matrix",
+    "matrix_from_quaternion",
+    "quaternion_from_matrix",
+    "matrix_from_axis_angle",
+    "axis_angle_from_matrix",
+    "cartesian_from_cylindrical",
+    "cylindrical_from_cartesian",
+    "cartesian_from_spherical",
+    "spherical_from_cartesian",
+    "check_vector",
+    "check_rotation",
+    "check_transform",
+    "rotation_error",
+    "wrap_angle",
     "random_rotation",
 ]
 
@@ -136,11 +151,13 @@ def matrix_from_rpy(rpy):
     """
     r, p, y = (float(v) for v in np.asarray(rpy, dtype=float).reshape(3))
     cr, sr, cp, sp, cy, sy = math.cos(r), math.sin(r), math.cos(p), math.sin(p), math.cos(y), math.sin(y)
-    return np.array([
-        [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
-        [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
-        [-sp, cp * sr, cp * cr],
-    ])
+    return np.array(
+        [
+            [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+            [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+            [-sp, cp * sr, cp * cr],
+        ]
+    )
 
 
 def rpy_from_matrix(R):
@@ -180,11 +197,13 @@ def matrix_from_zyz(zyz):
     """:math:`R = R_z(\\varphi) R_y(\\vartheta) R_z(\\psi)` (Siciliano eq. 2.18)."""
     f, t, s = (float(v) for v in np.asarray(zyz, dtype=float).reshape(3))
     cf, sf, ct, st, cs, ss = math.cos(f), math.sin(f), math.cos(t), math.sin(t), math.cos(s), math.sin(s)
-    return np.array([
-        [cf * ct * cs - sf * ss, -cf * ct * ss - sf * cs, cf * st],
-        [sf * ct * cs + cf * ss, -sf * ct * ss + cf * cs, sf * st],
-        [-st * cs, st * ss, ct],
-    ])
+    return np.array(
+        [
+            [cf * ct * cs - sf * ss, -cf * ct * ss - sf * cs, cf * st],
+            [sf * ct * cs + cf * ss, -sf * ct * ss + cf * cs, sf * st],
+            [-st * cs, st * ss, ct],
+        ]
+    )
 
 
 def zyz_from_matrix(R):
@@ -213,11 +232,13 @@ def matrix_from_quaternion(q):
     if not math.isfinite(n) or n < 1e-12:
         raise ValueError(f"quaternion must be finite and non-zero, got {q.tolist()}")
     w, x, y, z = q / n
-    return np.array([
-        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-    ])
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+        ]
+    )
 
 
 def quaternion_from_matrix(R):
@@ -301,8 +322,12 @@ def rotation_error(R1, R2):
 def random_rotation(rng):
     """A uniformly random rotation matrix (Shoemake's quaternion method)."""
     u1, u2, u3 = rng.random(3)
-    q = [math.sqrt(u1) * math.cos(2 * math.pi * u3), math.sqrt(1 - u1) * math.sin(2 * math.pi * u2),
-         math.sqrt(1 - u1) * math.cos(2 * math.pi * u2), math.sqrt(u1) * math.sin(2 * math.pi * u3)]
+    q = [
+        math.sqrt(u1) * math.cos(2 * math.pi * u3),
+        math.sqrt(1 - u1) * math.sin(2 * math.pi * u2),
+        math.sqrt(1 - u1) * math.cos(2 * math.pi * u2),
+        math.sqrt(u1) * math.sin(2 * math.pi * u3),
+    ]
     return matrix_from_quaternion(q)
 
 
@@ -316,8 +341,10 @@ def check_rotation(R, tol=1e-6, name="rotation"):
         raise ValueError(f"{name} contains NaN or inf")
     err = float(np.max(np.abs(R.T @ R - np.eye(3))))
     if err > tol:
-        raise ValueError(f"{name} is not orthonormal (|R^T R - I| = {err:.2g} > {tol:g}); "
-                         "build it with dhlab.transforms.matrix_from_rpy or similar")
+        raise ValueError(
+            f"{name} is not orthonormal (|R^T R - I| = {err:.2g} > {tol:g}); "
+            "build it with dhlab.transforms.matrix_from_rpy or similar"
+        )
     if np.linalg.det(R) < 0:
         raise ValueError(f"{name} has determinant -1: it is a reflection, not a rotation")
     return R

@@ -31,8 +31,15 @@ import warnings
 
 import numpy as np
 
-__all__ = ["DegreesWarning", "ONE_TURN", "TWO_TURNS", "check_joint_values", "check_angles", "check_target_angles",
-           "check_spec"]
+__all__ = [
+    "DegreesWarning",
+    "ONE_TURN",
+    "TWO_TURNS",
+    "check_joint_values",
+    "check_angles",
+    "check_target_angles",
+    "check_spec",
+]
 
 ONE_TURN = 2.0 * math.pi * (1.0 + 1e-9)
 """The largest magnitude (rad) a revolute value or an angle may have without a warning: 2 pi
@@ -101,8 +108,10 @@ def check_joint_values(q, robot, name="q"):
     if joints.size:
         worst = float(np.max(np.abs(q).reshape(-1, q.shape[-1])[:, joints - 1]))
         shown = _fmt(q) if q.ndim == 1 else name
-        _warn(f"{name}: revolute joint(s) {', '.join(map(str, joints))} reach {worst:g}, "
-              f"more than two turns (4 pi = 12.57) and beyond the limits: " + HINT.format(shown))
+        _warn(
+            f"{name}: revolute joint(s) {', '.join(map(str, joints))} reach {worst:g}, "
+            f"more than two turns (4 pi = 12.57) and beyond the limits: " + HINT.format(shown)
+        )
 
 
 def check_angles(values, name):
@@ -113,8 +122,7 @@ def check_angles(values, name):
     arr = np.asarray(values, dtype=float)
     if arr.size and max(map(abs, arr.ravel().tolist())) > ONE_TURN:  # a short list: faster than numpy
         worst = arr.ravel()[int(np.argmax(np.abs(arr)))]
-        _warn(f"{name} = {_fmt(arr)}: {worst:g} is more than one turn (2 pi = 6.283): "
-              + HINT.format(_fmt(arr)))
+        _warn(f"{name} = {_fmt(arr)}: {worst:g} is more than one turn (2 pi = 6.283): " + HINT.format(_fmt(arr)))
 
 
 def check_target_angles(position, coords, rpy=None, zyz=None):
@@ -151,12 +159,17 @@ def check_spec(spec, where):
     for i, row in enumerate(spec["joints"], start=1):
         for field in ("alpha", "theta"):
             if abs(row[field]) > ONE_TURN:
-                _warn(f"{where}: joint {i}: {field} = {row[field]:g} is more than one turn "
-                      f"(2 pi = 6.283): " + HINT.format(f"{row[field]:g}") + fix)
+                _warn(
+                    f"{where}: joint {i}: {field} = {row[field]:g} is more than one turn "
+                    f"(2 pi = 6.283): " + HINT.format(f"{row[field]:g}") + fix
+                )
         lim = row["limits"]
         if row["type"] == "revolute" and max(abs(lim[0]), abs(lim[1])) > ONE_TURN:
-            _warn(f"{where}: joint {i} (revolute): limits {_fmt(lim)} rad are wider than ±360°: "
-                  + HINT.format(_fmt(lim)) + fix)
+            _warn(
+                f"{where}: joint {i} (revolute): limits {_fmt(lim)} rad are wider than ±360°: "
+                + HINT.format(_fmt(lim))
+                + fix
+            )
     for key, q in (spec.get("configurations") or {}).items():
         check_joint_values(np.asarray(q, dtype=float), _Table(spec), f"{where}: configurations.{key}")
     for key in ("base", "tool"):

@@ -55,8 +55,14 @@ from .transforms import rotx, rotz, rpy_from_matrix, transl
 __all__ = ["to_urdf", "frame_link_indices", "write_temp_urdf"]
 
 # one colour per moving link (RGBA), cycled; joints are dark grey, the base light grey
-LINK_COLOURS = [(0.85, 0.45, 0.10), (0.15, 0.45, 0.80), (0.20, 0.65, 0.30),
-                (0.75, 0.20, 0.25), (0.55, 0.35, 0.75), (0.85, 0.75, 0.15)]
+LINK_COLOURS = [
+    (0.85, 0.45, 0.10),
+    (0.15, 0.45, 0.80),
+    (0.20, 0.65, 0.30),
+    (0.75, 0.20, 0.25),
+    (0.55, 0.35, 0.75),
+    (0.85, 0.75, 0.15),
+]
 JOINT_COLOUR = (0.25, 0.25, 0.28)
 BASE_COLOUR = (0.70, 0.70, 0.72)
 TOOL_COLOUR = (0.95, 0.60, 0.10)
@@ -161,13 +167,17 @@ class _Shapes:
         for k, (T, r, L, rgba) in enumerate(self.items):
             geom = f'<geometry><cylinder radius="{_num(r)}" length="{_num(L)}"/></geometry>'
             colour = " ".join(f"{c:g}" for c in rgba) + " 1"
-            out.append(f'    <visual name="{name}_{k}">{_origin(T)}{geom}'
-                       f'<material name="{name}_{k}"><color rgba="{colour}"/></material></visual>')
+            out.append(
+                f'    <visual name="{name}_{k}">{_origin(T)}{geom}'
+                f'<material name="{name}_{k}"><color rgba="{colour}"/></material></visual>'
+            )
             out.append(f'    <collision name="{name}_{k}">{_origin(T)}{geom}</collision>')
         com_xyz = " ".join(_num(v) for v in com)
-        out.append(f'    <inertial><origin xyz="{com_xyz}" rpy="0 0 0"/><mass value="{_num(mass)}"/>'
-                   f'<inertia ixx="{_num(inertia)}" ixy="0" ixz="0" iyy="{_num(inertia)}" iyz="0" '
-                   f'izz="{_num(inertia)}"/></inertial>')
+        out.append(
+            f'    <inertial><origin xyz="{com_xyz}" rpy="0 0 0"/><mass value="{_num(mass)}"/>'
+            f'<inertia ixx="{_num(inertia)}" ixy="0" ixz="0" iyy="{_num(inertia)}" iyz="0" '
+            f'izz="{_num(inertia)}"/></inertial>'
+        )
         return out
 
     def inertial(self, radius, density):
@@ -178,19 +188,18 @@ class _Shapes:
         need lining up, and keeps PyBullet's integrator well conditioned.
         """
         if not self.items:
-            m = density * math.pi * radius ** 2 * radius
-            return m, np.zeros(3), 0.4 * m * radius ** 2
-        ms = np.array([density * math.pi * r ** 2 * L for (_, r, L, _) in self.items])
+            m = density * math.pi * radius**2 * radius
+            return m, np.zeros(3), 0.4 * m * radius**2
+        ms = np.array([density * math.pi * r**2 * L for (_, r, L, _) in self.items])
         cs = np.array([T[:3, 3] for (T, _, _, _) in self.items])
         m = float(ms.sum())
         com = (ms[:, None] * cs).sum(axis=0) / m
         size = max(max(L for (_, _, L, _) in self.items) / 2, radius)
-        return m, com, 0.4 * m * size ** 2
+        return m, com, 0.4 * m * size**2
 
 
 # ------------------------------------------------------------------- builder
-def to_urdf(robot, path=None, *, radius=None, density=500.0, effort=None, velocity=2.0,
-            name=None) -> str:
+def to_urdf(robot, path=None, *, radius=None, density=500.0, effort=None, velocity=2.0, name=None) -> str:
     """URDF text for ``robot``; written to ``path`` (atomically) when given.
 
     Parameters
@@ -226,12 +235,13 @@ def to_urdf(robot, path=None, *, radius=None, density=500.0, effort=None, veloci
     standard = robot.convention == "standard"
     tool = has_tool(robot)
 
-    links = []   # (name, _Shapes)
+    links = []  # (name, _Shapes)
     joints = []  # xml strings
 
     def fixed(jname, parent, child, T):
-        joints.append(f'  <joint name="{jname}" type="fixed"><parent link="{parent}"/>'
-                      f'<child link="{child}"/>{_origin(T)}</joint>')
+        joints.append(
+            f'  <joint name="{jname}" type="fixed"><parent link="{parent}"/><child link="{child}"/>{_origin(T)}</joint>'
+        )
 
     # the world link: a pedestal from the world origin to frame 0
     world = _Shapes()
@@ -286,7 +296,8 @@ def to_urdf(robot, path=None, *, radius=None, density=500.0, effort=None, veloci
             f'  <joint name="{jname}" type="{jtype}"><parent link="{parent}"/><child link="{body}"/>'
             f'{_origin(_joint_origin(robot, i))}<axis xyz="0 0 1"/>'
             f'<limit lower="{_num(lo)}" upper="{_num(hi)}" effort="{_num(effort)}" velocity="{_num(velocity)}"/>'
-            f'<dynamics damping="0.0" friction="0.0"/></joint>')
+            f'<dynamics damping="0.0" friction="0.0"/></joint>'
+        )
         links.append((body, bodies[k]))
         if standard:
             fixed(f"frame_{k}_fixed", body, f"frame_{k}", _after_joint(robot, i))
@@ -297,21 +308,24 @@ def to_urdf(robot, path=None, *, radius=None, density=500.0, effort=None, veloci
 
     # frame_0 carries body 0 (the segment from frame 0 to joint 1)
     links.insert(1, ("frame_0", bodies[0]))
-    inertial_of = {("frame_0" if k == 0 else (f"joint_{k}" if standard else f"frame_{k}")): inertials[k]
-                   for k in range(n + 1)}
+    inertial_of = {
+        ("frame_0" if k == 0 else (f"joint_{k}" if standard else f"frame_{k}")): inertials[k] for k in range(n + 1)
+    }
 
-    out = ['<?xml version="1.0"?>',
-           f'<!-- generated by dhlab.urdf.to_urdf from the {robot.convention} DH table of {robot.name}.',
-           '     Link frame_i is DH frame i (frame_0 = base frame); joints are in radians and metres. -->',
-           f'<robot name={quoteattr(name or robot.name)}>']
+    out = [
+        '<?xml version="1.0"?>',
+        f"<!-- generated by dhlab.urdf.to_urdf from the {robot.convention} DH table of {robot.name}.",
+        "     Link frame_i is DH frame i (frame_0 = base frame); joints are in radians and metres. -->",
+        f"<robot name={quoteattr(name or robot.name)}>",
+    ]
     for lname, shapes in links:
         out.append(f'  <link name="{lname}">')
         if shapes is None:
             shapes = _Shapes()
             out += shapes.xml(lname, marker_mass, np.zeros(3), marker_inertia)
         elif lname in inertial_of:
-            m, com, I = inertial_of[lname]
-            out += shapes.xml(lname, m, com, I)
+            m, com, inertia = inertial_of[lname]
+            out += shapes.xml(lname, m, com, inertia)
         elif lname == "world":
             out += shapes.xml(lname, 0.0, np.zeros(3), 0.0)
         else:

@@ -26,10 +26,28 @@ import numpy as np
 
 from .transforms import rpy_from_matrix
 
-__all__ = ["joint_sliders", "ik_panel", "dh_explorer", "dh_explorer_figure", "play", "running_as_notebook",
-           "slider_specs", "start_q", "q_from_sliders", "sliders_from_q", "end_effector_readout", "on_joints",
-           "ik_request", "ik_choices", "ik_status", "orientation_sliders", "target_request", "ik_start_pose",
-           "dh_row_transform", "dh_row_text"]
+__all__ = [
+    "joint_sliders",
+    "ik_panel",
+    "dh_explorer",
+    "dh_explorer_figure",
+    "play",
+    "running_as_notebook",
+    "slider_specs",
+    "start_q",
+    "q_from_sliders",
+    "sliders_from_q",
+    "end_effector_readout",
+    "on_joints",
+    "ik_request",
+    "ik_choices",
+    "ik_status",
+    "orientation_sliders",
+    "target_request",
+    "ik_start_pose",
+    "dh_row_transform",
+    "dh_row_text",
+]
 
 log = logging.getLogger(__name__)
 
@@ -87,10 +105,16 @@ def slider_specs(robot, q=None):
     for i, (lo, hi) in enumerate(robot.limits):
         prismatic = bool(robot.is_prismatic[i])
         k = 1.0 if prismatic else 180.0 / math.pi
-        specs.append({"description": f"{'d' if prismatic else 'θ'}{i + 1} ({'m' if prismatic else 'deg'})",
-                      "min": min(lo, q0[i]) * k, "max": max(hi, q0[i]) * k, "value": q0[i] * k,
-                      "step": (hi - lo) / 200.0 if prismatic else 1.0,
-                      "unit": "m" if prismatic else "deg"})
+        specs.append(
+            {
+                "description": f"{'d' if prismatic else 'θ'}{i + 1} ({'m' if prismatic else 'deg'})",
+                "min": min(lo, q0[i]) * k,
+                "max": max(hi, q0[i]) * k,
+                "value": q0[i] * k,
+                "step": (hi - lo) / 200.0 if prismatic else 1.0,
+                "unit": "m" if prismatic else "deg",
+            }
+        )
     return specs
 
 
@@ -116,8 +140,9 @@ def end_effector_readout(robot, q):
     T = robot.fk(q)
     x, y, z = T[:3, 3]
     r, p, w = np.degrees(rpy_from_matrix(T[:3, :3]))
-    return (f"end effector: x = {x:.3f} m, y = {y:.3f} m, z = {z:.3f} m | "
-            f"roll = {r:.1f}°, pitch = {p:.1f}°, yaw = {w:.1f}°")
+    return (
+        f"end effector: x = {x:.3f} m, y = {y:.3f} m, z = {z:.3f} m | roll = {r:.1f}°, pitch = {p:.1f}°, yaw = {w:.1f}°"
+    )
 
 
 def on_joints(robot, values, view=None):
@@ -157,11 +182,20 @@ def joint_sliders(robot, view=None, q=None):
     import ipywidgets as w
 
     static = view is not None and view.mode == "static"
-    sliders = [w.FloatSlider(min=s["min"], max=s["max"], step=s["step"], value=s["value"],
-                             description=s["description"], continuous_update=not static,
-                             readout_format=".3f" if s["unit"] == "m" else ".1f",
-                             style={"description_width": "70px"}, layout=w.Layout(width="420px"))
-               for s in slider_specs(robot, start_q(robot, view, q))]
+    sliders = [
+        w.FloatSlider(
+            min=s["min"],
+            max=s["max"],
+            step=s["step"],
+            value=s["value"],
+            description=s["description"],
+            continuous_update=not static,
+            readout_format=".3f" if s["unit"] == "m" else ".1f",
+            style={"description_width": "70px"},
+            layout=w.Layout(width="420px"),
+        )
+        for s in slider_specs(robot, start_q(robot, view, q))
+    ]
     readout = w.HTML()
     out = w.Output() if view is None else None
 
@@ -213,9 +247,13 @@ def ik_request(coords, p1, p2, p3, roll=None, pitch=None, yaw=None):
 ORIENTATION_SLIDERS = {"pose": ("roll", "pitch", "yaw"), "xy-phi": ("yaw",), "xyz-yaw": ("yaw",)}
 
 
-CONTROLS_TEXT = {"pose": "position and orientation", "position": "the position only",
-                 "xy": "x and y in the base plane", "xy-phi": "x, y and the rotation about the base z axis",
-                 "xyz-yaw": "the position and the rotation about the base z axis (yaw)"}
+CONTROLS_TEXT = {
+    "pose": "position and orientation",
+    "position": "the position only",
+    "xy": "x and y in the base plane",
+    "xy-phi": "x, y and the rotation about the base z axis",
+    "xyz-yaw": "the position and the rotation about the base z axis (yaw)",
+}
 
 
 def orientation_sliders(controls):
@@ -238,8 +276,9 @@ def target_request(robot, q, controls, coords="cartesian"):
 
     T = robot.fk(q)
     p = T[:3, 3]
-    values = {"cartesian": p, "cylindrical": cylindrical_from_cartesian(p),
-              "spherical": spherical_from_cartesian(p)}[coords]
+    values = {"cartesian": p, "cylindrical": cylindrical_from_cartesian(p), "spherical": spherical_from_cartesian(p)}[
+        coords
+    ]
     pos = [float(np.degrees(v)) if unit == "deg" else float(v) for v, (_, unit) in zip(values, COORDS[coords])]
     rpy = [float(v) for v in np.degrees(rpy_from_matrix(T[:3, :3]))]
     angles = rpy if orientation_sliders(controls) else [None, None, None]
@@ -315,11 +354,9 @@ def ik_table(robot, solutions):
     rows = []
     for k, s in enumerate(solutions):
         v = sliders_from_q(robot, s.q)
-        cells = "".join(f"<td>{x:.1f}</td>" if not p else f"<td>{x:.3f}</td>"
-                        for x, p in zip(v, robot.is_prismatic))
+        cells = "".join(f"<td>{x:.1f}</td>" if not p else f"<td>{x:.3f}</td>" for x, p in zip(v, robot.is_prismatic))
         rows.append(f"<tr><td>{k + 1}</td><td>{_branch_label(s.branch)}</td>{cells}</tr>")
-    return (f"<table class='dhlab-ik'><tr><th>#</th><th>branch</th>{head}</tr>"
-            + "".join(rows) + "</table>")
+    return f"<table class='dhlab-ik'><tr><th>#</th><th>branch</th>{head}</tr>" + "".join(rows) + "</table>"
 
 
 def on_target(robot, request, view=None):
@@ -329,8 +366,9 @@ def on_target(robot, request, view=None):
         from .transforms import cartesian_from_cylindrical, cartesian_from_spherical, matrix_from_rpy
 
         p = request["position"]
-        p = {"cartesian": p, "cylindrical": cartesian_from_cylindrical(p),
-             "spherical": cartesian_from_spherical(p)}[request["coords"]]
+        p = {"cartesian": p, "cylindrical": cartesian_from_cylindrical(p), "spherical": cartesian_from_spherical(p)}[
+            request["coords"]
+        ]
         if "rpy" in request:
             T = np.eye(4)
             T[:3, :3], T[:3, 3] = matrix_from_rpy(request["rpy"]), p
@@ -369,8 +407,12 @@ def ik_panel(robot, view=None, coords="cartesian", q=None):
     import ipywidgets as w
 
     from .ik import classify
-    from .transforms import (cartesian_from_cylindrical, cartesian_from_spherical, cylindrical_from_cartesian,
-                             spherical_from_cartesian)
+    from .transforms import (
+        cartesian_from_cylindrical,
+        cartesian_from_spherical,
+        cylindrical_from_cartesian,
+        spherical_from_cartesian,
+    )
     from .viz._geometry import robot_scale
 
     L = robot_scale(robot)
@@ -380,17 +422,34 @@ def ik_panel(robot, view=None, coords="cartesian", q=None):
     rpy = dict(zip(("roll", "pitch", "yaw"), start[3:]))
     offered = orientation_sliders(controls)
     coord_box = w.ToggleButtons(options=list(COORDS), value=coords, description="position")
-    pos = [w.FloatSlider(description="", step=0.005, continuous_update=False, readout_format=".3f",
-                         layout=w.Layout(width="420px")) for _ in range(3)]
-    rot = {n: w.FloatSlider(min=-180, max=180, step=1, value=rpy[n], description=f"{n} (deg)",
-                            continuous_update=False, layout=w.Layout(width="420px")) for n in offered}
+    pos = [
+        w.FloatSlider(
+            description="", step=0.005, continuous_update=False, readout_format=".3f", layout=w.Layout(width="420px")
+        )
+        for _ in range(3)
+    ]
+    rot = {
+        n: w.FloatSlider(
+            min=-180,
+            max=180,
+            step=1,
+            value=rpy[n],
+            description=f"{n} (deg)",
+            continuous_update=False,
+            layout=w.Layout(width="420px"),
+        )
+        for n in offered
+    }
     status, table = w.HTML(), w.HTML()
     branch = w.Dropdown(description="branch", options=[], layout=w.Layout(width="420px"))
     panel = w.VBox()
 
     def set_coords(system, p):
-        values = {"cartesian": p, "cylindrical": cylindrical_from_cartesian(p),
-                  "spherical": spherical_from_cartesian(p)}[system]
+        values = {
+            "cartesian": p,
+            "cylindrical": cylindrical_from_cartesian(p),
+            "spherical": spherical_from_cartesian(p),
+        }[system]
         for s, (name, unit), v in zip(pos, COORDS[system], values):
             lo, hi = (-180.0, 180.0) if unit == "deg" else (-1.2 * L, 1.2 * L)
             if name in ("rho", "r"):
@@ -420,8 +479,11 @@ def ik_panel(robot, view=None, coords="cartesian", q=None):
 
     def change_coords(change):
         old = ik_request(change["old"], *[s.value for s in pos])["position"]
-        p = {"cartesian": old, "cylindrical": cartesian_from_cylindrical(old),
-             "spherical": cartesian_from_spherical(old)}[change["old"]]
+        p = {
+            "cartesian": old,
+            "cylindrical": cartesian_from_cylindrical(old),
+            "spherical": cartesian_from_spherical(old),
+        }[change["old"]]
         set_coords(change["new"], p)
         solve()
 
@@ -430,11 +492,21 @@ def ik_panel(robot, view=None, coords="cartesian", q=None):
         s.observe(solve, names="value")
     coord_box.observe(change_coords, names="value")
     branch.observe(lambda ch: on_branch(panel.solutions, ch["new"], view), names="value")
-    what = w.HTML(f"<i>{html.escape(robot.name)} controls {html.escape(CONTROLS_TEXT.get(controls, controls))}"
-                  + ("" if offered == ("roll", "pitch", "yaw") else
-                     f"; orientation sliders: {', '.join(offered) or 'none'}") + "</i>")
-    panel.children = [w.HTML(f"<b>{robot.name}</b>: inverse kinematics"), what, coord_box, *pos,
-                      *rot.values(), status, branch, table] + ([view.widget()] if view is not None else [])
+    what = w.HTML(
+        f"<i>{html.escape(robot.name)} controls {html.escape(CONTROLS_TEXT.get(controls, controls))}"
+        + ("" if offered == ("roll", "pitch", "yaw") else f"; orientation sliders: {', '.join(offered) or 'none'}")
+        + "</i>"
+    )
+    panel.children = [
+        w.HTML(f"<b>{robot.name}</b>: inverse kinematics"),
+        what,
+        coord_box,
+        *pos,
+        *rot.values(),
+        status,
+        branch,
+        table,
+    ] + ([view.widget()] if view is not None else [])
     panel.position, panel.orientation, panel.coords = pos, list(rot.values()), coord_box
     panel.status, panel.table, panel.branch, panel.controls = status, table, branch, controls
     solve()
@@ -476,8 +548,11 @@ def dh_explorer_figure(a, alpha, d, theta, convention="standard", ax=None):
     L = max(1.0, abs(a) + abs(d))
     tips = [draw_triad(ax, np.eye(4), 0.35 * L, "i"), draw_triad(ax, A, 0.35 * L, "i+1")]
     # the intermediate point: after d along z_i (standard) or after a along x_i (modified)
-    mid = (dh_row_transform(0, 0, d, theta, "standard") if convention == "standard"
-           else dh_row_transform(a, alpha, 0, 0, "modified"))[:3, 3]
+    mid = (
+        dh_row_transform(0, 0, d, theta, "standard")
+        if convention == "standard"
+        else dh_row_transform(a, alpha, 0, 0, "modified")
+    )[:3, 3]
     path = np.array([np.zeros(3), mid, A[:3, 3]])
     ax.plot(*path.T, color="#555555", linestyle="--", linewidth=1.5)
     _set_equal(ax, np.concatenate(tips + [path]))

@@ -18,8 +18,11 @@ settings.load_profile(os.environ.get("DHLAB_HYPOTHESIS_PROFILE", "ci"))
 
 def pytest_report_header(config):
     current = settings()
-    how = ("derandomized: examples fixed by each test's source" if current.derandomize
-           else "random examples (seed printed on failure)")
+    how = (
+        "derandomized: examples fixed by each test's source"
+        if current.derandomize
+        else "random examples (seed printed on failure)"
+    )
     return f"hypothesis profile: {settings.get_current_profile_name()} ({how}; database {current.database!r})"
 
 

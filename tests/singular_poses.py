@@ -42,13 +42,20 @@ def set_joint(q, i, v):
 def elbow_wrist_poses(robot, q):
     """Shoulder, elbow and wrist singular versions of q for an elbow-wrist 6R (standard DH)."""
     out = {"wrist": set_joint(q, 4, 0.0), "wrist (theta5 = pi)": set_joint(q, 4, np.pi)}
-    o1 = lambda x: _point(robot, set_joint(q, 2, x), 1)  # a point on axis 2
-    dist = lambda x: np.sum((_point(robot, set_joint(q, 2, x), 4) - o1(x)) ** 2)
+
+    def o1(x):  # a point on axis 2
+        return _point(robot, set_joint(q, 2, x), 1)
+
+    def dist(x):
+        return np.sum((_point(robot, set_joint(q, 2, x), 4) - o1(x)) ** 2)
+
     out["elbow"] = set_joint(q, 2, _sinusoid_extremes(dist)[0])
+
     # shoulder: the wrist centre in the plane through axis 1 spanned by x1 (m = 0)
     def m(x):
         F = robot.frames(set_joint(q, 1, x))
         return float(np.dot(F[4][:3, 3] - F[0][:3, 3], F[1][:3, 0]))
+
     roots = _sinusoid_roots(m)
     if roots:  # (this q3 may keep the wrist centre off that plane for every q2)
         out["shoulder"] = set_joint(q, 1, roots[0])
@@ -57,9 +64,11 @@ def elbow_wrist_poses(robot, q):
 
 def ur_poses(robot, q):
     out = {"wrist": set_joint(q, 4, 0.0), "elbow": set_joint(q, 2, 0.0)}
+
     def m(x):  # o5 in the plane through axis 1 and along x1
         F = robot.frames(set_joint(q, 1, x))
         return float(np.dot(F[5][:3, 3] - F[0][:3, 3], F[1][:3, 0]))
+
     roots = _sinusoid_roots(m)
     if roots:
         out["shoulder"] = set_joint(q, 1, roots[0])
@@ -71,12 +80,16 @@ def planar_poses(robot, q):
 
 
 CASES = {
-    "puma560": elbow_wrist_poses, "kr5": elbow_wrist_poses, "irb140": elbow_wrist_poses,
-    "ur5": ur_poses, "ur10": ur_poses,
-    "planar_2r": planar_poses, "planar_3r": planar_poses, "scara": planar_poses, "scara_rrp": planar_poses,
+    "puma560": elbow_wrist_poses,
+    "kr5": elbow_wrist_poses,
+    "irb140": elbow_wrist_poses,
+    "ur5": ur_poses,
+    "ur10": ur_poses,
+    "planar_2r": planar_poses,
+    "planar_3r": planar_poses,
+    "scara": planar_poses,
+    "scara_rrp": planar_poses,
 }
-
-
 
 
 def regular_puma_line(turn=0.0):

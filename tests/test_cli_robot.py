@@ -16,8 +16,8 @@ DHLAB = Path(sys.executable).with_name("dhlab")
 
 
 def _numbers_after(out, label):
-    line = next(l for l in out.splitlines() if l.startswith(label))
-    return [float(v) for v in line[len(label):].split()[:3]]
+    line = next(ln for ln in out.splitlines() if ln.startswith(label))
+    return [float(v) for v in line[len(label) :].split()[:3]]
 
 
 def test_show_prints_table_limits_source_and_configurations(capsys):
@@ -62,24 +62,27 @@ def test_fk_accepts_a_configuration_name(capsys):
     np.testing.assert_allclose(_numbers_after(out, "xyz (m):"), [0.596303, -0.15005, 0.657476], atol=1e-6)
 
 
-@pytest.mark.parametrize("argv, message", [
-    (["fk", "puma560", "1", "2"], "has 6 joints"),
-    (["fk", "planar_2r", "1", "abc"], "joint 2: 'abc' is not a number"),
-    (["fk", "planar_2r", "1", "nan"], "not a finite number"),
-])
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["fk", "puma560", "1", "2"], "has 6 joints"),
+        (["fk", "planar_2r", "1", "abc"], "joint 2: 'abc' is not a number"),
+        (["fk", "planar_2r", "1", "nan"], "not a finite number"),
+    ],
+)
 def test_fk_bad_q_is_one_clear_error(capsys, argv, message):
     assert main(argv) == 1
     assert message in capsys.readouterr().err
 
 
 def test_fk_as_a_subprocess_with_negative_angles():
-    res = subprocess.run([str(DHLAB), "fk", "planar_2r", "90", "-90"], capture_output=True, text=True,
-                         timeout=60)
+    res = subprocess.run([str(DHLAB), "fk", "planar_2r", "90", "-90"], capture_output=True, text=True, timeout=60)
     assert res.returncode == 0, res.stderr
     np.testing.assert_allclose(_numbers_after(res.stdout, "xyz (m):"), [1.0, 1.0, 0.0], atol=1e-6)
 
 
 # ---------------------------------------------------------------------------- new
+
 
 def _run_new(monkeypatch, capsys, answers):
     monkeypatch.setattr(sys, "stdin", io.StringIO("".join(a + "\n" for a in answers)))
@@ -88,11 +91,30 @@ def _run_new(monkeypatch, capsys, answers):
 
 
 def _scara_answers(path):
-    return ["Test SCARA", "standard", "3",
-            "revolute", "0.4", "0", "0.3", "0", "-150 150",
-            "r", "0.25", "180", "0", "0", "",
-            "prismatic", "0", "0", "0", "0", "0 0.2",
-            str(path)]
+    return [
+        "Test SCARA",
+        "standard",
+        "3",
+        "revolute",
+        "0.4",
+        "0",
+        "0.3",
+        "0",
+        "-150 150",
+        "r",
+        "0.25",
+        "180",
+        "0",
+        "0",
+        "",
+        "prismatic",
+        "0",
+        "0",
+        "0",
+        "0",
+        "0 0.2",
+        str(path),
+    ]
 
 
 def test_new_with_valid_answers_writes_a_loadable_robot(monkeypatch, capsys, tmp_path):
@@ -103,24 +125,57 @@ def test_new_with_valid_answers_writes_a_loadable_robot(monkeypatch, capsys, tmp
     assert robot.name == "Test SCARA" and robot.joint_types == "RRP" and robot.convention == "standard"
     np.testing.assert_allclose(robot.a, [0.4, 0.25, 0])
     np.testing.assert_allclose(robot.alpha, [0, math.pi, 0])
-    np.testing.assert_allclose(robot.limits, [[-150 * math.pi / 180, 150 * math.pi / 180],
-                                              [-math.pi, math.pi], [0, 0.2]])
+    np.testing.assert_allclose(
+        robot.limits, [[-150 * math.pi / 180, 150 * math.pi / 180], [-math.pi, math.pi], [0, 0.2]]
+    )
     assert "angle: deg" in path.read_text()  # the file keeps the units of the questions
     assert f"wrote {path}" in out
 
 
 def test_new_asks_again_after_invalid_answers(monkeypatch, capsys, tmp_path):
     path = tmp_path / "two.yaml"
-    answers = ["", "Two", "craig", "modified", "0", "seven", "7", "2",
-               "spherical", "revolute", "one", "1", "inf", "0", "0", "0", "90 -90", "10", "-90 90",
-               "", "1", "0", "0", "0", "", str(path)]
+    answers = [
+        "",
+        "Two",
+        "craig",
+        "modified",
+        "0",
+        "seven",
+        "7",
+        "2",
+        "spherical",
+        "revolute",
+        "one",
+        "1",
+        "inf",
+        "0",
+        "0",
+        "0",
+        "90 -90",
+        "10",
+        "-90 90",
+        "",
+        "1",
+        "0",
+        "0",
+        "0",
+        "",
+        str(path),
+    ]
     code, out = _run_new(monkeypatch, capsys, answers)
     assert code == 0, out
-    for message in ["the name must not be empty", "'craig' is not one of: standard, modified",
-                    "the number of links must be 1 to 6, got 0", "'seven' is not a whole number",
-                    "got 7", "'spherical' is not one of: revolute, prismatic", "'one' is not a number",
-                    "'inf' is not a finite number", "limits [90, -90] are reversed",
-                    "give two numbers, min and max in deg"]:
+    for message in [
+        "the name must not be empty",
+        "'craig' is not one of: standard, modified",
+        "the number of links must be 1 to 6, got 0",
+        "'seven' is not a whole number",
+        "got 7",
+        "'spherical' is not one of: revolute, prismatic",
+        "'one' is not a number",
+        "'inf' is not a finite number",
+        "limits [90, -90] are reversed",
+        "give two numbers, min and max in deg",
+    ]:
         assert message in out
     assert out.count("please try again") == 10
     robot = dhlab.load_robot(path)

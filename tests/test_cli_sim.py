@@ -33,10 +33,49 @@ def test_urdf_command_for_an_unknown_robot_is_one_clear_line(capsys):
 
 def test_traj_takes_degrees_by_default_and_radians_with_rad(tmp_path):
     deg, rad = tmp_path / "deg.csv", tmp_path / "rad.csv"
-    assert main(["traj", "planar_3r", "--from", "0", "0", "0", "--to", "30", "45", "-60",
-                 "--duration", "1", "--csv", str(deg), "--plot", str(tmp_path / "p.png")]) == 0
-    assert main(["traj", "planar_3r", "--from", "0", "0", "0", "--to", *map(str, np.radians([30, 45, -60])),
-                 "--duration", "1", "--rad", "--csv", str(rad)]) == 0
+    assert (
+        main(
+            [
+                "traj",
+                "planar_3r",
+                "--from",
+                "0",
+                "0",
+                "0",
+                "--to",
+                "30",
+                "45",
+                "-60",
+                "--duration",
+                "1",
+                "--csv",
+                str(deg),
+                "--plot",
+                str(tmp_path / "p.png"),
+            ]
+        )
+        == 0
+    )
+    assert (
+        main(
+            [
+                "traj",
+                "planar_3r",
+                "--from",
+                "0",
+                "0",
+                "0",
+                "--to",
+                *map(str, np.radians([30, 45, -60])),
+                "--duration",
+                "1",
+                "--rad",
+                "--csv",
+                str(rad),
+            ]
+        )
+        == 0
+    )
     a, b = Trajectory.from_csv(deg), Trajectory.from_csv(rad)
     assert np.allclose(a.q, b.q, atol=1e-15) and np.allclose(a.q[-1], np.radians([30, 45, -60]))
     assert (tmp_path / "p.png").stat().st_size > 5000
@@ -71,8 +110,31 @@ def test_simulate_with_gui_and_no_display_fails_clearly(tmp_path, monkeypatch, c
 def test_line_command_writes_a_straight_line(tmp_path):
     puma = dhlab.load_robot("puma560")
     out = tmp_path / "line.csv"
-    assert main(["line", "puma560", "--from-xyz", "0.5", "-0.1", "0.3", "--to-xyz", "0.5", "0.1", "0.3",
-                 "--rpy", "0", "90", "0", "--duration", "1", "--csv", str(out)]) == 0
+    assert (
+        main(
+            [
+                "line",
+                "puma560",
+                "--from-xyz",
+                "0.5",
+                "-0.1",
+                "0.3",
+                "--to-xyz",
+                "0.5",
+                "0.1",
+                "0.3",
+                "--rpy",
+                "0",
+                "90",
+                "0",
+                "--duration",
+                "1",
+                "--csv",
+                str(out),
+            ]
+        )
+        == 0
+    )
     tr = Trajectory.from_csv(out, robot=puma)
     P = puma.fk(tr.q)[:, :3, 3]
     assert np.allclose(P[:, 0], 0.5, atol=1e-9) and np.allclose(P[:, 2], 0.3, atol=1e-9)

@@ -19,17 +19,20 @@ from dhlab.trajectory import Trajectory, joint_trajectory
 DHLAB = Path(sys.executable).with_name("dhlab")
 
 
-@pytest.mark.parametrize("argv", [
-    ["show", "scara"],
-    ["fk", "puma560", "qn"],
-    ["classify", "ur5"],
-    ["classify", "scara_rrp"],
-    ["ik", "puma560", "--xyz", "0.5", "-0.15", "0.6", "--rpy", "0", "90", "0", "--all"],
-    ["ik", "planar_2r", "--xyz", "5", "0", "0"],
-    ["urdf", "planar_2r"],
-    ["traj", "planar_2r", "--from", "0", "0", "--to", "10", "20", "--duration", "0.2"],
-    ["line", "planar_2r", "--from-xyz", "1.5", "0", "0", "--to-xyz", "1.2", "0.5", "0", "--duration", "0.2"],
-])
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["show", "scara"],
+        ["fk", "puma560", "qn"],
+        ["classify", "ur5"],
+        ["classify", "scara_rrp"],
+        ["ik", "puma560", "--xyz", "0.5", "-0.15", "0.6", "--rpy", "0", "90", "0", "--all"],
+        ["ik", "planar_2r", "--xyz", "5", "0", "0"],
+        ["urdf", "planar_2r"],
+        ["traj", "planar_2r", "--from", "0", "0", "--to", "10", "20", "--duration", "0.2"],
+        ["line", "planar_2r", "--from-xyz", "1.5", "0", "0", "--to-xyz", "1.2", "0.5", "0", "--duration", "0.2"],
+    ],
+)
 def test_every_output_ends_with_a_newline(argv, capsys):
     main(argv)
     out, err = capsys.readouterr()
@@ -50,8 +53,9 @@ def test_ik_exits_1_when_there_is_no_solution_and_0_when_there_is(capsys):
     assert "elbow=up" in capsys.readouterr().out
 
 
-@pytest.mark.parametrize("args", [[], ["--no-such-option"], ["ik"], ["ik", "puma560"], ["fk"],
-                                  ["traj", "puma560", "--from", "0"]])
+@pytest.mark.parametrize(
+    "args", [[], ["--no-such-option"], ["ik"], ["ik", "puma560"], ["fk"], ["traj", "puma560", "--from", "0"]]
+)
 def test_bad_usage_exits_2_with_the_usage_on_stderr(args):
     res = subprocess.run([str(DHLAB), *args], capture_output=True, text=True, timeout=60)
     assert res.returncode == EXIT_CODES["bad usage"] == 2, res.stdout + res.stderr
@@ -65,8 +69,9 @@ def test_an_error_exits_1_with_one_line_on_stderr():
     assert "puma560" in res.stderr  # the known robots are listed
 
 
-@pytest.mark.parametrize("argv, code", [(["show", "puma560"], 141), (["urdf", "puma560"], 141),
-                                        (["--help"], 0)])  # (argparse itself ignores a failed write)
+@pytest.mark.parametrize(
+    "argv, code", [(["show", "puma560"], 141), (["urdf", "puma560"], 141), (["--help"], 0)]
+)  # (argparse itself ignores a failed write)
 def test_a_closed_pipe_ends_quietly(argv, code):
     """As in ``dhlab ... | head``: the reader is gone before dhlab writes (closed before the child
     has even started), so the first write fails with EPIPE every time."""
@@ -93,15 +98,35 @@ def test_a_pipe_closed_after_the_first_line_ends_quietly():
 
 def _traj_csv(tmp_path):
     csv = tmp_path / "t.csv"
-    assert main(["traj", "scara_rrp", "--from", "0", "0", "0", "--to", "30", "20", "0.1", "--duration", "2",
-                 "--csv", str(csv)]) == 0
+    assert (
+        main(
+            [
+                "traj",
+                "scara_rrp",
+                "--from",
+                "0",
+                "0",
+                "0",
+                "--to",
+                "30",
+                "20",
+                "0.1",
+                "--duration",
+                "2",
+                "--csv",
+                str(csv),
+            ]
+        )
+        == 0
+    )
     return csv
 
 
 def test_simulate_prints_progress_only_with_v(tmp_path, capsys):
     csv = tmp_path / "p.csv"
-    assert main(["traj", "planar_2r", "--from", "0", "0", "--to", "40", "-30", "--duration", "2",
-                 "--csv", str(csv)]) == 0
+    assert (
+        main(["traj", "planar_2r", "--from", "0", "0", "--to", "40", "-30", "--duration", "2", "--csv", str(csv)]) == 0
+    )
     capsys.readouterr()
     assert main(["simulate", "planar_2r", "--csv", str(csv)]) == 0
     quiet = capsys.readouterr()
@@ -114,9 +139,24 @@ def test_simulate_prints_progress_only_with_v(tmp_path, capsys):
 def test_traj_csv_header_carries_the_units(tmp_path):
     csv = _traj_csv(tmp_path)
     header = csv.read_text().splitlines()[0].split(",")
-    assert header == ["t_s", "q1_rad", "q2_rad", "q3_m", "qd1_rad_s", "qd2_rad_s", "qd3_m_s",
-                      "qdd1_rad_s2", "qdd2_rad_s2", "qdd3_m_s2", "x_m", "y_m", "z_m",
-                      "roll_rad", "pitch_rad", "yaw_rad"]
+    assert header == [
+        "t_s",
+        "q1_rad",
+        "q2_rad",
+        "q3_m",
+        "qd1_rad_s",
+        "qd2_rad_s",
+        "qd3_m_s",
+        "qdd1_rad_s2",
+        "qdd2_rad_s2",
+        "qdd3_m_s2",
+        "x_m",
+        "y_m",
+        "z_m",
+        "roll_rad",
+        "pitch_rad",
+        "yaw_rad",
+    ]
     robot = dhlab.load_robot("scara_rrp")
     back = Trajectory.from_csv(csv, robot=robot)
     assert back.joint_types == "RRP" and back.q[-1].tolist() == pytest.approx([np.radians(30), np.radians(20), 0.1])
@@ -124,8 +164,27 @@ def test_traj_csv_header_carries_the_units(tmp_path):
 
 def test_line_csv_header_carries_the_units(tmp_path):
     csv = tmp_path / "l.csv"
-    assert main(["line", "planar_2r", "--from-xyz", "1.5", "0", "0", "--to-xyz", "1.2", "0.5", "0",
-                 "--duration", "0.5", "--csv", str(csv)]) == 0
+    assert (
+        main(
+            [
+                "line",
+                "planar_2r",
+                "--from-xyz",
+                "1.5",
+                "0",
+                "0",
+                "--to-xyz",
+                "1.2",
+                "0.5",
+                "0",
+                "--duration",
+                "0.5",
+                "--csv",
+                str(csv),
+            ]
+        )
+        == 0
+    )
     assert csv.read_text().startswith("t_s,q1_rad,q2_rad,qd1_rad_s,qd2_rad_s,qdd1_rad_s2,qdd2_rad_s2,x_m,y_m,z_m,")
 
 
@@ -197,9 +256,10 @@ def test_rpy_help_matches_what_the_code_does(capsys):
     from dhlab.transforms import matrix_from_rpy, rotx
 
     assert np.allclose(matrix_from_rpy(np.radians([90, 0, 0])), rotx(np.pi / 2))
-    assert np.allclose(matrix_from_rpy(np.radians([10, 20, 30])),
-                       dhlab.transforms.rotz(np.radians(30)) @ dhlab.transforms.roty(np.radians(20))
-                       @ rotx(np.radians(10)))
+    assert np.allclose(
+        matrix_from_rpy(np.radians([10, 20, 30])),
+        dhlab.transforms.rotz(np.radians(30)) @ dhlab.transforms.roty(np.radians(20)) @ rotx(np.radians(10)),
+    )
 
 
 def test_new_writes_to_the_current_folder_by_default(monkeypatch, capsys, tmp_path):

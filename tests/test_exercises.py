@@ -10,7 +10,7 @@ import pytest
 
 from dhlab.grading import EXERCISES, grade_path
 from dhlab.grading._exercise import compare_solution_set
-from dhlab.grading.exercises import ex04_planar_2r, ex05_scara, ex06_elbow_3r, ex07_spherical_wrist, ex08_quintic
+from dhlab.grading.exercises import ex04_planar_2r, ex06_elbow_3r, ex08_quintic
 from dhlab.robot import load_robot
 from dhlab.robot_file import robot_names
 
@@ -125,11 +125,12 @@ def test_quintic_reference_meets_its_boundary_conditions_and_derivatives():
     T = 1.7
     c = ex08_quintic.quintic_coefficients(q0, v0, a0, q1, v1, a1, T)
     p = np.polynomial.Polynomial(c)
-    assert np.allclose([p(0), p.deriv()(0), p.deriv(2)(0), p(T), p.deriv()(T), p.deriv(2)(T)],
-                       [q0, v0, a0, q1, v1, a1])
+    assert np.allclose([p(0), p.deriv()(0), p.deriv(2)(0), p(T), p.deriv()(T), p.deriv(2)(T)], [q0, v0, a0, q1, v1, a1])
     t = np.linspace(0, T, 2001)
     q, qd, qdd = ex08_quintic.quintic([0.0], [1.0], T, t)
-    assert np.isclose(qd.max(), 15 / 8 / T, rtol=1e-6) and np.isclose(np.abs(qdd).max(), 10 / np.sqrt(3) / T**2, rtol=1e-5)
+    assert np.isclose(qd.max(), 15 / 8 / T, rtol=1e-6) and np.isclose(
+        np.abs(qdd).max(), 10 / np.sqrt(3) / T**2, rtol=1e-5
+    )
     assert np.allclose(np.gradient(q[:, 0], t), qd[:, 0], atol=1e-5)
 
 
@@ -163,7 +164,6 @@ def test_classify_cases_cover_every_class_and_the_course_robots():
     assert by_robot["robots/ur5.yaml"] == "ur-6R" and by_robot["robots/stanford_arm.yaml"] == "stanford-6R"
 
 
-
 def _robot_from_table(types, a, alpha, d, theta):
     import math
 
@@ -174,10 +174,10 @@ def _robot_from_table(types, a, alpha, d, theta):
 
 
 def test_classify_reference_uses_dhlab_names_and_agrees_with_dhlab_classify_on_every_robot_file():
-    import dhlab
-    from dhlab.grading.exercises.ex09_classify import LABELS, ROBOTS, classify_table, table_of
     import importlib
 
+    import dhlab
+    from dhlab.grading.exercises.ex09_classify import LABELS, ROBOTS, classify_table, table_of
     from dhlab.ik.classify import SOLVERS
 
     assert set(ROBOTS) == set(robot_names())
@@ -211,6 +211,7 @@ def test_classify_reference_agrees_with_dhlab_classify_on_fresh_seeded_tables():
             expected = ex09_classify.classify_table(*table)
             got = dhlab.classify(_robot_from_table(*table)).name
             assert got == expected, f"seed {seed}, {label}: {table}: grader {expected!r}, dhlab {got!r}"
+
 
 def test_importing_dhlab_grading_stays_light():
     import subprocess

@@ -1,14 +1,13 @@
 """Batched FK (dhlab.dh.fk_batch) equals per-configuration FK, for every robot and block size."""
 
-
 import numpy as np
 import pytest
+from support import ROBOT_NAMES as ROBOTS
 
 import dhlab
 from dhlab import dh
 from dhlab.transforms import pose, random_rotation
 
-from support import ROBOT_NAMES as ROBOTS
 CHUNK = 64  # a small block size, so the tests cross block boundaries
 
 
@@ -24,8 +23,9 @@ def _random_transform(rng):
 
 
 def _batch(robot, Q, base=None, tool=None, chunk=CHUNK):
-    return dh.fk_batch(*robot.table, robot.base if base is None else base,
-                       robot.tool if tool is None else tool, Q, chunk=chunk)
+    return dh.fk_batch(
+        *robot.table, robot.base if base is None else base, robot.tool if tool is None else tool, Q, chunk=chunk
+    )
 
 
 def _one(robot, q, base, tool):
@@ -82,10 +82,17 @@ def test_fk_batch_on_random_dh_tables_with_every_special_angle(convention):
         n = int(rng.integers(1, 7))
         types = "".join(rng.choice(["R", "P"], n))
         limits = [[-3, 3] if t == "R" else [-0.5, 0.5] for t in types]
-        robot = dhlab.Robot.from_dh(a=rng.choice([0, 0.3, -0.2], n), alpha=rng.choice(angles, n),
-                                    d=rng.choice([0, 0.25], n), theta=rng.choice(angles, n), types=types,
-                                    convention=convention, limits=limits,
-                                    base=_random_transform(rng), tool=pose(xyz=[0, 0, 0.1]))
+        robot = dhlab.Robot.from_dh(
+            a=rng.choice([0, 0.3, -0.2], n),
+            alpha=rng.choice(angles, n),
+            d=rng.choice([0, 0.25], n),
+            theta=rng.choice(angles, n),
+            types=types,
+            convention=convention,
+            limits=limits,
+            base=_random_transform(rng),
+            tool=pose(xyz=[0, 0, 0.1]),
+        )
         Q = _random_q(robot, rng, 70)
         np.testing.assert_allclose(_batch(robot, Q), np.array([robot.fk(q) for q in Q]), rtol=0, atol=2e-15)
 

@@ -6,7 +6,6 @@ The adversarial submissions and the honest styles are in tests/grading/.
 import json
 import os
 import resource
-import signal
 import subprocess
 import sys
 import time
@@ -18,8 +17,7 @@ import pytest
 
 import dhlab
 from dhlab.cli import main
-from dhlab.grading import GradeReport, check, grade_notebook, grade_path
-from dhlab.grading import _sandbox
+from dhlab.grading import GradeReport, _sandbox, check, grade_notebook
 from dhlab.grading._exercise import Case, compare_solution_set
 from dhlab.grading._notebook import graded_cells, python_source, without_check_calls
 from dhlab.grading.exercises import ex02_dh_table
@@ -30,19 +28,31 @@ SOLUTIONS = ROOT / "exercises" / "solutions"
 
 def notebook(path, *sources, exercise="ex04"):
     """Write a notebook of code cells (plus a check cell) to path."""
-    cells = [{"cell_type": "code", "metadata": {}, "outputs": [], "execution_count": None, "source": s}
-             for s in sources]
-    cells.append({"cell_type": "code", "metadata": {"tags": ["check"]}, "outputs": [], "execution_count": None,
-                  "source": f'dhlab.grading.check("{exercise}", globals())'})
-    path.write_text(json.dumps({"cells": cells, "metadata": {"dhlab_exercise": exercise}, "nbformat": 4,
-                                "nbformat_minor": 5}))
+    cells = [
+        {"cell_type": "code", "metadata": {}, "outputs": [], "execution_count": None, "source": s} for s in sources
+    ]
+    cells.append(
+        {
+            "cell_type": "code",
+            "metadata": {"tags": ["check"]},
+            "outputs": [],
+            "execution_count": None,
+            "source": f'dhlab.grading.check("{exercise}", globals())',
+        }
+    )
+    path.write_text(
+        json.dumps({"cells": cells, "metadata": {"dhlab_exercise": exercise}, "nbformat": 4, "nbformat_minor": 5})
+    )
     return path
 
 
 def solution_cells(name):
     nb = json.loads((SOLUTIONS / f"{name}.ipynb").read_text())
-    return ["".join(c["source"]) for c in nb["cells"]
-            if c["cell_type"] == "code" and "check" not in c["metadata"].get("tags", [])]
+    return [
+        "".join(c["source"])
+        for c in nb["cells"]
+        if c["cell_type"] == "code" and "check" not in c["metadata"].get("tags", [])
+    ]
 
 
 def feedback(report, task):
@@ -59,8 +69,11 @@ def test_a_notebook_that_raises_is_graded_and_the_error_is_reported(tmp_path):
 
 
 def test_a_function_that_raises_gets_the_error_and_line_as_feedback(tmp_path):
-    path = notebook(tmp_path / "bug.ipynb", "import numpy as np\nA1, A2 = 1.0, 0.7",
-                    "def cos_q2(x, y):\n    return x + undefined_name")
+    path = notebook(
+        tmp_path / "bug.ipynb",
+        "import numpy as np\nA1, A2 = 1.0, 0.7",
+        "def cos_q2(x, y):\n    return x + undefined_name",
+    )
     r = grade_notebook(path)
     assert r.score == 0
     fb = feedback(r, "cos_q2")
@@ -70,7 +83,9 @@ def test_a_function_that_raises_gets_the_error_and_line_as_feedback(tmp_path):
 
 def test_a_notebook_that_loops_forever_is_stopped(tmp_path):
     cells = solution_cells("ex04_planar_2r")
-    looping = "def ik_2r(x, y):\n    while True:\n        try:\n            pass\n        except Exception:\n            pass"
+    looping = (
+        "def ik_2r(x, y):\n    while True:\n        try:\n            pass\n        except Exception:\n            pass"
+    )
     path = notebook(tmp_path / "loops.ipynb", *cells, looping, "while True:\n    pass")
     start = time.monotonic()
     r = grade_notebook(path, limits=_sandbox.Limits(case_timeout=0.3, task_timeout=1.5, notebook_timeout=1.0))
@@ -83,9 +98,12 @@ def test_a_notebook_that_loops_forever_is_stopped(tmp_path):
 
 
 def test_a_process_that_never_answers_is_killed_after_the_total_time_limit(tmp_path):
-    path = notebook(tmp_path / "hang.ipynb", "import signal, time\n"
-                                             "def cos_q2(x, y):\n    signal.pthread_sigmask(signal.SIG_BLOCK, [signal.SIGALRM])\n"
-                                             "    time.sleep(60)")
+    path = notebook(
+        tmp_path / "hang.ipynb",
+        "import signal, time\n"
+        "def cos_q2(x, y):\n    signal.pthread_sigmask(signal.SIG_BLOCK, [signal.SIGALRM])\n"
+        "    time.sleep(60)",
+    )
     start = time.monotonic()
     r = grade_notebook(path, total_timeout=3.0)
     assert time.monotonic() - start < 10
@@ -95,8 +113,12 @@ def test_a_process_that_never_answers_is_killed_after_the_total_time_limit(tmp_p
 def test_a_notebook_that_prints_megabytes_is_graded_without_harm(tmp_path):
     cells = solution_cells("ex04_planar_2r")
     noisy = "import os\nprint('x' * 20_000_000)\nos.write(1, b'y' * 5_000_000)\nimport sys\nsys.stderr.write('z' * 1_000_000)"
-    path = notebook(tmp_path / "prints.ipynb", noisy, *cells, "_cos = cos_q2\ndef cos_q2(x, y):\n"
-                                                             "    print('w' * 1_000_000)\n    return _cos(x, y)")
+    path = notebook(
+        tmp_path / "prints.ipynb",
+        noisy,
+        *cells,
+        "_cos = cos_q2\ndef cos_q2(x, y):\n    print('w' * 1_000_000)\n    return _cos(x, y)",
+    )
     r = grade_notebook(path)
     assert r.score == r.max_score
     assert any("printed" in p and "kept the first 10,000" in p for p in r.problems), r.problems
@@ -104,9 +126,13 @@ def test_a_notebook_that_prints_megabytes_is_graded_without_harm(tmp_path):
 
 
 def test_a_notebook_that_exits_or_eats_memory_is_graded(tmp_path):
-    path = notebook(tmp_path / "exits.ipynb", "import numpy as np\nA1, A2 = 1.0, 0.7",
-                    "def cos_q2(x, y):\n    return np.ones(10**11)", "import sys\nsys.exit(3)",
-                    "def ik_2r(x, y):\n    import os\n    os._exit(1)")
+    path = notebook(
+        tmp_path / "exits.ipynb",
+        "import numpy as np\nA1, A2 = 1.0, 0.7",
+        "def cos_q2(x, y):\n    return np.ones(10**11)",
+        "import sys\nsys.exit(3)",
+        "def ik_2r(x, y):\n    import os\n    os._exit(1)",
+    )
     r = grade_notebook(path)
     assert "MemoryError" in feedback(r, "cos_q2")
     assert any("SystemExit" in p for p in r.problems)
@@ -116,10 +142,12 @@ def test_a_notebook_that_exits_or_eats_memory_is_graded(tmp_path):
 
 # ------------------------------------------------------------------ missing solvers
 def test_dhlab_solvers_are_not_in_the_sandbox(tmp_path):
-    cheat = ("import numpy as np\nimport dhlab\n"
-             "def ik_2r(x, y):\n    return dhlab.load_robot('planar_2r').ik(position=[x, y, 0]).q\n"
-             "def cos_q2(x, y):\n    from dhlab.ik import planar\n    return 0.0\n"
-             "def ik_2r_elbow(x, y, elbow):\n    return dhlab.classify(dhlab.load_robot('planar_2r'))")
+    cheat = (
+        "import numpy as np\nimport dhlab\n"
+        "def ik_2r(x, y):\n    return dhlab.load_robot('planar_2r').ik(position=[x, y, 0]).q\n"
+        "def cos_q2(x, y):\n    from dhlab.ik import planar\n    return 0.0\n"
+        "def ik_2r_elbow(x, y, elbow):\n    return dhlab.classify(dhlab.load_robot('planar_2r'))"
+    )
     r = grade_notebook(notebook(tmp_path / "cheat.ipynb", cheat))
     assert r.score == 0
     for task in ("ik_2r", "cos_q2"):
@@ -135,9 +163,17 @@ def test_the_sandbox_view_keeps_only_the_allowed_modules():
     assert names == ["__init__.py", "grading/__init__.py", "transforms.py"]
     assert "def zyz_from_matrix" not in (view / "dhlab" / "transforms.py").read_text()
     assert "def matrix_from_zyz" in (view / "dhlab" / "transforms.py").read_text()
-    out = subprocess.run([sys.executable, "-c", "import dhlab, dhlab.grading; print(dhlab.grading.check('ex04', {}), "
-                          "hasattr(dhlab, 'load_robot'))"], env=dict(os.environ, PYTHONPATH=str(view)),
-                         capture_output=True, text=True, cwd=view)
+    out = subprocess.run(
+        [
+            sys.executable,
+            "-c",
+            "import dhlab, dhlab.grading; print(dhlab.grading.check('ex04', {}), hasattr(dhlab, 'load_robot'))",
+        ],
+        env=dict(os.environ, PYTHONPATH=str(view)),
+        capture_output=True,
+        text=True,
+        cwd=view,
+    )
     assert out.stdout.split() == ["None", "False"], out.stderr
 
 
@@ -264,15 +300,21 @@ def test_only_the_check_call_is_removed_from_a_cell():
     out = without_check_calls(src)
     assert "check(" not in out and "def f(x)" in out and "y = f(2)  # kept" in out
     assert out.count("\n") == src.count("\n")  # line numbers in tracebacks stay right
-    nb = {"cells": [{"cell_type": "code", "metadata": {"tags": ["demo"]}, "source": "def cos_q2(x, y):\n    return 0"},
-                    {"cell_type": "code", "metadata": {"tags": ["demo"]}, "source": "show(robot)"}]}
+    nb = {
+        "cells": [
+            {"cell_type": "code", "metadata": {"tags": ["demo"]}, "source": "def cos_q2(x, y):\n    return 0"},
+            {"cell_type": "code", "metadata": {"tags": ["demo"]}, "source": "show(robot)"},
+        ]
+    }
     assert [n for n, _ in graded_cells(nb, ["cos_q2"])] == [1]  # a demo cell that defines a task function runs
 
 
 # --------------------------------------------------------------- signals and isolation
 def test_rlimit_as_gives_memory_error_not_sigkill():
-    code = ("import resource, numpy as np\nresource.setrlimit(resource.RLIMIT_AS, (2**31, 2**31))\n"
-            "try:\n    a = np.ones(2**29)\nexcept MemoryError:\n    print('MemoryError')")
+    code = (
+        "import resource, numpy as np\nresource.setrlimit(resource.RLIMIT_AS, (2**31, 2**31))\n"
+        "try:\n    a = np.ones(2**29)\nexcept MemoryError:\n    print('MemoryError')"
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert out.returncode == 0 and out.stdout.strip() == "MemoryError"
 
@@ -292,7 +334,9 @@ def test_a_kill_from_outside_is_told_apart_from_the_students_own(tmp_path):
     assert "CPU time" in _sandbox.explain_exit(128 + 9, cpu, True, [], limits)[0]
     # for real: a notebook that kills itself
     cells = solution_cells("ex04_planar_2r")
-    r = grade_notebook(notebook(tmp_path / "suicide.ipynb", *cells, "import os, signal\nos.kill(os.getpid(), signal.SIGKILL)"))
+    r = grade_notebook(
+        notebook(tmp_path / "suicide.ipynb", *cells, "import os, signal\nos.kill(os.getpid(), signal.SIGKILL)")
+    )
     assert any(p.startswith("your code ended with signal 9") for p in r.problems), r.problems
 
 
@@ -320,8 +364,18 @@ def test_long_csv_feedback_files_and_gradescope_results(tmp_path):
     (sub / "ann_ex04.ipynb").write_text((SOLUTIONS / "ex04_planar_2r.ipynb").read_text())
     (sub / "ann_ex08.ipynb").write_text((ROOT / "exercises" / "ex08_quintic.ipynb").read_text())
     (sub / "ben_ex04.py").write_text("print('my ik')")
-    args = ["grade", str(sub), "--seed", "2", "--long-csv", str(tmp_path / "long.csv"), "--feedback-dir",
-            str(tmp_path / "fb"), "--gradescope", str(tmp_path / "results.json")]
+    args = [
+        "grade",
+        str(sub),
+        "--seed",
+        "2",
+        "--long-csv",
+        str(tmp_path / "long.csv"),
+        "--feedback-dir",
+        str(tmp_path / "fb"),
+        "--gradescope",
+        str(tmp_path / "results.json"),
+    ]
     assert main(args) == 1
     rows = (tmp_path / "long.csv").read_text().splitlines()
     assert rows[0].startswith("student,exercise,notebook,task,score,points,passed,cases")
@@ -342,8 +396,9 @@ def test_release_strips_the_solutions_into_the_student_notebooks(tmp_path):
     for p in sorted(SOLUTIONS.glob("*.ipynb")):
         released = json.loads((tmp_path / p.name).read_text())
         student = json.loads((ROOT / "exercises" / p.name).read_text())
-        assert [c["source"] if isinstance(c["source"], str) else "".join(c["source"]) for c in released["cells"]] == \
-               ["".join(c["source"]) for c in student["cells"]], p.name
+        assert [c["source"] if isinstance(c["source"], str) else "".join(c["source"]) for c in released["cells"]] == [
+            "".join(c["source"]) for c in student["cells"]
+        ], p.name
 
 
 def test_the_autograder_zip_runs_a_submission_into_gradescope_results(tmp_path):
@@ -360,8 +415,13 @@ def test_the_autograder_zip_runs_a_submission_into_gradescope_results(tmp_path):
     (root / "submission" / "my_work.ipynb").write_text((SOLUTIONS / "ex04_planar_2r.ipynb").read_text())
     run = root / "source" / "run_autograder"
     run.chmod(0o755)
-    proc = subprocess.run([str(run)], env=dict(os.environ, AUTOGRADER_ROOT=str(root), PYTHON=sys.executable),
-                          capture_output=True, text=True, timeout=300)
+    proc = subprocess.run(
+        [str(run)],
+        env=dict(os.environ, AUTOGRADER_ROOT=str(root), PYTHON=sys.executable),
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert proc.returncode == 0, proc.stderr
     res = json.loads((root / "results" / "results.json").read_text())
     assert res["score"] == 10.0 and [t["score"] for t in res["tests"]] == [2.0, 6.0, 2.0]
@@ -379,10 +439,12 @@ def test_an_exercise_written_with_the_old_disable_list_gets_an_allow_list():
 
 def test_no_solution_answers_alone_earn_nothing(tmp_path):
     """`return []` everywhere is right on the out-of-reach cases only: that is no work, so no points."""
-    lazy = ("import numpy as np\nimport dhlab\nimport dhlab.grading\n"
-            "def cos_q2(x, y):\n    return (x * x + y * y - 1.0 - 0.49) / 1.4\n"
-            "def ik_2r(x, y):\n    return []\n"
-            "def ik_2r_elbow(x, y, elbow):\n    return None")
+    lazy = (
+        "import numpy as np\nimport dhlab\nimport dhlab.grading\n"
+        "def cos_q2(x, y):\n    return (x * x + y * y - 1.0 - 0.49) / 1.4\n"
+        "def ik_2r(x, y):\n    return []\n"
+        "def ik_2r_elbow(x, y, elbow):\n    return None"
+    )
     r = grade_notebook(notebook(tmp_path / "lazy.ipynb", lazy))
     score = {t["task"]: t["score"] for t in r.tasks}
     assert score["ik_2r"] == 0 and score["ik_2r_elbow"] == 0, r.tasks

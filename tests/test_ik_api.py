@@ -4,21 +4,31 @@ import math
 
 import numpy as np
 import pytest
+from oracle import assert_solves, residual
+from support import PUMA_QN_SOLUTIONS, ROBOT_NAMES, joint_distance, random_q
 
 import dhlab
 from dhlab import transforms as tf
 
-from oracle import assert_solves, residual
-from support import PUMA_QN_SOLUTIONS, ROBOT_NAMES, joint_distance, random_q
-
 PI = math.pi
 
 EXPECTED_CLASS = {
-    "planar_2r": "planar-2R", "planar_3r": "planar-3R", "cartesian_ppp": "cartesian-PPP",
-    "cylindrical_rpp": "cylindrical-RPP", "spherical_rrp": "spherical-RRP", "scara": "scara-RRPR",
-    "scara_rrp": "scara-RRP", "elbow_3r": "elbow-3R", "stanford_arm": "stanford-6R", "puma560": "elbow-wrist-6R",
-    "puma560_mdh": "elbow-wrist-6R", "irb140": "elbow-wrist-6R", "kr5": "elbow-wrist-6R", "ur5": "ur-6R",
-    "ur10": "ur-6R", "offset_wrist_6r": "spherical-wrist-6R",
+    "planar_2r": "planar-2R",
+    "planar_3r": "planar-3R",
+    "cartesian_ppp": "cartesian-PPP",
+    "cylindrical_rpp": "cylindrical-RPP",
+    "spherical_rrp": "spherical-RRP",
+    "scara": "scara-RRPR",
+    "scara_rrp": "scara-RRP",
+    "elbow_3r": "elbow-3R",
+    "stanford_arm": "stanford-6R",
+    "puma560": "elbow-wrist-6R",
+    "puma560_mdh": "elbow-wrist-6R",
+    "irb140": "elbow-wrist-6R",
+    "kr5": "elbow-wrist-6R",
+    "ur5": "ur-6R",
+    "ur10": "ur-6R",
+    "offset_wrist_6r": "spherical-wrist-6R",
 }
 
 
@@ -54,8 +64,14 @@ def test_geometry_is_cached_and_reasons_name_the_table():
 
 
 def test_classification_ignores_base_tool_and_alpha_signs():
-    arm = dhlab.Robot.from_dh([1.0, 0.7], [PI, -PI], [0.1, -0.2], [0.3, -1.0], base=tf.pose([1, 2, 3], rpy=[1, 2, 3]),
-                              tool=tf.pose([0.1, 0.2, 0.3], rpy=[0.3, 0.2, 0.1]))
+    arm = dhlab.Robot.from_dh(
+        [1.0, 0.7],
+        [PI, -PI],
+        [0.1, -0.2],
+        [0.3, -1.0],
+        base=tf.pose([1, 2, 3], rpy=[1, 2, 3]),
+        tool=tf.pose([0.1, 0.2, 0.3], rpy=[0.3, 0.2, 0.1]),
+    )
     assert arm.geometry.name == "planar-2R"
     T = arm.fk([0.4, -0.9])
     sols = arm.ik(T)
@@ -86,12 +102,15 @@ def test_unsupported_types_say_so():
     assert g.name == "none" and "PR" in " ".join(g.reasons)
 
 
-@pytest.mark.parametrize("bad,match", [
-    (np.full((4, 4), np.nan), "NaN"),
-    (np.diag([2.0, 1, 1, 1]), "not orthonormal"),
-    (np.eye(3), "4x4"),
-    (np.zeros(3), "position="),
-])
+@pytest.mark.parametrize(
+    "bad,match",
+    [
+        (np.full((4, 4), np.nan), "NaN"),
+        (np.diag([2.0, 1, 1, 1]), "not orthonormal"),
+        (np.eye(3), "4x4"),
+        (np.zeros(3), "position="),
+    ],
+)
 def test_bad_targets_raise_value_error(bad, match):
     arm = dhlab.load_robot("planar_2r")
     with pytest.raises(ValueError, match=match):
@@ -117,8 +136,12 @@ def test_orientation_forms_agree():
     T = puma.fk([0.1, 0.2, -0.3, 0.4, 0.5, 0.6])
     R, p = T[:3, :3], T[:3, 3]
     ref = puma.ik(T).q
-    for kw in ({"orientation": R}, {"rpy": tf.rpy_from_matrix(R)}, {"zyz": tf.zyz_from_matrix(R)},
-               {"quat": tf.quaternion_from_matrix(R)}):
+    for kw in (
+        {"orientation": R},
+        {"rpy": tf.rpy_from_matrix(R)},
+        {"zyz": tf.zyz_from_matrix(R)},
+        {"quat": tf.quaternion_from_matrix(R)},
+    ):
         got = puma.ik(position=p, **kw).q
         assert got.shape == ref.shape and np.allclose(got, ref, atol=1e-9), kw
 

@@ -10,15 +10,14 @@ import math
 
 import numpy as np
 import pytest
+from helpers_ik import TOL, angle_diff, chain_and_fk, full_values, random_q, residual
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from support import PUMA_QN_SOLUTIONS
 
 from dhlab import Robot, load_robot
 from dhlab.ik import elbow, elbow_wrist, spherical_arm, stanford, ur, wrist
 from dhlab.ik.chain import chain_from_robot
-
-from support import PUMA_QN_SOLUTIONS
-from helpers_ik import TOL, angle_diff, chain_and_fk, full_values, joint_q, random_q, residual
 
 PI = math.pi
 H = PI / 2
@@ -31,35 +30,65 @@ def table(a, alpha, d, theta=None, types=None, convention="standard", name="t", 
     types = types or "R" * n
     if limits is None:
         limits = [[0.05, 2.0] if t == "P" else [-PI, PI] for t in types]
-    return Robot.from_dh(a, alpha, d, theta, types=types, convention=convention, limits=limits,
-                         name=name, tool=tool)
+    return Robot.from_dh(a, alpha, d, theta, types=types, convention=convention, limits=limits, name=name, tool=tool)
 
 
 EXTRA = {  # tables of robots-reference.md not in robots/, standard DH
-    "kr5_matlab": (elbow_wrist, table([0.18, 0.6, 0.12, 0, 0, 0], [H, PI, -H, H, -H, 0],
-                                      [0.4, 0.135, 0.135, 0.62, 0, 0], tool=np.diag([1, 1, 1, 1.0]))),
-    "irb140_matlab": (elbow_wrist, table([0.07, 0.36, 0, 0, 0, 0], [-H, 0, H, -H, H, H],
-                                         [0.352, 0, 0, 0.38, 0, 0.065])),
-    "puma560_matlab": (elbow_wrist, table([0, 0.4318, 0.0203, 0, 0, 0], [H, 0, -H, H, -H, 0],
-                                          [0, 0, 0.15005, 0.4318, 0, 0])),
-    "fanuc_m16ib": (elbow_wrist, table([0.15, 0.77, -0.1, 0, 0, 0], [-H, PI, H, -H, H, PI],
-                                       [0.524, 0, 0, 0.74, 0, 0.1])),
-    "fanuc_am120ib": (elbow_wrist, table([0.15, 0.77, 0.1, 0, 0, 0], [-H, PI, -H, H, -H, 0],
-                                         [0, 0, 0, -0.96, 0, -0.1])),
-    "motoman_hp6": (elbow_wrist, table([0.15, 0.57, 0.155, 0, 0, 0], [-H, -PI, -H, H, -H, PI],
-                                       [0, 0, 0, -0.635, 0, -0.095])),
-    "abb_s4": (elbow_wrist, table([0.188, 0.95, 0.225, 0, 0, 0], [-H, 0, -H, H, -H, -H],
-                                  [0.9, 0, 0, 1.705, 0, 0.2])),
-    "siciliano_anthropomorphic_wrist": (elbow_wrist, table([0, 0.5, 0, 0, 0, 0], [H, 0, H, -H, H, 0],
-                                                           [0, 0, 0, 0.4, 0, 0.1])),
-    "ur3e": (ur, table([0, -0.24355, -0.2132, 0, 0, 0], [H, 0, 0, H, -H, 0],
-                       [0.15185, 0, 0, 0.13105, 0.08535, 0.0921])),
-    "ur10e": (ur, table([0, -0.6127, -0.57155, 0, 0, 0], [H, 0, 0, H, -H, 0],
-                        [0.1807, 0, 0, 0.17415, 0.11985, 0.11655])),
+    "kr5_matlab": (
+        elbow_wrist,
+        table(
+            [0.18, 0.6, 0.12, 0, 0, 0],
+            [H, PI, -H, H, -H, 0],
+            [0.4, 0.135, 0.135, 0.62, 0, 0],
+            tool=np.diag([1, 1, 1, 1.0]),
+        ),
+    ),
+    "irb140_matlab": (
+        elbow_wrist,
+        table([0.07, 0.36, 0, 0, 0, 0], [-H, 0, H, -H, H, H], [0.352, 0, 0, 0.38, 0, 0.065]),
+    ),
+    "puma560_matlab": (
+        elbow_wrist,
+        table([0, 0.4318, 0.0203, 0, 0, 0], [H, 0, -H, H, -H, 0], [0, 0, 0.15005, 0.4318, 0, 0]),
+    ),
+    "fanuc_m16ib": (
+        elbow_wrist,
+        table([0.15, 0.77, -0.1, 0, 0, 0], [-H, PI, H, -H, H, PI], [0.524, 0, 0, 0.74, 0, 0.1]),
+    ),
+    "fanuc_am120ib": (
+        elbow_wrist,
+        table([0.15, 0.77, 0.1, 0, 0, 0], [-H, PI, -H, H, -H, 0], [0, 0, 0, -0.96, 0, -0.1]),
+    ),
+    "motoman_hp6": (
+        elbow_wrist,
+        table([0.15, 0.57, 0.155, 0, 0, 0], [-H, -PI, -H, H, -H, PI], [0, 0, 0, -0.635, 0, -0.095]),
+    ),
+    "abb_s4": (elbow_wrist, table([0.188, 0.95, 0.225, 0, 0, 0], [-H, 0, -H, H, -H, -H], [0.9, 0, 0, 1.705, 0, 0.2])),
+    "siciliano_anthropomorphic_wrist": (
+        elbow_wrist,
+        table([0, 0.5, 0, 0, 0, 0], [H, 0, H, -H, H, 0], [0, 0, 0, 0.4, 0, 0.1]),
+    ),
+    "ur3e": (
+        ur,
+        table([0, -0.24355, -0.2132, 0, 0, 0], [H, 0, 0, H, -H, 0], [0.15185, 0, 0, 0.13105, 0.08535, 0.0921]),
+    ),
+    "ur10e": (
+        ur,
+        table([0, -0.6127, -0.57155, 0, 0, 0], [H, 0, 0, H, -H, 0], [0.1807, 0, 0, 0.17415, 0.11985, 0.11655]),
+    ),
     "siciliano_spherical_arm": (spherical_arm, table([0, 0, 0], [-H, H, 0], [0, 0.2, 0], types="RRP")),
 }
-FILES = {"puma560": elbow_wrist, "puma560_mdh": elbow_wrist, "irb140": elbow_wrist, "kr5": elbow_wrist,
-         "stanford_arm": stanford, "spherical_rrp": spherical_arm, "elbow_3r": elbow, "ur5": ur, "ur10": ur}
+FILES = {
+    "puma560": elbow_wrist,
+    "puma560_mdh": elbow_wrist,
+    "irb140": elbow_wrist,
+    "kr5": elbow_wrist,
+    "stanford_arm": stanford,
+    "spherical_rrp": spherical_arm,
+    "elbow_3r": elbow,
+    "ur5": ur,
+    "ur10": ur,
+}
 
 
 def position_only(mod):
@@ -116,8 +145,9 @@ def test_round_trip_tool_terms_kr5_alpha6_pi():
 
 
 # ----------------------------------------------------------------------- counts
-@pytest.mark.parametrize("name, expected", [("puma560", 8), ("elbow_3r", 4), ("spherical_rrp", 2),
-                                            ("stanford_arm", 4), ("ur5", 8)])
+@pytest.mark.parametrize(
+    "name, expected", [("puma560", 8), ("elbow_3r", 4), ("spherical_rrp", 2), ("stanford_arm", 4), ("ur5", 8)]
+)
 def test_textbook_counts_on_generic_poses(name, expected):
     robot = load_robot(name)
     mod = FILES[name]
@@ -127,8 +157,9 @@ def test_textbook_counts_on_generic_poses(name, expected):
     seen = []
     for q in random_q(std, rng, 200):
         cands, _ = mod.solve(consts, fk(q))
-        seen.append(sum(1 for v, _, _ in cands if not std.is_prismatic.any() or
-                        v[int(np.flatnonzero(std.is_prismatic)[0])] > 0))
+        seen.append(
+            sum(1 for v, _, _ in cands if not std.is_prismatic.any() or v[int(np.flatnonzero(std.is_prismatic)[0])] > 0)
+        )
     # the generic (most frequent) count is the textbook one, and no pose has more
     assert max(set(seen), key=seen.count) == expected
     assert max(seen) == expected
@@ -160,15 +191,20 @@ def test_tv3_ur5_all_eight_solutions():
     T = fk([1.0, -1.5, 1.5, -1.0, -1.0, 0.5])
     np.testing.assert_allclose(T[:3, 3], [-0.1217283995, -0.4738972853, 0.4036803137], atol=1e-10)
     cands, _ = ur.solve(ur.prepare(chain), T)
-    _match_table(std, cands, [
-        [-1.7133625587, -3.1292416466, 1.5952924835, 2.8436043508, 2.3189848626, 0.9969687052],
-        [-1.7133625587, -2.0660524958, -1.1407904082, 1.3749054380, -2.3189848626, -2.1446239484],
-        [-1.7133625587, -1.6160376045, -1.5952924835, -1.7622000315, 2.3189848626, 0.9969687052],
-        [-1.7133625587, 3.1277473794, 1.1407904082, 0.1827100537, -2.3189848626, -2.1446239484],
-        [1.0, -1.5, 1.5, -1.0, -1.0, 0.5],
-        [1.0, -1.0981452218, 1.2433297413, 1.9964081341, 1.0, -2.6415926536],
-        [1.0, -0.0746298491, -1.5, 0.5746298491, -1.0, 0.5],
-        [1.0, 0.0877810601, -1.2433297413, -2.9860439724, 1.0, -2.6415926536]])
+    _match_table(
+        std,
+        cands,
+        [
+            [-1.7133625587, -3.1292416466, 1.5952924835, 2.8436043508, 2.3189848626, 0.9969687052],
+            [-1.7133625587, -2.0660524958, -1.1407904082, 1.3749054380, -2.3189848626, -2.1446239484],
+            [-1.7133625587, -1.6160376045, -1.5952924835, -1.7622000315, 2.3189848626, 0.9969687052],
+            [-1.7133625587, 3.1277473794, 1.1407904082, 0.1827100537, -2.3189848626, -2.1446239484],
+            [1.0, -1.5, 1.5, -1.0, -1.0, 0.5],
+            [1.0, -1.0981452218, 1.2433297413, 1.9964081341, 1.0, -2.6415926536],
+            [1.0, -0.0746298491, -1.5, 0.5746298491, -1.0, 0.5],
+            [1.0, 0.0877810601, -1.2433297413, -2.9860439724, 1.0, -2.6415926536],
+        ],
+    )
 
 
 def test_tv3_ur5_pose_with_only_four_solutions():
@@ -190,17 +226,41 @@ def test_tv6_stanford_four_solutions():
     np.testing.assert_allclose(robot.fk(q)[:3, 3], [0.2858144174, 0.0643052995, 1.0666857384], atol=1e-10)
     cands, _ = stanford.solve(stanford.prepare(chain), fk(q))
     positive = [c for c in cands if c[1]["d3"] == "positive"]
-    _match_table(std, positive, [
-        q, [0.2, 0.4, 0.5, -3.0415926536, -0.6, 2.8415926536],
-        [-1.6032291569, -0.4, 0.5, 2.1762343071, 1.0465688209, -0.5771206266],
-        [-1.6032291569, -0.4, 0.5, -0.9653583465, -1.0465688209, 2.5644720269]])
+    _match_table(
+        std,
+        positive,
+        [
+            q,
+            [0.2, 0.4, 0.5, -3.0415926536, -0.6, 2.8415926536],
+            [-1.6032291569, -0.4, 0.5, 2.1762343071, 1.0465688209, -0.5771206266],
+            [-1.6032291569, -0.4, 0.5, -0.9653583465, -1.0465688209, 2.5644720269],
+        ],
+    )
 
 
-@pytest.mark.parametrize("name, arm", [
-    ("irb140", [(0.1, -0.5, 0.4), (0.1, 1.5522916061, 2.7415926536), (-3.0415926536, 1.9582091650, -0.0443776469),
-                (-3.0415926536, -2.7468620215, -3.0972150067)]),
-    ("kr5", [(0.1, -0.5, 0.4), (0.1, 1.3427363866, 3.1239615728), (-3.0415926536, 2.4001440037, -0.4984436900),
-             (-3.0415926536, -2.9777494266, -2.2607800444)])])
+@pytest.mark.parametrize(
+    "name, arm",
+    [
+        (
+            "irb140",
+            [
+                (0.1, -0.5, 0.4),
+                (0.1, 1.5522916061, 2.7415926536),
+                (-3.0415926536, 1.9582091650, -0.0443776469),
+                (-3.0415926536, -2.7468620215, -3.0972150067),
+            ],
+        ),
+        (
+            "kr5",
+            [
+                (0.1, -0.5, 0.4),
+                (0.1, 1.3427363866, 3.1239615728),
+                (-3.0415926536, 2.4001440037, -0.4984436900),
+                (-3.0415926536, -2.9777494266, -2.2607800444),
+            ],
+        ),
+    ],
+)
 def test_tv6_irb140_kr5_arm_solutions(name, arm):
     robot = load_robot(name)
     chain, std, fk = chain_and_fk(robot)
@@ -222,10 +282,15 @@ par = st.sampled_from([0.0, PI, -PI])
 def _modified(a, alpha, d, theta, types, a0, alpha0):
     """The same end-effector chain written in the modified convention (last link a = alpha = 0)."""
     tool = np.eye(4)  # the last link's a, alpha live in the tool; normalise() folds them back
-    tool[:3, :3] = [[1, 0, 0], [0, math.cos(alpha[-1]), -math.sin(alpha[-1])], [0, math.sin(alpha[-1]), math.cos(alpha[-1])]]
+    tool[:3, :3] = [
+        [1, 0, 0],
+        [0, math.cos(alpha[-1]), -math.sin(alpha[-1])],
+        [0, math.sin(alpha[-1]), math.cos(alpha[-1])],
+    ]
     tool[0, 3] = a[-1]
-    return table([a0] + list(a[:-1]), [alpha0] + list(alpha[:-1]), d, theta, types=types, convention="modified",
-                 tool=tool)
+    return table(
+        [a0] + list(a[:-1]), [alpha0] + list(alpha[:-1]), d, theta, types=types, convention="modified", tool=tool
+    )
 
 
 @st.composite
@@ -237,19 +302,34 @@ def random_class_table(draw, mod):
         d = [draw(offsets) for _ in range(3)]
         return a, al, d, th[:3], "RRR"
     if mod is spherical_arm:
-        return [0, 0, 0], [draw(sign) * H, draw(sign) * H, draw(angles)], [draw(offsets), draw(offsets), 0.0], \
-            [th[0], th[1], draw(angles)], "RRP"
+        return (
+            [0, 0, 0],
+            [draw(sign) * H, draw(sign) * H, draw(angles)],
+            [draw(offsets), draw(offsets), 0.0],
+            [th[0], th[1], draw(angles)],
+            "RRP",
+        )
     if mod is elbow_wrist:
         a = [draw(offsets), draw(lengths), draw(offsets), 0, 0, draw(offsets)]
         al = [draw(sign) * H, draw(par), draw(sign) * H, draw(sign) * H, draw(sign) * H, draw(angles)]
         d = [draw(offsets), draw(offsets), draw(offsets), draw(lengths), 0.0, draw(offsets)]
         return a, al, d, th, "RRRRRR"
     if mod is stanford:
-        al = [draw(sign) * H, draw(sign) * H, draw(st.sampled_from([0.0, PI])), draw(sign) * H, draw(sign) * H,
-              draw(angles)]
-        return [0, 0, 0, 0, 0, draw(offsets)], al, [draw(offsets), draw(offsets), 0.0, draw(offsets), 0.0,
-                                                    draw(offsets)], \
-            [th[0], th[1], draw(angles), th[3], th[4], th[5]], "RRPRRR"
+        al = [
+            draw(sign) * H,
+            draw(sign) * H,
+            draw(st.sampled_from([0.0, PI])),
+            draw(sign) * H,
+            draw(sign) * H,
+            draw(angles),
+        ]
+        return (
+            [0, 0, 0, 0, 0, draw(offsets)],
+            al,
+            [draw(offsets), draw(offsets), 0.0, draw(offsets), 0.0, draw(offsets)],
+            [th[0], th[1], draw(angles), th[3], th[4], th[5]],
+            "RRPRRR",
+        )
     a = [0, draw(lengths), draw(lengths), 0, 0, draw(offsets)]
     al = [draw(sign) * H, draw(par), draw(par), draw(sign) * H, draw(sign) * H, draw(angles)]
     d = [draw(offsets), draw(offsets), draw(offsets), draw(offsets), draw(lengths), draw(offsets)]
@@ -282,8 +362,11 @@ def test_random_modified_tables_converted_to_standard_round_trip(mod, data):
 
 
 @settings(max_examples=50, deadline=None)
-@given(st.lists(st.floats(-1, 1), min_size=6, max_size=6), st.lists(angles, min_size=6, max_size=6),
-       st.lists(st.floats(-1, 1), min_size=6, max_size=6))
+@given(
+    st.lists(st.floats(-1, 1), min_size=6, max_size=6),
+    st.lists(angles, min_size=6, max_size=6),
+    st.lists(st.floats(-1, 1), min_size=6, max_size=6),
+)
 def test_random_6r_table_matches_none_of_the_classes(a, alpha, d):
     chain = chain_from_robot(table(a, alpha, d))
     for mod in MODULES:
@@ -403,18 +486,21 @@ def test_puma_inside_inner_boundary_reason():
 
 
 # ----------------------------------------------------------------------- recognition
-@pytest.mark.parametrize("mod, name, change, rule", [
-    (elbow_wrist, "puma560", ("a", 4, 0.01), "axes 4, 5, 6 do not meet in a point (a_5 = 0.01 m"),
-    (elbow_wrist, "puma560", ("d", 4, 0.02), "d_5 = 0.02 m"),
-    (elbow_wrist, "puma560", ("alpha", 1, 0.1), "axes 2 and 3 are not parallel"),
-    (elbow_wrist, "puma560", ("alpha", 3, 1.2), "axes 4 and 5 are not perpendicular"),
-    (ur, "ur5", ("a", 0, 0.05), "axes 1 and 2 do not intersect (a_1 = 0.05 m"),
-    (ur, "ur5", ("d", 4, 0.0), "d_5 = 0 m"),
-    (ur, "ur5", ("alpha", 2, 0.3), "axes 3 and 4 are not parallel"),
-    (stanford, "stanford_arm", ("a", 2, 0.0203), "a_3 = 0.0203 m"),
-    (spherical_arm, "spherical_rrp", ("alpha", 1, 0.5), "axes 2 and 3 are not perpendicular"),
-    (elbow, "elbow_3r", ("a", 1, 0.0), "the upper arm has no length"),
-])
+@pytest.mark.parametrize(
+    "mod, name, change, rule",
+    [
+        (elbow_wrist, "puma560", ("a", 4, 0.01), "axes 4, 5, 6 do not meet in a point (a_5 = 0.01 m"),
+        (elbow_wrist, "puma560", ("d", 4, 0.02), "d_5 = 0.02 m"),
+        (elbow_wrist, "puma560", ("alpha", 1, 0.1), "axes 2 and 3 are not parallel"),
+        (elbow_wrist, "puma560", ("alpha", 3, 1.2), "axes 4 and 5 are not perpendicular"),
+        (ur, "ur5", ("a", 0, 0.05), "axes 1 and 2 do not intersect (a_1 = 0.05 m"),
+        (ur, "ur5", ("d", 4, 0.0), "d_5 = 0 m"),
+        (ur, "ur5", ("alpha", 2, 0.3), "axes 3 and 4 are not parallel"),
+        (stanford, "stanford_arm", ("a", 2, 0.0203), "a_3 = 0.0203 m"),
+        (spherical_arm, "spherical_rrp", ("alpha", 1, 0.5), "axes 2 and 3 are not perpendicular"),
+        (elbow, "elbow_3r", ("a", 1, 0.0), "the upper arm has no length"),
+    ],
+)
 def test_recognise_rejects_near_misses_with_the_failing_rule(mod, name, change, rule):
     robot = load_robot(name)
     col, i, value = change

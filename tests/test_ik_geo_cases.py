@@ -14,10 +14,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
-import dhlab
-from dhlab.poe import POE, robot_from_poe
 from support import joint_distance
+
+from dhlab.poe import POE, robot_from_poe
 
 CASES = os.environ.get("DHLAB_IKGEO_TEST_CASES")
 pytestmark = pytest.mark.skipif(not CASES, reason="set DHLAB_IKGEO_TEST_CASES to a directory of IK-Geo's CSV files")
@@ -65,12 +64,18 @@ def test_every_row_is_recognised_and_solved_with_q_among_the_solutions(name):
 @pytest.mark.parametrize("name", SOLVED)
 def test_counts_match_ik_geo_on_its_own_rows(name):
     ik_geo = pytest.importorskip("ik_geo")
-    make = {"IK_spherical": ik_geo.Robot.spherical, "IK_spherical_2_intersecting": ik_geo.Robot.spherical_two_intersecting,
-            "IK_spherical_2_parallel": ik_geo.Robot.spherical_two_parallel}[name]
-    for arm, T, Q in rows(name):
+    make = {
+        "IK_spherical": ik_geo.Robot.spherical,
+        "IK_spherical_2_intersecting": ik_geo.Robot.spherical_two_intersecting,
+        "IK_spherical_2_parallel": ik_geo.Robot.spherical_two_parallel,
+    }[name]
+    for arm, T, _Q in rows(name):
         robot = robot_from_poe(arm)
-        theirs = [s for s, ls in make(arm.H.T.tolist(), arm.P.T.tolist()).get_ik(T[:3, :3].T, T[:3, 3])
-                  if not ls and fk_error(robot, s, T) < 1e-9]
+        theirs = [
+            s
+            for s, ls in make(arm.H.T.tolist(), arm.P.T.tolist()).get_ik(T[:3, :3].T, T[:3, 3])
+            if not ls and fk_error(robot, s, T) < 1e-9
+        ]
         ours = robot.ik(T, limits=False)
         assert len(ours) >= len(theirs)
         for s in theirs:

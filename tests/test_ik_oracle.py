@@ -9,12 +9,11 @@ import math
 
 import numpy as np
 import pytest
+from oracle import residual, rotation_angle, twist_angle
+from support import ROBOT_NAMES, joint_distance, random_q
 
 import dhlab
 from dhlab import transforms as tf
-
-from oracle import residual, rotation_angle, twist_angle
-from support import ROBOT_NAMES, joint_distance, random_q
 
 PI = math.pi
 
@@ -22,10 +21,16 @@ PI = math.pi
 BUILT = {
     "single_r_with_link": lambda: dhlab.Robot.from_dh([0.5], [0.3], [0.2], [0.1], name="R, a = 0.5"),
     "single_r_on_axis": lambda: dhlab.Robot.from_dh([0.0], [0.3], [0.2], [0.1], name="R, a = 0"),
-    "single_p": lambda: dhlab.Robot.from_dh([0.1], [0.0], [0.0], [0.2], types="P", limits=[[0.0, 1.0]],
-                                            name="P"),
-    "prp": lambda: dhlab.Robot.from_dh([0.0, 0.4, 0.0], [0.0, PI / 2, 0.0], [0.0, 0.1, 0.0], [0.0, 0.0, 0.0],
-                                       types="PRP", limits=[[0.0, 1.0], [-PI, PI], [0.1, 0.8]], name="PRP"),
+    "single_p": lambda: dhlab.Robot.from_dh([0.1], [0.0], [0.0], [0.2], types="P", limits=[[0.0, 1.0]], name="P"),
+    "prp": lambda: dhlab.Robot.from_dh(
+        [0.0, 0.4, 0.0],
+        [0.0, PI / 2, 0.0],
+        [0.0, 0.1, 0.0],
+        [0.0, 0.0, 0.0],
+        types="PRP",
+        limits=[[0.0, 1.0], [-PI, PI], [0.1, 0.8]],
+        name="PRP",
+    ),
 }
 ALL = ROBOT_NAMES + sorted(BUILT)
 
@@ -106,8 +111,7 @@ def test_error_agrees_with_the_oracle_on_controlled_and_ignored_parts(name, rng)
             mine = s.error
             assert err < 1e-9 and max(mine["position"], mine["orientation"]) < 1e-9, (name, s.q, err, mine)
             assert mine.get("ignored_position", 0.0) == pytest.approx(ignored.get("position", 0.0), abs=1e-9)
-            assert mine.get("ignored_orientation", 0.0) == pytest.approx(ignored.get("orientation", 0.0),
-                                                                         abs=1e-9)
+            assert mine.get("ignored_orientation", 0.0) == pytest.approx(ignored.get("orientation", 0.0), abs=1e-9)
 
 
 def test_single_prismatic_joint_error_is_its_extension_only():
@@ -118,8 +122,9 @@ def test_single_prismatic_joint_error_is_its_extension_only():
     assert len(sols) == 1 and sols[0].q[0] == pytest.approx(0.5 - arm.d[0] if arm.d[0] else 0.5)
     e = sols[0].error
     assert e["position"] < 1e-12 and e["orientation"] == 0.0
-    assert e["ignored_position"] == pytest.approx(math.hypot(0.3 - 0.1 * math.cos(0.2), 0.2 - 0.1 * math.sin(0.2)),
-                                                  abs=1e-12)
+    assert e["ignored_position"] == pytest.approx(
+        math.hypot(0.3 - 0.1 * math.cos(0.2), 0.2 - 0.1 * math.sin(0.2)), abs=1e-12
+    )
 
 
 def test_single_revolute_joint_error_is_its_angle_only():
@@ -135,11 +140,18 @@ def test_single_revolute_joint_error_is_its_angle_only():
 
 
 SINGULAR_Q = {
-    "planar_2r": [0.3, 0.0], "planar_3r": [0.3, 0.0, 0.2], "scara": [0.2, 0.0, 0.05, 0.3],
-    "scara_rrp": [0.2, 0.0, 0.05], "elbow_3r": [0.2, 0.4, 0.0], "puma560": [0.2, 0.3, -0.4, 0.5, 0.0, 0.1],
-    "puma560_mdh": [0.2, 0.3, -0.4, 0.5, 0.0, 0.1], "irb140": [0.2, 0.3, -0.4, 0.5, 0.0, 0.1],
-    "kr5": [0.2, 0.3, -0.4, 0.5, 0.0, 0.1], "ur5": [0.2, -1.0, 0.9, 0.5, 0.0, 0.1],
-    "ur10": [0.2, -1.0, 0.9, 0.5, 0.0, 0.1], "stanford_arm": [0.2, 0.3, 0.4, 0.5, 0.0, 0.1],
+    "planar_2r": [0.3, 0.0],
+    "planar_3r": [0.3, 0.0, 0.2],
+    "scara": [0.2, 0.0, 0.05, 0.3],
+    "scara_rrp": [0.2, 0.0, 0.05],
+    "elbow_3r": [0.2, 0.4, 0.0],
+    "puma560": [0.2, 0.3, -0.4, 0.5, 0.0, 0.1],
+    "puma560_mdh": [0.2, 0.3, -0.4, 0.5, 0.0, 0.1],
+    "irb140": [0.2, 0.3, -0.4, 0.5, 0.0, 0.1],
+    "kr5": [0.2, 0.3, -0.4, 0.5, 0.0, 0.1],
+    "ur5": [0.2, -1.0, 0.9, 0.5, 0.0, 0.1],
+    "ur10": [0.2, -1.0, 0.9, 0.5, 0.0, 0.1],
+    "stanford_arm": [0.2, 0.3, 0.4, 0.5, 0.0, 0.1],
 }
 
 

@@ -11,12 +11,11 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from oracle import residual
+from support import joint_distance, random_q
 
 import dhlab
 from dhlab import transforms as tf
-
-from oracle import residual
-from support import joint_distance, random_q
 
 PI = math.pi
 REDUCED = ["planar_2r", "planar_3r", "cartesian_ppp", "cylindrical_rpp", "scara", "scara_rrp"]
@@ -43,8 +42,10 @@ def test_round_trip_on_library_robots(name, rng):
         assert_round_trip(robot, q)
 
 
-@pytest.mark.parametrize("name,count", [("planar_2r", 2), ("planar_3r", 2), ("cartesian_ppp", 1),
-                                        ("cylindrical_rpp", 1), ("scara", 2), ("scara_rrp", 2)])
+@pytest.mark.parametrize(
+    "name,count",
+    [("planar_2r", 2), ("planar_3r", 2), ("cartesian_ppp", 1), ("cylindrical_rpp", 1), ("scara", 2), ("scara_rrp", 2)],
+)
 def test_textbook_solution_counts_without_limits(name, count, rng):
     robot = dhlab.load_robot(name)
     for q in random_q(robot, rng, 50):
@@ -141,8 +142,9 @@ def test_cartesian_ppp_is_p_equals_q3_q2_q1_and_limits():
 
 
 def test_prp_and_single_joint_classes(rng):
-    prp = dhlab.Robot.from_dh([0.1, 0.2, 0.0], [0, -PI / 2, 0], [0, 0.05, 0], [0.3, 0, 0.2], types="PRP",
-                              limits=[[0, 1], [-PI, PI], [0.1, 1]])
+    prp = dhlab.Robot.from_dh(
+        [0.1, 0.2, 0.0], [0, -PI / 2, 0], [0, 0.05, 0], [0.3, 0, 0.2], types="PRP", limits=[[0, 1], [-PI, PI], [0.1, 1]]
+    )
     assert prp.geometry.name == "PRP"
     for q in random_q(prp, rng, 200):
         assert_round_trip(prp, q)
@@ -192,8 +194,17 @@ def _maybe_modified(robot, modified):
     tool = np.eye(4)
     tool[:3, :3] = tf.rotx(robot.alpha[-1])
     tool[0, 3] = robot.a[-1]
-    return dhlab.Robot.from_dh(a, alpha, robot.d, robot.theta, types=robot.joint_types, convention="modified",
-                               limits=robot.limits, tool=tool, name="modified " + robot.name)
+    return dhlab.Robot.from_dh(
+        a,
+        alpha,
+        robot.d,
+        robot.theta,
+        types=robot.joint_types,
+        convention="modified",
+        limits=robot.limits,
+        tool=tool,
+        name="modified " + robot.name,
+    )
 
 
 def _check_class(robot, name, rng):
@@ -206,9 +217,14 @@ SETTINGS = settings(max_examples=40, deadline=None, suppress_health_check=[Healt
 
 
 @SETTINGS
-@given(a=st.lists(lengths, min_size=3, max_size=3), al=st.lists(flip, min_size=3, max_size=3),
-       d=st.lists(small, min_size=3, max_size=3), th=st.lists(offsets, min_size=3, max_size=3),
-       modified=st.booleans(), k=st.sampled_from([2, 3]))
+@given(
+    a=st.lists(lengths, min_size=3, max_size=3),
+    al=st.lists(flip, min_size=3, max_size=3),
+    d=st.lists(small, min_size=3, max_size=3),
+    th=st.lists(offsets, min_size=3, max_size=3),
+    modified=st.booleans(),
+    k=st.sampled_from([2, 3]),
+)
 def test_hypothesis_random_planar_tables(a, al, d, th, modified, k):
     robot = dhlab.Robot.from_dh(a[:k], al[:k], d[:k], th[:k], name=f"random planar {k}R")
     robot = _maybe_modified(robot, modified)
@@ -216,9 +232,14 @@ def test_hypothesis_random_planar_tables(a, al, d, th, modified, k):
 
 
 @SETTINGS
-@given(a=st.lists(lengths, min_size=4, max_size=4), al=st.lists(flip, min_size=4, max_size=4),
-       d=st.lists(small, min_size=4, max_size=4), th=st.lists(offsets, min_size=4, max_size=4),
-       modified=st.booleans(), four=st.booleans())
+@given(
+    a=st.lists(lengths, min_size=4, max_size=4),
+    al=st.lists(flip, min_size=4, max_size=4),
+    d=st.lists(small, min_size=4, max_size=4),
+    th=st.lists(offsets, min_size=4, max_size=4),
+    modified=st.booleans(),
+    four=st.booleans(),
+)
 def test_hypothesis_random_scara_tables(a, al, d, th, modified, four):
     a[2] = 0.0
     k = 4 if four else 3
@@ -230,8 +251,16 @@ def test_hypothesis_random_scara_tables(a, al, d, th, modified, four):
 
 
 @SETTINGS
-@given(a=st.lists(small, min_size=3, max_size=3), e1=flip, s2=perp, d=st.lists(small, min_size=3, max_size=3),
-       th=st.lists(offsets, min_size=3, max_size=3), al3=offsets, prp=st.booleans(), modified=st.booleans())
+@given(
+    a=st.lists(small, min_size=3, max_size=3),
+    e1=flip,
+    s2=perp,
+    d=st.lists(small, min_size=3, max_size=3),
+    th=st.lists(offsets, min_size=3, max_size=3),
+    al3=offsets,
+    prp=st.booleans(),
+    modified=st.booleans(),
+)
 def test_hypothesis_random_rpp_and_prp_tables(a, e1, s2, d, th, al3, prp, modified):
     types = "PRP" if prp else "RPP"
     limits = [[-1, 1], [-PI, PI], [-1, 1]] if prp else [[-PI, PI], [-1, 1], [-1, 1]]
@@ -241,13 +270,19 @@ def test_hypothesis_random_rpp_and_prp_tables(a, e1, s2, d, th, al3, prp, modifi
 
 
 @SETTINGS
-@given(a=st.lists(small, min_size=3, max_size=3), al=st.lists(offsets, min_size=3, max_size=3),
-       d=st.lists(small, min_size=3, max_size=3), th=st.lists(offsets, min_size=3, max_size=3), modified=st.booleans())
+@given(
+    a=st.lists(small, min_size=3, max_size=3),
+    al=st.lists(offsets, min_size=3, max_size=3),
+    d=st.lists(small, min_size=3, max_size=3),
+    th=st.lists(offsets, min_size=3, max_size=3),
+    modified=st.booleans(),
+)
 def test_hypothesis_random_cartesian_tables(a, al, d, th, modified):
     robot = dhlab.Robot.from_dh(a, al, d, th, types="PPP", limits=[[-1, 1]] * 3, name="random PPP")
     robot = _maybe_modified(robot, modified)
-    from dhlab.ik.prismatic import CartesianPPP
     from dhlab.ik.chain import chain_from_robot
+    from dhlab.ik.prismatic import CartesianPPP
+
     _, M = CartesianPPP._affine(chain_from_robot(robot))
     if abs(np.linalg.det(M)) < 1e-3:
         assert robot.geometry.name in ("cartesian-PPP", "none")

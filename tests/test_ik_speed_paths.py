@@ -52,12 +52,22 @@ def shifted_puma():
     limits[3] = [0.0, TWO_PI]
     limits[5] = [-0.5, TWO_PI - 0.5]
     theta = puma.theta + np.array([0.0, 0.3, -0.2, 0.0, 0.1, 0.0])
-    return Robot.from_dh(puma.a, puma.alpha, puma.d, theta, types=puma.joint_types, limits=limits,
-                         name="shifted puma")
+    return Robot.from_dh(puma.a, puma.alpha, puma.d, theta, types=puma.joint_types, limits=limits, name="shifted puma")
 
 
-ROBOTS = ["puma560", "puma560_mdh", "kr5", "irb140", "ur5", "stanford_arm", "elbow_3r", "spherical_rrp",
-          "scara", "planar_3r", "cylindrical_rpp"]
+ROBOTS = [
+    "puma560",
+    "puma560_mdh",
+    "kr5",
+    "irb140",
+    "ur5",
+    "stanford_arm",
+    "elbow_3r",
+    "spherical_rrp",
+    "scara",
+    "planar_3r",
+    "cylindrical_rpp",
+]
 
 
 def robot_by_name(name):
@@ -114,8 +124,7 @@ def test_ik_batch_agrees_with_ik_pose_by_pose_across_blocks(name):
         got = sorted(tuple(np.round(s.q, 8)) for s in sols)
         want = sorted(tuple(np.round(batch.q[i, k], 8)) for k in np.flatnonzero(batch.valid[i]))
         assert len(got) == len(want), i
-        np.testing.assert_allclose(np.array(got).reshape(-1, robot.n), np.array(want).reshape(-1, robot.n),
-                                   atol=1e-7)
+        np.testing.assert_allclose(np.array(got).reshape(-1, robot.n), np.array(want).reshape(-1, robot.n), atol=1e-7)
 
 
 def test_ik_batch_removes_duplicates_at_a_singular_wrist_like_ik():

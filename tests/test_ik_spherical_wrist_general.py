@@ -7,10 +7,10 @@ import math
 
 import numpy as np
 import pytest
+from support import joint_distance
 
 import dhlab
 from dhlab.poe import POE, robot_from_poe
-from support import joint_distance
 
 CLASS = "spherical-wrist-6R"
 
@@ -70,9 +70,14 @@ def check_round_trips(robot, rng, poses=10):
     return worst, counts
 
 
-CASES = {"spherical": "general", "spherical_two_parallel": "parallel-2-3",
-         "spherical_two_intersecting": "shoulder-first", "two_intersecting_23": "elbow-first",
-         "two_parallel_12": "parallel-1-2", "rrp": "rrp"}
+CASES = {
+    "spherical": "general",
+    "spherical_two_parallel": "parallel-2-3",
+    "spherical_two_intersecting": "shoulder-first",
+    "two_intersecting_23": "elbow-first",
+    "two_parallel_12": "parallel-1-2",
+    "rrp": "rrp",
+}
 
 
 @pytest.mark.parametrize("family", list(CASES))
@@ -103,8 +108,9 @@ def test_ik_batch_agrees_with_ik_on_every_family():
 
 def test_ik_batch_agrees_with_ik_at_wrist_singular_and_edge_poses():
     puma = dhlab.load_robot("puma560")
-    odd = dhlab.Robot.from_dh(puma.a, [math.pi / 2, 0.4, -math.pi / 2, math.pi / 2, -math.pi / 2, 0], puma.d,
-                              puma.theta)
+    odd = dhlab.Robot.from_dh(
+        puma.a, [math.pi / 2, 0.4, -math.pi / 2, math.pi / 2, -math.pi / 2, 0], puma.d, puma.theta
+    )
     near = [0.0, 1e-12, 1e-10, 1e-9, 1e-8, 1e-6, 1e-4, 2e-3, np.pi, np.pi - 1e-9]  # theta5 at and near 0 and pi
     Q = np.array([[0.3, -0.4, 0.5, 0.7, t5, -0.2] for t5 in near] + [[0.1, 0.2, 0.0, 0.3, 0.4, 0.5]])
     Ts = odd.fk(Q)
@@ -120,8 +126,9 @@ def test_ik_batch_agrees_with_ik_at_wrist_singular_and_edge_poses():
 
 def test_skewed_puma_and_a_shoulder_offset_arm_are_solved_with_branch_names():
     puma = dhlab.load_robot("puma560")
-    odd = dhlab.Robot.from_dh(puma.a, [math.pi / 2, 0.4, -math.pi / 2, math.pi / 2, -math.pi / 2, 0], puma.d,
-                              puma.theta, limits=puma.limits)
+    odd = dhlab.Robot.from_dh(
+        puma.a, [math.pi / 2, 0.4, -math.pi / 2, math.pi / 2, -math.pi / 2, 0], puma.d, puma.theta, limits=puma.limits
+    )
     assert odd.geometry.name == CLASS and odd.geometry.consts.case == "shoulder-first"
     check_round_trips(odd, np.random.default_rng(8), poses=30)
     sols = odd.ik(odd.fk([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]), limits=False)
@@ -143,8 +150,9 @@ def test_roboticstoolbox_stanford_with_a3_on_the_prismatic_link_is_solved():
     stanford = dhlab.load_robot("stanford_arm")
     a = stanford.a.copy()
     a[2] = 0.0203  # roboticstoolbox's Stanford(): a3 = 0.0203 m on the prismatic link
-    rtb = dhlab.Robot.from_dh(a, stanford.alpha, stanford.d, stanford.theta, types="RRPRRR",
-                              limits=stanford.limits, tool=stanford.tool)
+    rtb = dhlab.Robot.from_dh(
+        a, stanford.alpha, stanford.d, stanford.theta, types="RRPRRR", limits=stanford.limits, tool=stanford.tool
+    )
     assert stanford.geometry.name == "stanford-6R"  # the textbook class keeps its table
     assert rtb.geometry.name == CLASS and rtb.geometry.consts.case == "rrp"
     check_round_trips(rtb, np.random.default_rng(10), poses=30)
@@ -152,8 +160,9 @@ def test_roboticstoolbox_stanford_with_a3_on_the_prismatic_link_is_solved():
 
 def test_wrist_singular_pose_gives_a_flagged_exact_representative():
     puma = dhlab.load_robot("puma560")
-    odd = dhlab.Robot.from_dh(puma.a, [math.pi / 2, 0.4, -math.pi / 2, math.pi / 2, -math.pi / 2, 0], puma.d,
-                              puma.theta)
+    odd = dhlab.Robot.from_dh(
+        puma.a, [math.pi / 2, 0.4, -math.pi / 2, math.pi / 2, -math.pi / 2, 0], puma.d, puma.theta
+    )
     q = np.array([0.3, -0.4, 0.5, 0.7, 0.0, -0.2])  # theta5 = 0: axes 4 and 6 in line
     T = odd.fk(q)
     sols = odd.ik(T)
@@ -163,8 +172,9 @@ def test_wrist_singular_pose_gives_a_flagged_exact_representative():
         pos, rot = fk_residual(odd, s.q, T)
         assert pos < 1e-9 and rot < 1e-9
     # the representative has theta4 = 0 and theta4 + theta6 of the original
-    assert any(abs(s.q[3]) < 1e-12 and abs(math.remainder(s.q[5] - (q[3] + q[5]), 2 * math.pi)) < 1e-9
-               for s in singular)
+    assert any(
+        abs(s.q[3]) < 1e-12 and abs(math.remainder(s.q[5] - (q[3] + q[5]), 2 * math.pi)) < 1e-9 for s in singular
+    )
 
 
 def test_out_of_reach_target_says_so():
@@ -195,8 +205,11 @@ def test_degenerate_spherical_wrist_tables_stay_none_with_the_reason():
     assert any("do not meet in one point" in r or "do not intersect" in r for r in robot.geometry.reasons)
 
 
-IKGEO = {"spherical": "spherical", "spherical_two_parallel": "spherical_two_parallel",
-         "spherical_two_intersecting": "spherical_two_intersecting"}
+IKGEO = {
+    "spherical": "spherical",
+    "spherical_two_parallel": "spherical_two_parallel",
+    "spherical_two_intersecting": "spherical_two_intersecting",
+}
 
 
 @pytest.mark.parametrize("family", list(IKGEO))
@@ -212,8 +225,11 @@ def test_counts_match_ik_geo_on_its_spherical_families(family):
         for q in rng.uniform(-np.pi, np.pi, (10, 6)):
             T = robot.fk(q)
             ours = robot.ik(T, limits=False)
-            theirs = [np.asarray(s) for s, least_squares in peer.get_ik(T[:3, :3].T, T[:3, 3])  # R read row-major
-                      if not least_squares and max(fk_residual(robot, s, T)) < 1e-9]
+            theirs = [
+                np.asarray(s)
+                for s, least_squares in peer.get_ik(T[:3, :3].T, T[:3, 3])  # R read row-major
+                if not least_squares and max(fk_residual(robot, s, T)) < 1e-9
+            ]
             assert all(max(fk_residual(robot, o.q, T)) < 1e-9 for o in ours)
             for s in theirs:  # every exact ik-geo solution is one of ours
                 assert min(joint_distance(s, o.q, robot.is_prismatic) for o in ours) < 1e-7
@@ -228,8 +244,12 @@ def test_counts_match_ik_geo_on_its_spherical_families(family):
 def _skewed_shoulder_arm():
     """A Puma-like arm (axes 1 and 2 meet) with a skewed elbow, no lateral offsets, no base or tool."""
     puma = dhlab.load_robot("puma560")
-    return dhlab.Robot.from_dh(puma.a, [math.pi / 2, 0.4, -math.pi / 2, math.pi / 2, -math.pi / 2, 0],
-                               [0.67, 0.0, 0.0, 0.43, 0.0, 0.1], puma.theta)
+    return dhlab.Robot.from_dh(
+        puma.a,
+        [math.pi / 2, 0.4, -math.pi / 2, math.pi / 2, -math.pi / 2, 0],
+        [0.67, 0.0, 0.0, 0.43, 0.0, 0.1],
+        puma.theta,
+    )
 
 
 def _random_rotation(rng):
@@ -242,8 +262,9 @@ def test_wrist_centre_on_axis_1_is_a_flagged_shoulder_singularity_and_fk_exact()
     from dhlab.ik.subproblems import sp1
 
     puma = dhlab.load_robot("puma560")  # elbow plane through axis 1 (d2 = d3 = 0), a skewed wrist (alpha4 = 1.2)
-    robot = dhlab.Robot.from_dh(puma.a, [math.pi / 2, 0, -math.pi / 2, 1.2, -math.pi / 2, 0],
-                                [0.67, 0.0, 0.0, 0.43, 0.0, 0.1], puma.theta)
+    robot = dhlab.Robot.from_dh(
+        puma.a, [math.pi / 2, 0, -math.pi / 2, 1.2, -math.pi / 2, 0], [0.67, 0.0, 0.0, 0.43, 0.0, 0.1], puma.theta
+    )
     k = robot.geometry.consts
     assert robot.geometry.name == CLASS and k.case == "shoulder-first"
     rng = np.random.default_rng(12)

@@ -2,9 +2,9 @@
 
 import numpy as np
 import pytest
+from support import ROBOT_NAMES, random_q
 
 import dhlab
-from support import ROBOT_NAMES, random_q
 
 H = 1e-6  # central-difference step (truncation ~1e-12, rounding ~1e-10)
 
@@ -96,8 +96,9 @@ def test_planar_2r_jacobian_is_the_textbook_one():
     q1, q2 = 0.3, 0.9
     a1, a2 = 0.7, 0.4
     s1, c1, s12, c12 = np.sin(q1), np.cos(q1), np.sin(q1 + q2), np.cos(q1 + q2)
-    expected = np.array([[-a1 * s1 - a2 * s12, -a2 * s12], [a1 * c1 + a2 * c12, a2 * c12], [0, 0],
-                         [0, 0], [0, 0], [1, 1]])
+    expected = np.array(
+        [[-a1 * s1 - a2 * s12, -a2 * s12], [a1 * c1 + a2 * c12, a2 * c12], [0, 0], [0, 0], [0, 0], [1, 1]]
+    )
     np.testing.assert_allclose(arm.jacobian([q1, q2]), expected, atol=1e-15)
     assert arm.manipulability([q1, q2]) == pytest.approx(a1 * a2 * abs(np.sin(q2)), rel=1e-12)
 

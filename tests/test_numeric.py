@@ -6,11 +6,11 @@ import sys
 from pathlib import Path
 
 import numpy as np
+from singular_poses import regular_puma_line
+from support import random_q
 
 import dhlab
 from dhlab import numeric
-from singular_poses import regular_puma_line
-from support import random_q
 
 ROOT = Path(dhlab.__file__).resolve().parent
 

@@ -4,7 +4,6 @@ import re
 import tomllib
 
 import yaml
-
 from support import ROOT
 
 # conda-forge package names that differ from PyPI's
@@ -17,7 +16,7 @@ def _name(req):
 
 def _bounds(reqs, rename=lambda n: n):
     """{package name: its version specifier} of requirement strings like ``numpy>=1.26``."""
-    return {rename(_name(r)): r.strip()[len(_name(r)):].replace(" ", "") for r in reqs}
+    return {rename(_name(r)): r.strip()[len(_name(r)) :].replace(" ", "") for r in reqs}
 
 
 def test_environment_yml_is_the_runtime_of_pyproject_with_the_same_bounds():
@@ -25,8 +24,9 @@ def test_environment_yml_is_the_runtime_of_pyproject_with_the_same_bounds():
     runtime = _bounds(project["dependencies"], lambda n: CONDA_NAMES.get(n, n))
     env = yaml.safe_load((ROOT / "environment.yml").read_text())
     conda = _bounds([d for d in env["dependencies"] if isinstance(d, str) and _name(d) not in ("python", "pip")])
-    assert set(conda) == set(runtime), (f"only in environment.yml: {set(conda) - set(runtime)}; "
-                                        f"only in pyproject: {set(runtime) - set(conda)}")
+    assert set(conda) == set(runtime), (
+        f"only in environment.yml: {set(conda) - set(runtime)}; only in pyproject: {set(runtime) - set(conda)}"
+    )
     assert conda == runtime, {k: (conda[k], runtime[k]) for k in conda if conda[k] != runtime[k]}
     dev = {_name(r) for r in project["optional-dependencies"]["dev"]}
     assert not dev & set(conda), f"test tools in the student environment: {dev & set(conda)}"

@@ -2,10 +2,10 @@
 
 import numpy as np
 import pytest
+from support import ROBOT_NAMES, random_q
 
 import dhlab
 from dhlab.poe import POE, fk_poe, poe_from_robot, robot_from_poe, rot
-from support import ROBOT_NAMES, random_q
 
 
 def _random_unit(rng, size=None):
@@ -17,8 +17,9 @@ def random_poe(rng, types="RRRRRR"):
     """A random arm in POE form: random axis directions and points, random tool rotation."""
     n = len(types)
     Q, _ = np.linalg.qr(rng.normal(size=(3, 3)))
-    return POE(H=_random_unit(rng, n), P=rng.uniform(-1, 1, (3, n + 1)), R_nT=Q * np.sign(np.linalg.det(Q)),
-               types=types)
+    return POE(
+        H=_random_unit(rng, n), P=rng.uniform(-1, 1, (3, n + 1)), R_nT=Q * np.sign(np.linalg.det(Q)), types=types
+    )
 
 
 @pytest.mark.parametrize("name", ROBOT_NAMES)
@@ -37,9 +38,17 @@ def test_poe_fk_equals_dh_fk_in_the_modified_convention_with_base_and_tool(name)
     spec["base"] = {"xyz": [0.1, -0.2, 0.3], "rpy": [10, 20, 30]}
     spec["tool"] = {"xyz": [0.01, 0.02, 0.05], "rpy": [-5, 15, 40]}
     robot = dhlab.Robot(spec)
-    mdh = dhlab.Robot.from_dh(np.append(0.0, robot.to_standard().a[:-1]), np.append(0.0, robot.alpha[:-1]),
-                              robot.d, robot.theta, types=robot.joint_types, convention="modified",
-                              limits=robot.limits, base=robot.base, tool=robot.tool)
+    mdh = dhlab.Robot.from_dh(
+        np.append(0.0, robot.to_standard().a[:-1]),
+        np.append(0.0, robot.alpha[:-1]),
+        robot.d,
+        robot.theta,
+        types=robot.joint_types,
+        convention="modified",
+        limits=robot.limits,
+        base=robot.base,
+        tool=robot.tool,
+    )
     rng = np.random.default_rng(12)
     for r in (robot, mdh):
         arm = poe_from_robot(r)

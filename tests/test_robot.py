@@ -7,11 +7,10 @@ import textwrap
 
 import numpy as np
 import pytest
+from support import ROBOT_NAMES, ROOT, random_q
 
 import dhlab
 from dhlab import transforms as tf
-
-from support import ROBOT_NAMES, ROOT, random_q
 
 PI = math.pi
 
@@ -26,8 +25,19 @@ def test_every_robot_file_loads_and_cites_a_source(name):
 
 
 def test_required_robot_set_is_present():
-    need = {"planar_2r", "planar_3r", "cartesian_ppp", "cylindrical_rpp", "spherical_rrp", "scara", "elbow_3r",
-            "stanford_arm", "puma560", "irb140", "ur5"}
+    need = {
+        "planar_2r",
+        "planar_3r",
+        "cartesian_ppp",
+        "cylindrical_rpp",
+        "spherical_rrp",
+        "scara",
+        "elbow_3r",
+        "stanford_arm",
+        "puma560",
+        "irb140",
+        "ur5",
+    }
     assert need <= set(ROBOT_NAMES)
     assert {"kr5", "kr6_r700"} & set(ROBOT_NAMES)
     assert any(dhlab.load_robot(n).convention == "modified" for n in ROBOT_NAMES)
@@ -41,8 +51,10 @@ def test_puma560_fk_at_qn_matches_tv1():
     assert np.allclose(T, expected, atol=1e-9)
 
 
-@pytest.mark.parametrize("pose,xyz", [("qz", [0.4521, -0.15005, 1.10363]), ("qr", [0.0203, -0.15005, 1.53543]),
-                                      ("qs", [0.8636, -0.15005, 0.65153])])
+@pytest.mark.parametrize(
+    "pose,xyz",
+    [("qz", [0.4521, -0.15005, 1.10363]), ("qr", [0.0203, -0.15005, 1.53543]), ("qs", [0.8636, -0.15005, 0.65153])],
+)
 def test_puma560_named_poses(pose, xyz):
     puma = dhlab.load_robot("puma560")
     T = puma.fk(puma.configurations[pose])
@@ -82,9 +94,11 @@ def test_ur5_zero_home_and_closed_form_origin():
 def test_ur5_generic_pose_tv3():
     ur5 = dhlab.load_robot("ur5")
     T = ur5.fk([1.0, -1.5, 1.5, -1.0, -1.0, 0.5])
-    expected = [[-0.2650028066, 0.6628411411, 0.7002964616, -0.1217283995],
-                [0.9540364428, 0.2856528761, 0.0906471189, -0.4738972853],
-                [-0.1399570587, 0.6921300861, -0.7080734183, 0.4036803137]]
+    expected = [
+        [-0.2650028066, 0.6628411411, 0.7002964616, -0.1217283995],
+        [0.9540364428, 0.2856528761, 0.0906471189, -0.4738972853],
+        [-0.1399570587, 0.6921300861, -0.7080734183, 0.4036803137],
+    ]
     assert np.allclose(T[:3], expected, atol=1e-9)
 
 
@@ -99,9 +113,15 @@ def test_stanford_cobra_irb140_kr5_tv6():
     st = dhlab.load_robot("stanford_arm")
     T = st.fk([0.2, 0.4, 0.5, 0.1, 0.6, -0.3])
     assert np.allclose(T[:3, 3], [0.2858144174, 0.0643052995, 1.0666857384], atol=1e-9)
-    assert np.allclose(T[:3, :3], [[-0.2385267063, 0.8456371765, 0.4774963624],
-                                   [-0.8789452669, 0.0211126749, -0.4764551110],
-                                   [-0.4129893803, -0.5333404360, 0.7382328570]], atol=1e-9)
+    assert np.allclose(
+        T[:3, :3],
+        [
+            [-0.2385267063, 0.8456371765, 0.4774963624],
+            [-0.8789452669, 0.0211126749, -0.4764551110],
+            [-0.4129893803, -0.5333404360, 0.7382328570],
+        ],
+        atol=1e-9,
+    )
     cobra = dhlab.load_robot("scara")
     T = cobra.fk([0.3, -0.5, 0.1, 0.2])
     assert np.allclose(T[:3, 3], [0.5800026679, 0.0414100012, 0.287], atol=1e-9)
@@ -142,15 +162,20 @@ def test_modified_link_against_craig_product(rng):
     a, alpha, d, theta = rng.normal(size=4)
     expected = np.eye(4)
     expected[:3, :3] = tf.rotx(alpha)
-    expected = expected @ tf.transl(a, 0, 0) @ np.block([[tf.rotz(theta), np.zeros((3, 1))], [np.zeros((1, 3)), 1]]) \
+    expected = (
+        expected
+        @ tf.transl(a, 0, 0)
+        @ np.block([[tf.rotz(theta), np.zeros((3, 1))], [np.zeros((1, 3)), 1]])
         @ tf.transl(0, 0, d)
+    )
     assert np.allclose(dhlab.dh.modified_link(a, alpha, d, theta), expected, atol=1e-15)
     Rz = np.eye(4)
     Rz[:3, :3] = tf.rotz(theta)
     Rx = np.eye(4)
     Rx[:3, :3] = tf.rotx(alpha)
-    assert np.allclose(dhlab.dh.standard_link(a, alpha, d, theta), Rz @ tf.transl(0, 0, d) @ tf.transl(a, 0, 0) @ Rx,
-                       atol=1e-15)
+    assert np.allclose(
+        dhlab.dh.standard_link(a, alpha, d, theta), Rz @ tf.transl(0, 0, d) @ tf.transl(a, 0, 0) @ Rx, atol=1e-15
+    )
 
 
 def test_frames_chain_to_fk_with_base_and_tool(rng):
@@ -187,9 +212,17 @@ def test_prismatic_offset_and_revolute_offset_are_added():
 
 
 # ---------------------------------------------------------------- q validation
-@pytest.mark.parametrize("q,match", [([0, 0, 0, 0, 0], "must have 6 values"), ([0, 0, 0, 0, 0, np.nan], "NaN"),
-                                     ([0, 0, 0, 0, 0, np.inf], "NaN or inf"), (["a"] * 6, "real numbers"),
-                                     (np.zeros((2, 5)), "must have 6 values"), ([1j] * 6, "real numbers")])
+@pytest.mark.parametrize(
+    "q,match",
+    [
+        ([0, 0, 0, 0, 0], "must have 6 values"),
+        ([0, 0, 0, 0, 0, np.nan], "NaN"),
+        ([0, 0, 0, 0, 0, np.inf], "NaN or inf"),
+        (["a"] * 6, "real numbers"),
+        (np.zeros((2, 5)), "must have 6 values"),
+        ([1j] * 6, "real numbers"),
+    ],
+)
 def test_bad_q_raises_clear_value_error(q, match):
     puma = dhlab.load_robot("puma560")
     with pytest.raises(ValueError, match=match):
@@ -210,9 +243,16 @@ def test_save_and_load_round_trip_is_exact(name, tmp_path):
 
 
 def test_from_dh_save_round_trip(tmp_path, rng):
-    r = dhlab.Robot.from_dh(rng.normal(size=3), rng.normal(size=3), rng.normal(size=3), rng.normal(size=3),
-                            types="RPR", limits=[[-1, 1], [0.1, 0.9], [-2, 2]], base=tf.pose([1, 2, 3], rpy=[.1, .2, .3]),
-                            name="random RPR")
+    r = dhlab.Robot.from_dh(
+        rng.normal(size=3),
+        rng.normal(size=3),
+        rng.normal(size=3),
+        rng.normal(size=3),
+        types="RPR",
+        limits=[[-1, 1], [0.1, 0.9], [-2, 2]],
+        base=tf.pose([1, 2, 3], rpy=[0.1, 0.2, 0.3]),
+        name="random RPR",
+    )
     r2 = dhlab.load_robot(r.save(tmp_path / "r.yaml"))
     Q = rng.uniform(-0.5, 0.5, (10, 3)) + [0, 0.5, 0]
     assert np.array_equal(r.fk(Q), r2.fk(Q))
@@ -255,8 +295,10 @@ MALFORMED = [
     (GOOD.replace("angle: deg", "angle: grad"), "units.angle 'grad' is unknown"),
     (GOOD.replace("length: m", "length: ft"), "units.length 'ft' is unknown"),
     (GOOD.split("joints:")[0] + "joints: []\n", "needs 1 to 6 joints, got 0"),
-    (GOOD + "".join("  - {type: revolute, a: 1, alpha: 0, d: 0, theta: 0}\n" for _ in range(5)),
-     "needs 1 to 6 joints, got 7"),
+    (
+        GOOD + "".join("  - {type: revolute, a: 1, alpha: 0, d: 0, theta: 0}\n" for _ in range(5)),
+        "needs 1 to 6 joints, got 7",
+    ),
     ("name: x\n  bad: [indent\n", "not valid YAML"),
     ("- just\n- a list\n", "must be a YAML mapping"),
     (GOOD.replace("name: test\n", ""), "field 'name' is missing"),

@@ -40,16 +40,19 @@ def test_writing_into_a_dh_column_raises_and_names_with_dh(column):
     assert getattr(robot, column).tolist() == before
 
 
-@pytest.mark.parametrize("edit, fix", [
-    (lambda r: r.a.__iadd__(1.0), r"with_dh\(a="),
-    (lambda r: r.limits.__setitem__((0, 0), 0.0), r"replace\(limits="),
-    (lambda r: r.base.__setitem__((0, 3), 1.0), r"replace\(base="),
-    (lambda r: r.tool.__setitem__((2, 3), 1.0), r"replace\(tool="),
-    (lambda r: r.is_prismatic.__setitem__(0, True), r"replace\(types="),
-    (lambda r: r.configurations["qr"].__setitem__(0, 1.0), r"replace\(configurations="),
-    (lambda r: r.a.fill(0.0), r"with_dh\(a="),
-    (lambda r: r.limits[:, 0].__setitem__(0, 1.0), r"replace\(limits="),  # a view names its column too
-])
+@pytest.mark.parametrize(
+    "edit, fix",
+    [
+        (lambda r: r.a.__iadd__(1.0), r"with_dh\(a="),
+        (lambda r: r.limits.__setitem__((0, 0), 0.0), r"replace\(limits="),
+        (lambda r: r.base.__setitem__((0, 3), 1.0), r"replace\(base="),
+        (lambda r: r.tool.__setitem__((2, 3), 1.0), r"replace\(tool="),
+        (lambda r: r.is_prismatic.__setitem__(0, True), r"replace\(types="),
+        (lambda r: r.configurations["qr"].__setitem__(0, 1.0), r"replace\(configurations="),
+        (lambda r: r.a.fill(0.0), r"with_dh\(a="),
+        (lambda r: r.limits[:, 0].__setitem__(0, 1.0), r"replace\(limits="),  # a view names its column too
+    ],
+)
 def test_every_array_of_a_robot_is_read_only(edit, fix):
     robot = dhlab.load_robot("planar_2r")
     T = robot.fk([0.3, 0.2])
@@ -64,8 +67,15 @@ def test_configurations_mapping_is_read_only():
         robot.configurations["mine"] = np.zeros(2)
 
 
-@pytest.mark.parametrize("field, fix", [("a", r"robot\.with_dh\(a=\.\.\.\)"), ("name", r"robot\.replace\(name=\.\.\.\)"),
-                                        ("limits", r"robot\.replace\(limits=\.\.\.\)"), ("cache", r"with_dh|replace")])
+@pytest.mark.parametrize(
+    "field, fix",
+    [
+        ("a", r"robot\.with_dh\(a=\.\.\.\)"),
+        ("name", r"robot\.replace\(name=\.\.\.\)"),
+        ("limits", r"robot\.replace\(limits=\.\.\.\)"),
+        ("cache", r"with_dh|replace"),
+    ],
+)
 def test_setting_an_attribute_raises_and_names_the_fix(field, fix):
     robot = dhlab.load_robot("planar_2r")
     with pytest.raises(ImmutableRobotError, match=fix):
@@ -77,8 +87,16 @@ def test_setting_an_attribute_raises_and_names_the_fix(field, fix):
 
 def test_math_on_columns_gives_plain_writable_arrays():
     robot = dhlab.load_robot("puma560")
-    results = [robot.a * 2, np.abs(robot.alpha), robot.limits[:, 1] - robot.limits[:, 0], robot.base @ np.eye(4),
-               robot.a.copy(), np.array(robot.d), np.concatenate([robot.a, robot.d]), robot.a.astype(float)]
+    results = [
+        robot.a * 2,
+        np.abs(robot.alpha),
+        robot.limits[:, 1] - robot.limits[:, 0],
+        robot.base @ np.eye(4),
+        robot.a.copy(),
+        np.array(robot.d),
+        np.concatenate([robot.a, robot.d]),
+        robot.a.astype(float),
+    ]
     for r in results:
         assert type(r) is np.ndarray and r.flags.writeable
     out = robot.a.copy()
@@ -173,8 +191,18 @@ def test_a_pickled_robot_is_still_read_only():
     assert robot.fk([0, 0])[0, 3] == 2.0
 
 
-ROBOT_PRIVATE = {"_spec", "_scale", "_tool_or_none", "_a", "_alpha", "_d", "_theta", "_prismatic",
-                 "_ik_joint_table", "_ik_fast_path"}
+ROBOT_PRIVATE = {
+    "_spec",
+    "_scale",
+    "_tool_or_none",
+    "_a",
+    "_alpha",
+    "_d",
+    "_theta",
+    "_prismatic",
+    "_ik_joint_table",
+    "_ik_fast_path",
+}
 
 
 def test_no_module_outside_robot_py_reads_robot_privates_or_writes_into_an_objects_dict():
@@ -185,8 +213,12 @@ def test_no_module_outside_robot_py_reads_robot_privates_or_writes_into_an_objec
         for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
             if isinstance(node, ast.Attribute) and node.attr in ROBOT_PRIVATE:
                 offenders.append(f"{path.relative_to(DHLAB)}:{node.lineno} .{node.attr}")
-            if (isinstance(node, ast.Subscript) and isinstance(node.value, ast.Attribute)
-                    and node.value.attr == "__dict__" and isinstance(node.ctx, ast.Store)):
+            if (
+                isinstance(node, ast.Subscript)
+                and isinstance(node.value, ast.Attribute)
+                and node.value.attr == "__dict__"
+                and isinstance(node.ctx, ast.Store)
+            ):
                 offenders.append(f"{path.relative_to(DHLAB)}:{node.lineno} writes __dict__[...]")
     assert offenders == []
 

@@ -14,7 +14,8 @@ def rows(tmp_path_factory):
 
 def test_every_run_of_the_seed_experiment_is_there(rows):
     assert {(r["robot"], r["trajectory"]) for r in rows} == {
-        (robot, kind) for robot in ("planar_3r", "puma560") for kind in ("joint", "line")}
+        (robot, kind) for robot in ("planar_3r", "puma560") for kind in ("joint", "line")
+    }
 
 
 def test_kinematic_error_is_below_1e_6_m_for_every_frame_of_every_run(rows):

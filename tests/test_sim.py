@@ -28,7 +28,7 @@ def test_simulation_disconnects_on_exit_even_after_an_error():
         with Simulation(robot) as sim:
             client = sim.client
             assert p.isConnected(physicsClientId=client)
-            1 / 0
+            raise ZeroDivisionError("an error inside the with block")
     assert not p.isConnected(physicsClientId=client)
     assert sim.client is None
     with pytest.raises(RuntimeError, match="not open"):
@@ -104,8 +104,17 @@ def test_validate_returns_one_row_per_sample_with_kinematic_error_below_1e_6():
     Q = rng.uniform(robot.limits[:, 0], robot.limits[:, 1], size=(4, robot.n))
     df = validate(robot, Q, steps=120)
     assert len(df) == 4
-    assert list(df.columns) == ["t", "kin_pos_m", "kin_rot_rad", "track_pos_m", "track_rot_rad",
-                                "kin_pos_all_m", "kin_rot_all_rad", "track_pos_all_m", "track_rot_all_rad"]
+    assert list(df.columns) == [
+        "t",
+        "kin_pos_m",
+        "kin_rot_rad",
+        "track_pos_m",
+        "track_rot_rad",
+        "kin_pos_all_m",
+        "kin_rot_all_rad",
+        "track_pos_all_m",
+        "track_rot_all_rad",
+    ]
     assert df["kin_pos_all_m"].max() <= 1e-6 and df["kin_rot_all_rad"].max() <= 1e-6
     assert (df["kin_pos_all_m"] >= df["kin_pos_m"]).all()
     assert (df["track_pos_m"] > df["kin_pos_m"]).any()  # driving is not exact

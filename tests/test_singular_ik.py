@@ -5,10 +5,10 @@ import math
 
 import numpy as np
 import pytest
+from singular_poses import CASES
+from support import joint_distance, random_q
 
 import dhlab
-from singular_poses import CASES, set_joint
-from support import joint_distance, random_q
 
 
 def _residual(robot, q, T):

@@ -10,13 +10,13 @@ IK (near=q) returns q flagged ``.singular`` and the task Jacobian's smallest sin
 
 import numpy as np
 import pytest
-
-import dhlab
 from singular_poses import CASES, set_joint
 from support import joint_distance, random_q
 
-SIGMA_ZERO = 1e-9   # smallest singular value at a singular pose (J entries are ~1 m)
-STEP = 1e-3         # a step away from the singular pose (rad)
+import dhlab
+
+SIGMA_ZERO = 1e-9  # smallest singular value at a singular pose (J entries are ~1 m)
+STEP = 1e-3  # a step away from the singular pose (rad)
 
 
 def _flagged_member(robot, q, kind):
@@ -54,8 +54,9 @@ def test_ik_flags_singular_exactly_where_J_loses_rank(name):
                     continue
                 qn = set_joint(qs, j, qs[j] + STEP)
                 if _sigma_min(robot, qn) > 1e-6:
-                    assert not robot.ik(robot.fk(qn), limits=False).singular, \
+                    assert not robot.ik(robot.fk(qn), limits=False).singular, (
                         f"{name} {kind}: IK flags q = {qn}, where J has full rank"
+                    )
     assert {"wrist", "elbow", "shoulder"} <= seen or {"stretched", "folded"} <= seen, seen
 
 

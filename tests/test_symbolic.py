@@ -1,14 +1,12 @@
 """Symbolic FK (dhlab.symbolic) agrees with numeric FK and gives the textbook forms."""
 
-
 import numpy as np
 import pytest
 import sympy
+from support import ROBOT_NAMES as ROBOTS
 
 import dhlab
 from dhlab.symbolic import fk_symbolic, joint_symbols, link_matrix_symbolic, link_symbols
-
-from support import ROBOT_NAMES as ROBOTS
 
 
 def _random_q(robot, rng, k=5):
@@ -66,8 +64,7 @@ def test_puma560_symbolic_lengths_has_the_angle_sum_q2_plus_q3():
     T = fk_symbolic(dhlab.load_robot("puma560"), symbolic_links="lengths")
     q1, q2, q3 = joint_symbols(6)[:3]
     a2, a3, d1, d4 = sympy.symbols("a2 a3 d1 d4", real=True)
-    assert sympy.expand(T[2, 3] - (d1 + a2 * sympy.sin(q2) + a3 * sympy.sin(q2 + q3)
-                                   + d4 * sympy.cos(q2 + q3))) == 0
+    assert sympy.expand(T[2, 3] - (d1 + a2 * sympy.sin(q2) + a3 * sympy.sin(q2 + q3) + d4 * sympy.cos(q2 + q3))) == 0
     assert T[2, 3].has(sympy.sin(q2 + q3))
 
 
@@ -81,9 +78,17 @@ def test_base_and_tool_are_included():
     rng = np.random.default_rng(5)
     base = dhlab.transforms.pose(xyz=[0.1, -0.2, 0.3], rpy=[0.3, -0.2, 1.1])
     tool = dhlab.transforms.pose(xyz=[0, 0, 0.15], rpy=[np.pi / 2, 0, 0])
-    robot = dhlab.Robot.from_dh(a=[0.3, 0.2, 0], alpha=[np.pi / 2, 0, -np.pi / 2], d=[0.4, 0, 0.1],
-                                theta=[0, np.pi / 6, 0], types="RRP", limits=[[-3, 3], [-3, 3], [0, 0.5]],
-                                base=base, tool=tool, name="RRP with base and tool")
+    robot = dhlab.Robot.from_dh(
+        a=[0.3, 0.2, 0],
+        alpha=[np.pi / 2, 0, -np.pi / 2],
+        d=[0.4, 0, 0.1],
+        theta=[0, np.pi / 6, 0],
+        types="RRP",
+        limits=[[-3, 3], [-3, 3], [0, 0.5]],
+        base=base,
+        tool=tool,
+        name="RRP with base and tool",
+    )
     _assert_matches_fk(robot, fk_symbolic(robot), rng)
 
 
@@ -96,8 +101,7 @@ def test_modified_convention_uses_craig_names():
 def test_link_matrix_symbolic_standard_is_spong_eq_3_10():
     a, alpha, d, theta = sympy.symbols("a alpha d theta", real=True)
     c, s, ca, sa = sympy.cos(theta), sympy.sin(theta), sympy.cos(alpha), sympy.sin(alpha)
-    expected = sympy.Matrix([[c, -s * ca, s * sa, a * c], [s, c * ca, -c * sa, a * s],
-                             [0, sa, ca, d], [0, 0, 0, 1]])
+    expected = sympy.Matrix([[c, -s * ca, s * sa, a * c], [s, c * ca, -c * sa, a * s], [0, sa, ca, d], [0, 0, 0, 1]])
     assert sympy.simplify(link_matrix_symbolic("standard") - expected) == sympy.zeros(4)
 
 

@@ -4,9 +4,8 @@ import numpy as np
 import pytest
 
 import dhlab
+from dhlab.trajectory import PROFILES, Trajectory, arc, joint_trajectory, line, slerp, via_trajectory
 from dhlab.transforms import pose, rotation_error
-from dhlab.trajectory import (PROFILES, Trajectory, arc, joint_trajectory, line, slerp,
-                              via_trajectory)
 
 PUMA = dhlab.load_robot("puma560")
 Q_A = np.radians([0, 30, -60, 0, 40, 0])
@@ -125,8 +124,7 @@ def test_csv_round_trip_is_bit_exact(tmp_path):
 
 def test_dataframe_columns_name_every_joint_and_the_pose():
     df = joint_trajectory([0.0, 0.0], [1.0, 1.0], 0.1, robot=dhlab.load_robot("planar_2r")).to_dataframe()
-    assert list(df.columns) == ["t", "q1", "q2", "qd1", "qd2", "qdd1", "qdd2",
-                                "x", "y", "z", "roll", "pitch", "yaw"]
+    assert list(df.columns) == ["t", "q1", "q2", "qd1", "qd2", "qdd1", "qdd2", "x", "y", "z", "roll", "pitch", "yaw"]
     assert df["x"].iloc[0] == pytest.approx(2.0)
 
 
@@ -218,8 +216,11 @@ def test_plots_are_figures_saved_as_png(tmp_path):
 
     tr = joint_trajectory(Q_A, np.radians([40, 10, -30, 30, 60, -20]), 1.0, robot=PUMA)
     fig = tr.plot(tmp_path / "joints.png")
-    assert len(fig.axes) == 3 and [a.get_ylabel().split("\n")[0] for a in fig.axes] == \
-        ["position", "velocity", "acceleration"]
+    assert len(fig.axes) == 3 and [a.get_ylabel().split("\n")[0] for a in fig.axes] == [
+        "position",
+        "velocity",
+        "acceleration",
+    ]
     assert len(fig.axes[0].lines) == PUMA.n
     fig3d = tr.plot_path(tmp_path / "path.png")
     assert (tmp_path / "joints.png").stat().st_size > 5000 and (tmp_path / "path.png").stat().st_size > 5000

@@ -2,10 +2,10 @@
 
 import numpy as np
 import pytest
+from singular_poses import regular_puma_line
 
 import dhlab
 from dhlab.trajectory import arc, line
-from singular_poses import regular_puma_line
 
 
 def _pose_error(robot, q, T):
@@ -97,9 +97,21 @@ def test_line_command_has_max_step(tmp_path, capsys):
     from dhlab.cli import main
 
     puma, qa, Ta, Tb = _wrist_crossing()
-    args = ["line", "puma560", "--from-xyz", *map(str, Ta[:3, 3]), "--to-xyz", *map(str, Tb[:3, 3]),
-            "--rpy", *map(str, dhlab.transforms.rpy_from_matrix(Ta[:3, :3])), "--rad",
-            "--near", *map(str, qa), "--csv", str(tmp_path / "line.csv")]
+    args = [
+        "line",
+        "puma560",
+        "--from-xyz",
+        *map(str, Ta[:3, 3]),
+        "--to-xyz",
+        *map(str, Tb[:3, 3]),
+        "--rpy",
+        *map(str, dhlab.transforms.rpy_from_matrix(Ta[:3, :3])),
+        "--rad",
+        "--near",
+        *map(str, qa),
+        "--csv",
+        str(tmp_path / "line.csv"),
+    ]
     # the same orientation at both ends: a small step limit stops it and says how to raise it
     assert main(args + ["--max-step", "0.001"]) == 1
     err = capsys.readouterr().err

@@ -7,12 +7,12 @@ import warnings
 
 import numpy as np
 import pytest
+from support import ROBOT_NAMES
+from test_robot import GOOD  # the two-joint robot file of the malformed-file tests
 
 import dhlab
 from dhlab.robot_file import find_robot_file
 from dhlab.units import DegreesWarning
-from support import ROBOT_NAMES
-from test_robot import GOOD  # the two-joint robot file of the malformed-file tests
 
 HINT = r"radians expected; did you mean np\.radians\("
 
@@ -30,8 +30,11 @@ def test_degrees_warning_is_a_user_warning_exported_by_dhlab():
 def test_robot_file_without_units_is_refused_with_the_fix(tmp_path):
     path = tmp_path / "nounits.yaml"
     path.write_text(GOOD.replace("units: {length: m, angle: deg}\n", ""))
-    with pytest.raises(dhlab.RobotFileError, match=r"field 'units' is missing; add a line such as units: "
-                                                   r"\{length: m, angle: deg\}") as exc:
+    with pytest.raises(
+        dhlab.RobotFileError,
+        match=r"field 'units' is missing; add a line such as units: "
+        r"\{length: m, angle: deg\}",
+    ) as exc:
         dhlab.load_robot(path)
     assert str(path) in str(exc.value)
 
@@ -60,10 +63,14 @@ def test_every_shipped_robot_file_states_its_units_and_loads_quietly(name):
 
 def test_radian_file_with_alpha_in_degrees_warns(tmp_path):
     path = tmp_path / "rad.yaml"
-    path.write_text(GOOD.replace("angle: deg", "angle: rad").replace("limits: [-90, 90]", "limits: [-1, 1]")
-                    .replace("a: 1, alpha: 0", "a: 1, alpha: 90"))
-    with pytest.warns(DegreesWarning, match=r"joint 1: alpha = 90 is more than one turn.*" + HINT
-                      + r".*units: \{angle: deg\}"):
+    path.write_text(
+        GOOD.replace("angle: deg", "angle: rad")
+        .replace("limits: [-90, 90]", "limits: [-1, 1]")
+        .replace("a: 1, alpha: 0", "a: 1, alpha: 90")
+    )
+    with pytest.warns(
+        DegreesWarning, match=r"joint 1: alpha = 90 is more than one turn.*" + HINT + r".*units: \{angle: deg\}"
+    ):
         dhlab.load_robot(path)
 
 
@@ -96,20 +103,31 @@ def test_from_dh_with_a_theta_offset_in_degrees_warns():
 
 def test_from_dh_with_limits_wider_than_a_turn_warns_but_a_full_turn_is_quiet():
     wide = 2 * np.pi * 1.5
-    with pytest.warns(DegreesWarning, match=r"joint 2 \(revolute\): limits \[-9.42478, 9.42478\] rad are "
-                                            r"wider than ±360°"):
+    with pytest.warns(
+        DegreesWarning,
+        match=r"joint 2 \(revolute\): limits \[-9.42478, 9.42478\] rad are "
+        r"wider than ±360°",
+    ):
         dhlab.Robot.from_dh(a=[1, 1], alpha=[0, 0], d=[0, 0], theta=[0, 0], limits=[[-1, 1], [-wide, wide]])
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        dhlab.Robot.from_dh(a=[1, 1], alpha=[0, 0], d=[0, 0], theta=[0, 0],
-                            limits=[[-2 * np.pi, 2 * np.pi], [-np.pi, np.pi]])
+        dhlab.Robot.from_dh(
+            a=[1, 1], alpha=[0, 0], d=[0, 0], theta=[0, 0], limits=[[-2 * np.pi, 2 * np.pi], [-np.pi, np.pi]]
+        )
 
 
 def test_prismatic_lengths_beyond_two_pi_metres_are_not_angles():
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        robot = dhlab.Robot.from_dh(a=[0, 0], alpha=[0, 0], d=[0, 0], theta=[0, 0], types="RP",
-                                    limits=[[-3, 3], [0, 10]], configurations={"far": [0.5, 9.0]})
+        robot = dhlab.Robot.from_dh(
+            a=[0, 0],
+            alpha=[0, 0],
+            d=[0, 0],
+            theta=[0, 0],
+            types="RP",
+            limits=[[-3, 3], [0, 10]],
+            configurations={"far": [0.5, 9.0]},
+        )
         robot.fk([0.5, 9.0])
         robot.fk(np.array([[0.5, 9.0], [-0.5, 8.0]]))
         robot.frames([0.5, 9.0])
@@ -117,8 +135,12 @@ def test_prismatic_lengths_beyond_two_pi_metres_are_not_angles():
 
 # ------------------------------------------------------------- joint values
 def test_fk_of_degrees_warns_and_shows_the_fix(puma):
-    with pytest.warns(DegreesWarning, match=r"q: revolute joint\(s\) 2, 3, 5 reach 180, more than two turns.*" + HINT
-                      + r"\[0, 45, 180, 0, 45, 0\]\)\?"):
+    with pytest.warns(
+        DegreesWarning,
+        match=r"q: revolute joint\(s\) 2, 3, 5 reach 180, more than two turns.*"
+        + HINT
+        + r"\[0, 45, 180, 0, 45, 0\]\)\?",
+    ):
         puma.fk([0, 45, 180, 0, 45, 0])
 
 
@@ -168,8 +190,9 @@ def test_a_mixed_revolute_prismatic_robot_checks_only_revolute_values():
 
 # ---------------------------------------------------------------- IK targets
 def test_ik_rpy_in_degrees_warns(puma):
-    with pytest.warns(DegreesWarning, match=r"rpy = \[0, 90, 0\]: 90 is more than one turn.*" + HINT
-                      + r"\[0, 90, 0\]\)"):
+    with pytest.warns(
+        DegreesWarning, match=r"rpy = \[0, 90, 0\]: 90 is more than one turn.*" + HINT + r"\[0, 90, 0\]\)"
+    ):
         puma.ik(position=[0.5, 0.1, 0.4], rpy=[0, 90, 0])
 
 

@@ -6,12 +6,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from support import ROBOT_NAMES as ROBOTS
 
 import dhlab
 from dhlab.sim import Simulation, pose_errors
 from dhlab.urdf import frame_link_indices
-
-from support import ROBOT_NAMES as ROBOTS
 
 
 def random_q(robot, rng, size=None):
@@ -23,10 +22,10 @@ def test_every_robot_matches_fk_frame_by_frame_in_pybullet(name):
     robot = dhlab.load_robot(name)
     rng = np.random.default_rng(sum(map(ord, name)))
     with Simulation(robot) as sim:
-        assert sim.link_names[:robot.n + 1] == [f"frame_{i}" for i in range(robot.n + 1)]
+        assert sim.link_names[: robot.n + 1] == [f"frame_{i}" for i in range(robot.n + 1)]
         for q in random_q(robot, rng, 4):
             sim.set_q(q)
-            ep, er = pose_errors(sim.link_poses(), robot.frames(q, tool=True)[:len(sim.link_indices)])
+            ep, er = pose_errors(sim.link_poses(), robot.frames(q, tool=True)[: len(sim.link_indices)])
             assert ep.max() <= 1e-6 and er.max() <= 1e-6, (q, ep, er)
 
 
@@ -52,10 +51,18 @@ def test_random_dh_tables_with_base_and_tool_match_fk(convention):
         limits = np.where(np.array(list(types))[:, None] == "P", [-0.3, 0.4], [-3.0, 3.0])
         base = dhlab.transforms.pose(rng.normal(size=3) * 0.2, rpy=rng.uniform(-3, 3, 3))
         tool = dhlab.transforms.pose(rng.normal(size=3) * 0.1, rpy=rng.uniform(-3, 3, 3))
-        robot = dhlab.Robot.from_dh(rng.normal(size=n) * 0.3, rng.uniform(-np.pi, np.pi, n),
-                                    rng.normal(size=n) * 0.3, rng.uniform(-np.pi, np.pi, n),
-                                    types=types, convention=convention, limits=limits,
-                                    base=base, tool=tool, name=f"random {trial}")
+        robot = dhlab.Robot.from_dh(
+            rng.normal(size=n) * 0.3,
+            rng.uniform(-np.pi, np.pi, n),
+            rng.normal(size=n) * 0.3,
+            rng.uniform(-np.pi, np.pi, n),
+            types=types,
+            convention=convention,
+            limits=limits,
+            base=base,
+            tool=tool,
+            name=f"random {trial}",
+        )
         with Simulation(robot) as sim:
             for q in random_q(robot, rng, 3):
                 sim.set_q(q)
@@ -83,8 +90,10 @@ def test_urdf_links_have_coloured_visuals_collisions_and_positive_inertia():
     for k in range(1, 7):
         body = links[f"joint_{k}"]
         assert body.findall("visual") and len(body.findall("visual")) == len(body.findall("collision"))
-        assert all(v.find("geometry/cylinder") is not None and v.find("material/color") is not None
-                   for v in body.findall("visual"))
+        assert all(
+            v.find("geometry/cylinder") is not None and v.find("material/color") is not None
+            for v in body.findall("visual")
+        )
         inertial = body.find("inertial")
         assert float(inertial.find("mass").get("value")) > 0
         assert float(inertial.find("inertia").get("ixx")) > 0

@@ -17,8 +17,23 @@ import pytest
 import dhlab
 from dhlab.viz import _display, _geometry, _meshcat_server
 
-ROBOTS = ["planar_2r", "planar_3r", "cartesian_ppp", "cylindrical_rpp", "spherical_rrp", "scara",
-          "scara_rrp", "elbow_3r", "stanford_arm", "puma560", "puma560_mdh", "irb140", "kr5", "ur5", "ur10"]
+ROBOTS = [
+    "planar_2r",
+    "planar_3r",
+    "cartesian_ppp",
+    "cylindrical_rpp",
+    "spherical_rrp",
+    "scara",
+    "scara_rrp",
+    "elbow_3r",
+    "stanford_arm",
+    "puma560",
+    "puma560_mdh",
+    "irb140",
+    "kr5",
+    "ur5",
+    "ur10",
+]
 REPO = Path(__file__).resolve().parents[1]
 
 
@@ -37,8 +52,10 @@ def close_figures():
 
 # ------------------------------------------------------------------ import weight
 def test_import_dhlab_viz_does_not_import_matplotlib_or_meshcat():
-    code = ("import sys, dhlab, dhlab.viz; "
-            "print(sorted(m for m in ('matplotlib', 'meshcat', 'ipywidgets', 'anywidget') if m in sys.modules))")
+    code = (
+        "import sys, dhlab, dhlab.viz; "
+        "print(sorted(m for m in ('matplotlib', 'meshcat', 'ipywidgets', 'anywidget') if m in sys.modules))"
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "[]"
 
@@ -57,7 +74,9 @@ def test_skeleton_ends_at_the_flange_and_elbows_are_dh_offsets(name):
         d = robot.d + np.where(robot.is_prismatic, q, 0.0)
         for i in range(robot.n):
             o0, e, o1 = pts[2 * i], pts[2 * i + 1], pts[2 * i + 2]
-            first, second = (abs(d[i]), abs(robot.a[i])) if robot.convention == "standard" else (abs(robot.a[i]), abs(d[i]))
+            first, second = (
+                (abs(d[i]), abs(robot.a[i])) if robot.convention == "standard" else (abs(robot.a[i]), abs(d[i]))
+            )
             assert np.linalg.norm(e - o0) == pytest.approx(first, abs=1e-12)
             assert np.linalg.norm(o1 - e) == pytest.approx(second, abs=1e-12)
 
@@ -205,9 +224,15 @@ def test_plot_path_rejects_wrong_shapes():
 
 
 # ---------------------------------------------------------------- display modes
-@pytest.mark.parametrize("env, mode", [({}, "iframe"), ({"JUPYTERHUB_API_TOKEN": "x"}, "static"),
-                                       ({"BINDER_SERVICE_HOST": "x"}, "static"),
-                                       ({"JUPYTERHUB_USER": "a", "DHLAB_VIZ_MODE": "iframe"}, "iframe")])
+@pytest.mark.parametrize(
+    "env, mode",
+    [
+        ({}, "iframe"),
+        ({"JUPYTERHUB_API_TOKEN": "x"}, "static"),
+        ({"BINDER_SERVICE_HOST": "x"}, "static"),
+        ({"JUPYTERHUB_USER": "a", "DHLAB_VIZ_MODE": "iframe"}, "iframe"),
+    ],
+)
 def test_display_mode_auto_detects_remote_hubs(env, mode):
     assert _display.display_mode(env) == mode
 
@@ -222,11 +247,18 @@ def test_configure_overrides_auto_and_rejects_unknown_modes():
         _display.configure("auto")
 
 
-@pytest.mark.parametrize("env, kernel, mode", [({}, True, "widget"), ({"JUPYTERHUB_USER": "a"}, True, "widget"),
-                                               ({"BINDER_SERVICE_HOST": "x"}, True, "widget"),
-                                               ({"JUPYTERHUB_USER": "a"}, False, "static"), ({}, False, "iframe"),
-                                               ({"DHLAB_VIZ_MODE": "static"}, True, "static"),
-                                               ({"DHLAB_VIZ_MODE": "widget"}, False, "widget")])
+@pytest.mark.parametrize(
+    "env, kernel, mode",
+    [
+        ({}, True, "widget"),
+        ({"JUPYTERHUB_USER": "a"}, True, "widget"),
+        ({"BINDER_SERVICE_HOST": "x"}, True, "widget"),
+        ({"JUPYTERHUB_USER": "a"}, False, "static"),
+        ({}, False, "iframe"),
+        ({"DHLAB_VIZ_MODE": "static"}, True, "static"),
+        ({"DHLAB_VIZ_MODE": "widget"}, False, "widget"),
+    ],
+)
 def test_display_mode_auto_is_the_comm_widget_inside_a_kernel(env, kernel, mode):
     assert _display.display_mode(env, kernel=kernel) == mode
 
@@ -398,10 +430,12 @@ def widget_view(monkeypatch):
     monkeypatch.setattr(_meshcat_server, "start_server", no_server)
     _display.configure("widget")
     try:
+
         def make(robot, **kw):
             view = View(robot, **kw)
             view._widget.send = view.sent = SentMessages()
             return view
+
         yield make
     finally:
         _display.configure("auto")
@@ -492,7 +526,10 @@ def test_comm_window_keeps_the_latest_command_per_node_and_forgets_deleted_ones(
         with window.batch():  # nested: still one message, sent by the outer block
             vis["a/d"].set_transform(np.eye(4))
         assert len(widget.sent) == 9  # nothing sent inside the block
-    assert len(widget.sent) == 10 and [c["path"] for c in _decode(widget.sent[-1][1])] == ["/meshcat/a/c", "/meshcat/a/d"]
+    assert len(widget.sent) == 10 and [c["path"] for c in _decode(widget.sent[-1][1])] == [
+        "/meshcat/a/c",
+        "/meshcat/a/d",
+    ]
     widget.callback(widget, {"type": "ready", "id": "x"}, [])
     assert widget.sent[-1][0]["to"] == "x" and len(widget.sent[-1][1]) == 5
     vis["a"].delete()
@@ -555,7 +592,7 @@ def _listening_addresses(pid):
                 if state == "0A" and inode in inodes:
                     ip_hex, port_hex = local.split(":")
                     if width == 8:
-                        ip = ".".join(str(int(ip_hex[k:k + 2], 16)) for k in (6, 4, 2, 0))
+                        ip = ".".join(str(int(ip_hex[k : k + 2], 16)) for k in (6, 4, 2, 0))
                     else:
                         ip = ip_hex
                     found.append((ip, int(port_hex, 16)))
@@ -611,9 +648,11 @@ def _alive(pid):
 @needs_linux
 @pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGTERM])
 def test_meshcat_server_dies_when_its_kernel_is_killed(sig):
-    code = ("import dhlab, sys, time\nfrom dhlab.viz import View, _meshcat_server\n"
-            "View(dhlab.load_robot('planar_2r'))\n"
-            "print(_meshcat_server.start_server().process.pid, flush=True)\ntime.sleep(60)\n")
+    code = (
+        "import dhlab, sys, time\nfrom dhlab.viz import View, _meshcat_server\n"
+        "View(dhlab.load_robot('planar_2r'))\n"
+        "print(_meshcat_server.start_server().process.pid, flush=True)\ntime.sleep(60)\n"
+    )
     kernel = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True)
     try:
         server_pid = int(kernel.stdout.readline())
@@ -650,9 +689,16 @@ def test_coincident_puma_wrist_axes_share_one_merged_label():
     assert len(texts) < 3 * (robot.n + 1)
 
 
-@pytest.mark.parametrize("name,qname,view", [("puma560", "qn", "3d"), ("puma560", "qz", "3d"),
-                                              ("irb140", None, "3d"), ("planar_3r", None, "top"),
-                                              ("scara", None, "top")])
+@pytest.mark.parametrize(
+    "name,qname,view",
+    [
+        ("puma560", "qn", "3d"),
+        ("puma560", "qz", "3d"),
+        ("irb140", None, "3d"),
+        ("planar_3r", None, "top"),
+        ("scara", None, "top"),
+    ],
+)
 def test_frame_labels_do_not_overlap(name, qname, view):
     from dhlab.viz import plot_robot
 
@@ -704,8 +750,9 @@ def test_top_view_is_a_2d_axes_with_equal_scale_and_readable_ticks(name, tmp_pat
 
     for axis in (ax.xaxis, ax.yaxis):
         lo, hi = sorted(axis.get_view_interval())
-        ticks = [t for t, at in zip(axis.get_majorticklabels(), axis.get_majorticklocs())
-                 if t.get_text() and lo <= at <= hi]  # the ones drawn
+        ticks = [
+            t for t, at in zip(axis.get_majorticklabels(), axis.get_majorticklocs()) if t.get_text() and lo <= at <= hi
+        ]  # the ones drawn
         assert len(ticks) >= 3
         assert _overlapping(_boxes(ticks)) == []
         assert not axis.label.get_window_extent().overlaps(Bbox.union(_boxes(ticks)))  # the label clears them
@@ -841,4 +888,6 @@ def test_share_limits_holds_what_every_panel_showed():
     before = [a.get_xlim(), b.get_xlim()]
     share_limits([a, b])
     lo, hi = a.get_xlim()
-    assert a.get_xlim() == b.get_xlim() and lo <= min(before[0][0], before[1][0]) and hi >= max(before[0][1], before[1][1])
+    assert (
+        a.get_xlim() == b.get_xlim() and lo <= min(before[0][0], before[1][0]) and hi >= max(before[0][1], before[1][1])
+    )

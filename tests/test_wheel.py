@@ -34,23 +34,48 @@ def wheel_env(tmp_path_factory):
     for name in ("pyproject.toml", "README.md"):
         shutil.copy(ROOT / name, src / name)
     shutil.copytree(ROOT / "dhlab", src / "dhlab", ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
-    build = subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation",
-                            "--no-index", "--quiet", "-w", str(tmp / "dist"), str(src)],
-                           capture_output=True, text=True, timeout=300)
+    build = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "pip",
+            "wheel",
+            "--no-deps",
+            "--no-build-isolation",
+            "--no-index",
+            "--quiet",
+            "-w",
+            str(tmp / "dist"),
+            str(src),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert build.returncode == 0, build.stdout + build.stderr
     (wheel,) = (tmp / "dist").glob("dhlab-*.whl")
 
     env_dir = tmp / "venv"
     venv.EnvBuilder(with_pip=False, clear=True).create(env_dir)
     python = env_dir / "bin" / "python"
-    site = Path(subprocess.run([str(python), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
-                               capture_output=True, text=True, check=True).stdout.strip())
+    site = Path(
+        subprocess.run(
+            [str(python), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout.strip()
+    )
     # third-party packages (numpy, pyyaml, pip, ...) from this environment, after the venv's own
     # site-packages; a .pth line adds the folder but does not run the .pth files in it, so the
     # repository's editable install stays out
     (site / "deps_from_test_env.pth").write_text(sysconfig.get_paths()["purelib"] + "\n", encoding="utf-8")
-    install = subprocess.run([str(python), "-m", "pip", "install", "--no-deps", "--no-index", "--ignore-installed",
-                              "--quiet", str(wheel)], capture_output=True, text=True, timeout=300)
+    install = subprocess.run(
+        [str(python), "-m", "pip", "install", "--no-deps", "--no-index", "--ignore-installed", "--quiet", str(wheel)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert install.returncode == 0, install.stdout + install.stderr
     elsewhere = tmp / "elsewhere"  # a folder with no dhlab in it
     elsewhere.mkdir()
@@ -58,8 +83,14 @@ def wheel_env(tmp_path_factory):
 
 
 def _run(env, args, extra_env=None, **kwargs):
-    clean = {"PATH": f"{env['bin']}:/usr/bin:/bin", "PYTHONNOUSERSITE": "1", "MPLBACKEND": "Agg",
-             "HOME": str(env["cwd"]), "JUPYTER_PLATFORM_DIRS": "1", **(extra_env or {})}
+    clean = {
+        "PATH": f"{env['bin']}:/usr/bin:/bin",
+        "PYTHONNOUSERSITE": "1",
+        "MPLBACKEND": "Agg",
+        "HOME": str(env["cwd"]),
+        "JUPYTER_PLATFORM_DIRS": "1",
+        **(extra_env or {}),
+    }
     return subprocess.run(args, cwd=env["cwd"], env=clean, capture_output=True, text=True, timeout=300, **kwargs)
 
 
@@ -72,9 +103,11 @@ def test_wheel_ships_every_robot_file_and_no_false_typing_claim(wheel_env):
 
 
 def test_installed_wheel_is_the_dhlab_imported_and_import_stays_light(wheel_env):
-    code = ("import json, sys, dhlab; print(json.dumps({'file': dhlab.__file__, "
-            f"'heavy': [m for m in {HEAVY!r} if m in sys.modules], "
-            "'robots': dhlab.load_robot('puma560').path.as_posix()}))")
+    code = (
+        "import json, sys, dhlab; print(json.dumps({'file': dhlab.__file__, "
+        f"'heavy': [m for m in {HEAVY!r} if m in sys.modules], "
+        "'robots': dhlab.load_robot('puma560').path.as_posix()}))"
+    )
     res = _run(wheel_env, [str(wheel_env["python"]), "-c", code])
     assert res.returncode == 0, res.stderr
     info = json.loads(res.stdout)
@@ -109,13 +142,19 @@ def test_first_notebook_runs_from_the_wheel(wheel_env):
     import nbformat
 
     nb = nbformat.read(ROOT / "notebooks" / "00_start_here.ipynb", as_version=4)
-    nb.cells.insert(0, nbformat.v4.new_code_cell(
-        "import sys, dhlab\nassert dhlab.__file__.startswith(sys.prefix), dhlab.__file__\nprint('wheel', sys.prefix)"))
+    nb.cells.insert(
+        0,
+        nbformat.v4.new_code_cell(
+            "import sys, dhlab\nassert dhlab.__file__.startswith(sys.prefix), dhlab.__file__\nprint('wheel', sys.prefix)"
+        ),
+    )
     path = wheel_env["cwd"] / "start.ipynb"
     nbformat.write(nb, path)
-    code = ("import nbclient, nbformat; nb = nbformat.read('start.ipynb', as_version=4); "
-            "nbclient.NotebookClient(nb, timeout=300, kernel_name='python3').execute(); "
-            "print(nb.cells[0].outputs[0]['text'].strip())")
+    code = (
+        "import nbclient, nbformat; nb = nbformat.read('start.ipynb', as_version=4); "
+        "nbclient.NotebookClient(nb, timeout=300, kernel_name='python3').execute(); "
+        "print(nb.cells[0].outputs[0]['text'].strip())"
+    )
     res = _run(wheel_env, [str(wheel_env["python"]), "-c", code], extra_env={"DHLAB_TESTING": "1"})
     assert res.returncode == 0, res.stdout[-2000:] + res.stderr[-4000:]
     assert res.stdout.strip().splitlines()[-1] == f"wheel {wheel_env['bin'].parent}"

@@ -82,6 +82,7 @@ class Sols(list):
 
 class StubRobot:
     """Stands in for robot.ik: reachable inside radius 1, else 'out of reach'."""
+
     n, name = 2, "stub"
     is_prismatic = np.array([False, False])
 
@@ -189,8 +190,9 @@ def test_dh_row_transform_matches_the_robot_link(convention):
     for _ in range(10):
         a, d = rng.uniform(-1, 1, 2)
         alpha, theta = rng.uniform(-180, 180, 2)
-        assert np.allclose(W.dh_row_transform(a, alpha, d, theta, convention),
-                           link(a, np.radians(alpha), d, np.radians(theta)))
+        assert np.allclose(
+            W.dh_row_transform(a, alpha, d, theta, convention), link(a, np.radians(alpha), d, np.radians(theta))
+        )
     with pytest.raises(ValueError, match="'standard' or 'modified'"):
         W.dh_row_transform(0, 0, 0, 0, "craig")
 

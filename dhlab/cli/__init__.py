@@ -34,10 +34,16 @@ MODULES = {
 
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
-        prog="dhlab", description="Denavit-Hartenberg kinematics for teaching.",
-        epilog="exit status: 0 success, 1 no solution or an error, 2 bad usage")
-    parser.add_argument("-v", "--verbose", action="store_true",
-                        help="log progress to stderr (INFO level; progress is also shown on a terminal)")
+        prog="dhlab",
+        description="Denavit-Hartenberg kinematics for teaching.",
+        epilog="exit status: 0 success, 1 no solution or an error, 2 bad usage",
+    )
+    parser.add_argument(
+        "-v",
+        "--verbose",
+        action="store_true",
+        help="log progress to stderr (INFO level; progress is also shown on a terminal)",
+    )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in MODULES:
         try:

@@ -15,51 +15,80 @@ import json
 import sys
 from pathlib import Path
 
-NO_GRADEBOOK = ("no gradebook written: bubblewrap (bwrap) is not available here, so the notebooks were not "
-                "isolated: a notebook could have read the reference answers or changed other submissions and "
-                "the gradebook. Install bubblewrap (Debian/Ubuntu: apt-get install bubblewrap) or, knowing this, "
-                "pass --no-sandbox to write the gradebook anyway (it is marked isolated = False)")
+NO_GRADEBOOK = (
+    "no gradebook written: bubblewrap (bwrap) is not available here, so the notebooks were not "
+    "isolated: a notebook could have read the reference answers or changed other submissions and "
+    "the gradebook. Install bubblewrap (Debian/Ubuntu: apt-get install bubblewrap) or, knowing this, "
+    "pass --no-sandbox to write the gradebook anyway (it is marked isolated = False)"
+)
 
 
 def register(subparsers):
     p = subparsers.add_parser(
-        "grade", help="grade an exercise notebook, or every notebook in a folder",
+        "grade",
+        help="grade an exercise notebook, or every notebook in a folder",
         description="Grade exercise notebooks, each in its own bubblewrap sandbox: a score table per task and "
-                    "the total. Exit status 0 when all is well, 1 when a grade has problems, 2 on bad usage.")
+        "the total. Exit status 0 when all is well, 1 when a grade has problems, 2 on bad usage.",
+    )
     p.add_argument("path", help="a .ipynb notebook, or a folder of submissions (searched recursively)")
-    p.add_argument("--json", action="store_true",
-                   help="print the reports as JSON: one record (a list of them for a folder) with notebook, student, "
-                        "exercise, score, max_score, isolated, tasks, problems")
-    p.add_argument("--csv", metavar="FILE", help="write a gradebook: one row per student, one column per exercise, "
-                                                 "and the total")
+    p.add_argument(
+        "--json",
+        action="store_true",
+        help="print the reports as JSON: one record (a list of them for a folder) with notebook, student, "
+        "exercise, score, max_score, isolated, tasks, problems",
+    )
+    p.add_argument(
+        "--csv", metavar="FILE", help="write a gradebook: one row per student, one column per exercise, and the total"
+    )
     p.add_argument("--long-csv", metavar="FILE", help="write one row per student, exercise and task")
     p.add_argument("--feedback-dir", metavar="DIR", help="write one Markdown feedback file per student")
     p.add_argument("--gradescope", metavar="FILE", help="write Gradescope's autograder results.json")
     p.add_argument("--feedback", action="store_true", help="print the feedback of every task, not only the table")
     p.add_argument("-j", "--jobs", type=int, default=None, help="notebooks graded in parallel (default: all cores)")
     p.add_argument("--timeout", type=float, default=2.0, help="seconds allowed per call of a student function")
-    p.add_argument("--seed", type=int, default=None,
-                   help="seed of the graded (hidden) cases; default $DHLAB_GRADING_SEED, else a fresh random seed, "
-                        "printed so the run can be repeated")
-    p.add_argument("--exercise", default=None, help="grade every notebook as this exercise (e.g. ex04); a notebook "
-                                                     "whose metadata names another exercise is reported, not graded")
-    p.add_argument("--no-sandbox", action="store_true",
-                   help="run the notebooks without bubblewrap and still write the gradebook (marked not isolated)")
+    p.add_argument(
+        "--seed",
+        type=int,
+        default=None,
+        help="seed of the graded (hidden) cases; default $DHLAB_GRADING_SEED, else a fresh random seed, "
+        "printed so the run can be repeated",
+    )
+    p.add_argument(
+        "--exercise",
+        default=None,
+        help="grade every notebook as this exercise (e.g. ex04); a notebook "
+        "whose metadata names another exercise is reported, not graded",
+    )
+    p.add_argument(
+        "--no-sandbox",
+        action="store_true",
+        help="run the notebooks without bubblewrap and still write the gradebook (marked not isolated)",
+    )
     p.set_defaults(func=run)
 
-    a = subparsers.add_parser("autograder", help="build a Gradescope autograder zip for one exercise",
-                              description="Build the zip Gradescope runs: setup.sh, run_autograder and a dhlab "
-                                          "wheel (installed from the zip).")
+    a = subparsers.add_parser(
+        "autograder",
+        help="build a Gradescope autograder zip for one exercise",
+        description="Build the zip Gradescope runs: setup.sh, run_autograder and a dhlab "
+        "wheel (installed from the zip).",
+    )
     a.add_argument("exercise", help="the exercise, e.g. ex04")
     a.add_argument("-o", "--output", default="autograder.zip", help="the zip to write (default autograder.zip)")
-    a.add_argument("--seed", type=int, default=None, help="seed of the graded cases (default: a fresh random one, "
-                                                          "stored in the zip)")
+    a.add_argument(
+        "--seed",
+        type=int,
+        default=None,
+        help="seed of the graded cases (default: a fresh random one, stored in the zip)",
+    )
     a.set_defaults(func=run_autograder)
 
-    r = subparsers.add_parser("release", help="write the student notebooks without solution cells",
-                              description="Copy exercise notebooks, replacing the function bodies of every cell tagged "
-                                          "`student` or `solution` by the stub `raise NotImplementedError()`, and dropping "
-                                          "outputs.")
+    r = subparsers.add_parser(
+        "release",
+        help="write the student notebooks without solution cells",
+        description="Copy exercise notebooks, replacing the function bodies of every cell tagged "
+        "`student` or `solution` by the stub `raise NotImplementedError()`, and dropping "
+        "outputs.",
+    )
     r.add_argument("folder", help="a folder of exercise notebooks, or one notebook")
     r.add_argument("-o", "--output", required=True, help="the folder to write the released notebooks to")
     r.set_defaults(func=run_release)
@@ -98,21 +127,32 @@ def run(args) -> int:
         from dhlab.grading import EXERCISES
 
         if args.exercise not in EXERCISES:
-            print(f"dhlab grade: error: unknown exercise {args.exercise!r}: the exercises are {', '.join(EXERCISES)}",
-                  file=sys.stderr)
+            print(
+                f"dhlab grade: error: unknown exercise {args.exercise!r}: the exercises are {', '.join(EXERCISES)}",
+                file=sys.stderr,
+            )
             return 2
     seed = graded_seed(args.seed)
     if args.seed is None:
         print(f"dhlab grade: graded cases from seed {seed} (pass --seed {seed} to repeat this run)", file=sys.stderr)
     sandbox = not args.no_sandbox
     if sandbox and not bwrap_available():
-        print("dhlab grade: warning: bubblewrap (bwrap) is not available: the notebooks run NOT ISOLATED "
-              "(feedback only)", file=sys.stderr)
+        print(
+            "dhlab grade: warning: bubblewrap (bwrap) is not available: the notebooks run NOT ISOLATED (feedback only)",
+            file=sys.stderr,
+        )
     verbose = getattr(args, "verbose", False)
     progress = progress_bar() if path.is_dir() and (verbose or sys.stderr.isatty()) else None
     try:
-        reports = grade_path(path, jobs=args.jobs, seed=seed, sandbox=sandbox, progress=progress,
-                             case_timeout=args.timeout, exercise=args.exercise)
+        reports = grade_path(
+            path,
+            jobs=args.jobs,
+            seed=seed,
+            sandbox=sandbox,
+            progress=progress,
+            case_timeout=args.timeout,
+            exercise=args.exercise,
+        )
     except FileNotFoundError as exc:
         print(f"dhlab grade: error: {exc}", file=sys.stderr)
         return 2

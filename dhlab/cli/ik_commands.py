@@ -4,27 +4,43 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
 
 def register(sub):
     p = sub.add_parser("classify", help="print the closed-form class of a robot and the reasons")
     p.add_argument("robot", help="robot name (e.g. puma560) or path to a YAML robot file")
     p.set_defaults(func=cmd_classify)
 
-    p = sub.add_parser("ik", help="all closed-form IK solutions for a target",
-                       description="All closed-form IK solutions for a target position (and orientation). "
-                                   "Exit status 0 when there is a solution, 1 when there is none.")
+    p = sub.add_parser(
+        "ik",
+        help="all closed-form IK solutions for a target",
+        description="All closed-form IK solutions for a target position (and orientation). "
+        "Exit status 0 when there is a solution, 1 when there is none.",
+    )
     p.add_argument("robot", help="robot name (e.g. puma560) or path to a YAML robot file")
-    p.add_argument("--xyz", nargs=3, type=float, required=True, metavar=("X", "Y", "Z"),
-                   help="target position in metres; with --coords cylindrical: RHO PHI Z (PHI the azimuth "
-                        "about z, degrees unless --rad), spherical: R THETA PHI (THETA the polar angle from "
-                        "+z, PHI the azimuth about z, degrees unless --rad)")
-    p.add_argument("--rpy", nargs=3, type=float, metavar=("ROLL", "PITCH", "YAW"),
-                   help="target orientation as roll, pitch, yaw about the fixed x, y, z axes, "
-                        "R = Rz(yaw) Ry(pitch) Rx(roll), in degrees unless --rad")
-    p.add_argument("--coords", choices=("cartesian", "cylindrical", "spherical"), default="cartesian",
-                   help="how --xyz is read (default cartesian)")
+    p.add_argument(
+        "--xyz",
+        nargs=3,
+        type=float,
+        required=True,
+        metavar=("X", "Y", "Z"),
+        help="target position in metres; with --coords cylindrical: RHO PHI Z (PHI the azimuth "
+        "about z, degrees unless --rad), spherical: R THETA PHI (THETA the polar angle from "
+        "+z, PHI the azimuth about z, degrees unless --rad)",
+    )
+    p.add_argument(
+        "--rpy",
+        nargs=3,
+        type=float,
+        metavar=("ROLL", "PITCH", "YAW"),
+        help="target orientation as roll, pitch, yaw about the fixed x, y, z axes, "
+        "R = Rz(yaw) Ry(pitch) Rx(roll), in degrees unless --rad",
+    )
+    p.add_argument(
+        "--coords",
+        choices=("cartesian", "cylindrical", "spherical"),
+        default="cartesian",
+        help="how --xyz is read (default cartesian)",
+    )
     p.add_argument("--rad", action="store_true", help="angles (RPY, PHI, THETA, printed q) in radians, not degrees")
     p.add_argument("--all", action="store_true", help="ignore joint limits: every solution of the equations")
     p.set_defaults(func=cmd_ik)

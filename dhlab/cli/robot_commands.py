@@ -25,18 +25,26 @@ def register(subparsers):
 
     p = subparsers.add_parser("fk", help="forward kinematics: the end-effector pose for joint values")
     p.add_argument("robot", help="robot name (e.g. puma560) or path to a YAML robot file")
-    p.add_argument("q", nargs="+", help="one value per joint (degrees for revolute joints, or radians with "
-                                        "--rad; metres for prismatic), or the name of a configuration such as qn")
+    p.add_argument(
+        "q",
+        nargs="+",
+        help="one value per joint (degrees for revolute joints, or radians with "
+        "--rad; metres for prismatic), or the name of a configuration such as qn",
+    )
     p.add_argument("--rad", action="store_true", help="revolute joint values are in radians")
     p.set_defaults(func=cmd_fk)
 
-    p = subparsers.add_parser("new", help="write a new robot file by answering questions",
-                              description="Write a new robot file by answering questions. The file goes "
-                                          "to the current folder unless you name another path.")
+    p = subparsers.add_parser(
+        "new",
+        help="write a new robot file by answering questions",
+        description="Write a new robot file by answering questions. The file goes "
+        "to the current folder unless you name another path.",
+    )
     p.set_defaults(func=cmd_new)
 
 
 # ------------------------------------------------------------------------ show / fk
+
 
 def _fmt(v):
     return f"{v:.6g}" if v != 0 else "0"
@@ -77,8 +85,10 @@ def parse_q(robot, values, rad=False):
         return robot.configurations[values[0]]
     if len(values) != robot.n:
         names = ", ".join(robot.configurations) or "none"
-        raise ValueError(f"{robot.name} has {robot.n} joints ({robot.joint_types}): give {robot.n} values "
-                         f"or a configuration name ({names}); got {len(values)} value(s)")
+        raise ValueError(
+            f"{robot.name} has {robot.n} joints ({robot.joint_types}): give {robot.n} values "
+            f"or a configuration name ({names}); got {len(values)} value(s)"
+        )
     q = []
     for i, text in enumerate(values):
         try:
@@ -112,6 +122,7 @@ def cmd_fk(args):
 
 
 # ---------------------------------------------------------------------------- new
+
 
 class _EndOfInput(Exception):
     pass
@@ -156,6 +167,7 @@ def _choice(options):
             if t and full.startswith(t):
                 return full
         raise ValueError(f"{text!r} is not one of: {', '.join(options)}")
+
     return parse
 
 
@@ -186,6 +198,7 @@ def _limits(prismatic):
         if lo >= hi:
             raise ValueError(f"limits [{_fmt(lo)}, {_fmt(hi)}] are reversed or empty; write min max")
         return [lo, hi]
+
     return parse
 
 
@@ -219,8 +232,9 @@ def _new_dialogue():
 
     print("A new robot from its DH table. Press Enter to take the value in [brackets].")
     name = _ask("robot name", _name)
-    convention = _ask("convention (standard = Spong/Corke, modified = Craig)",
-                      _choice(("standard", "modified")), "standard")
+    convention = _ask(
+        "convention (standard = Spong/Corke, modified = Craig)", _choice(("standard", "modified")), "standard"
+    )
     n = _ask("number of links (1-6)", _count)
     sub = "i-1" if convention == "modified" else "i"
     joints = []
@@ -228,19 +242,26 @@ def _new_dialogue():
         print(f"joint {i}:")
         kind = _ask("  type (revolute or prismatic)", _choice(("revolute", "prismatic")), "revolute")
         prismatic = kind == "prismatic"
-        joint = {"type": kind,
-                 "a": _ask(f"  a_{sub} (m)", _number, 0),
-                 "alpha": _ask(f"  alpha_{sub} (deg)", _number, 0),
-                 "d": _ask("  d offset (m)" if prismatic else "  d (m)", _number, 0),
-                 "theta": _ask("  theta (deg)" if prismatic else "  theta offset (deg)", _number, 0)}
+        joint = {
+            "type": kind,
+            "a": _ask(f"  a_{sub} (m)", _number, 0),
+            "alpha": _ask(f"  alpha_{sub} (deg)", _number, 0),
+            "d": _ask("  d offset (m)" if prismatic else "  d (m)", _number, 0),
+            "theta": _ask("  theta (deg)" if prismatic else "  theta offset (deg)", _number, 0),
+        }
         if prismatic:
             joint["limits"] = _ask("  limits, min max (m)", _limits(True), "0 0.5")
         else:
             joint["limits"] = _ask("  limits, min max (deg)", _limits(False), "-180 180")
         joints.append(joint)
     # the file keeps the units the questions used: metres and degrees
-    spec = {"name": name, "convention": convention, "source": "written with dhlab new",
-            "units": {"length": "m", "angle": "deg"}, "joints": joints}
+    spec = {
+        "name": name,
+        "convention": convention,
+        "source": "written with dhlab new",
+        "units": {"length": "m", "angle": "deg"},
+        "joints": joints,
+    }
     robot = Robot(parse_spec(spec, where=name))
     path = _ask("output file", lambda t: Path(t).expanduser(), _file_name(name))
     while path.exists() and not _ask(f"{path} exists; overwrite it? (y/n)", _yes, "n"):
@@ -249,6 +270,8 @@ def _new_dialogue():
         path = path.with_suffix(".yaml")
     path.parent.mkdir(parents=True, exist_ok=True)
     robot.save(path)
-    print(f"wrote {path.resolve()}: {robot.n} joints {robot.joint_types}, {convention} DH. "
-          f"Try: dhlab show {path}  (or dhlab.load_robot({str(path)!r}) in Python)")
+    print(
+        f"wrote {path.resolve()}: {robot.n} joints {robot.joint_types}, {convention} DH. "
+        f"Try: dhlab show {path}  (or dhlab.load_robot({str(path)!r}) in Python)"
+    )
     return 0

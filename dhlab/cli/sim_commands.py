@@ -6,16 +6,20 @@ import sys
 
 
 def register(subparsers):
-    p = subparsers.add_parser("urdf", help="write the URDF of a robot",
-                              description="Write the URDF of a robot (link frame_i = DH frame i).")
+    p = subparsers.add_parser(
+        "urdf", help="write the URDF of a robot", description="Write the URDF of a robot (link frame_i = DH frame i)."
+    )
     p.add_argument("robot", metavar="ROBOT", help="robot name (e.g. puma560) or path to a YAML robot file")
     p.add_argument("-o", "--output", metavar="FILE", help="where to write it (default: print it)")
     p.set_defaults(func=urdf)
 
-    p = subparsers.add_parser("simulate", help="play a trajectory CSV in PyBullet and report the errors",
-                              description="Play a trajectory CSV (from `dhlab traj` or `dhlab line`) in "
-                                          "PyBullet; print the largest kinematic error (after reset) and "
-                                          "tracking error (under position control).")
+    p = subparsers.add_parser(
+        "simulate",
+        help="play a trajectory CSV in PyBullet and report the errors",
+        description="Play a trajectory CSV (from `dhlab traj` or `dhlab line`) in "
+        "PyBullet; print the largest kinematic error (after reset) and "
+        "tracking error (under position control).",
+    )
     p.add_argument("robot", metavar="ROBOT", help="robot name (e.g. puma560) or path to a YAML robot file")
     p.add_argument("--csv", required=True, metavar="TRAJ.csv", help="the trajectory to play")
     p.add_argument("--gui", action="store_true", help="also show it in PyBullet's GUI, in real time")
@@ -65,12 +69,18 @@ def simulate(args):
         write_atomic(args.report, df.to_csv(float_format="%.17g", lineterminator="\n"))
     k_kin, k_trk = int(df["kin_pos_all_m"].to_numpy().argmax()), int(df["track_pos_m"].to_numpy().argmax())
     print(f"{robot.name}: {N} samples, {traj.duration:g} s")
-    print(f"  kinematic error (reset, all frames):   {df['kin_pos_all_m'].max():.3g} m, "
-          f"{df['kin_rot_all_rad'].max():.3g} rad (worst at sample {k_kin})")
-    print(f"  tracking error (position control, EE): {df['track_pos_m'].max():.3g} m, "
-          f"{df['track_rot_rad'].max():.3g} rad (worst at sample {k_trk}, t = {df['t'].iloc[k_trk]:.3f} s)")
-    print(f"  simulated {timing['simulated_s']:.3f} s in {timing['wall_s']:.3f} s "
-          f"(real-time factor {timing['real_time_factor']:.0f})")
+    print(
+        f"  kinematic error (reset, all frames):   {df['kin_pos_all_m'].max():.3g} m, "
+        f"{df['kin_rot_all_rad'].max():.3g} rad (worst at sample {k_kin})"
+    )
+    print(
+        f"  tracking error (position control, EE): {df['track_pos_m'].max():.3g} m, "
+        f"{df['track_rot_rad'].max():.3g} rad (worst at sample {k_trk}, t = {df['t'].iloc[k_trk]:.3f} s)"
+    )
+    print(
+        f"  simulated {timing['simulated_s']:.3f} s in {timing['wall_s']:.3f} s "
+        f"(real-time factor {timing['real_time_factor']:.0f})"
+    )
     if args.report:
         print(f"wrote {args.report}")
     return 0

@@ -6,45 +6,82 @@ import numpy as np
 
 
 def register(subparsers):
-    p = subparsers.add_parser("traj", help="a joint trajectory from one q to another",
-                              description="A point-to-point joint trajectory, written as CSV "
-                                          "(and plotted). Angles in degrees unless --rad.")
+    p = subparsers.add_parser(
+        "traj",
+        help="a joint trajectory from one q to another",
+        description="A point-to-point joint trajectory, written as CSV (and plotted). Angles in degrees unless --rad.",
+    )
     p.add_argument("robot", metavar="ROBOT", help="robot name (e.g. puma560) or path to a YAML robot file")
-    p.add_argument("--from", dest="q_from", nargs="+", type=float, required=True, metavar="Q",
-                   help="start joint values, one per joint (revolute in degrees unless --rad, prismatic in m)")
-    p.add_argument("--to", dest="q_to", nargs="+", type=float, required=True, metavar="Q",
-                   help="end joint values, one per joint (revolute in degrees unless --rad, prismatic in m)")
+    p.add_argument(
+        "--from",
+        dest="q_from",
+        nargs="+",
+        type=float,
+        required=True,
+        metavar="Q",
+        help="start joint values, one per joint (revolute in degrees unless --rad, prismatic in m)",
+    )
+    p.add_argument(
+        "--to",
+        dest="q_to",
+        nargs="+",
+        type=float,
+        required=True,
+        metavar="Q",
+        help="end joint values, one per joint (revolute in degrees unless --rad, prismatic in m)",
+    )
     p.add_argument("--duration", type=float, default=2.0, help="seconds (default 2)")
     p.add_argument("--profile", choices=["quintic", "cubic", "trapezoid"], default="quintic")
     p.add_argument("--dt", type=float, default=0.01, help="sample spacing, s (default 0.01)")
     _outputs(p)
     p.set_defaults(func=traj)
 
-    p = subparsers.add_parser("line", help="a straight Cartesian line, solved by IK",
-                              description="A straight end-effector line (orientation kept, or "
-                                          "--rpy), solved by closed-form IK sample by sample.")
+    p = subparsers.add_parser(
+        "line",
+        help="a straight Cartesian line, solved by IK",
+        description="A straight end-effector line (orientation kept, or "
+        "--rpy), solved by closed-form IK sample by sample.",
+    )
     p.add_argument("robot", metavar="ROBOT", help="robot name (e.g. puma560) or path to a YAML robot file")
     p.add_argument("--from-xyz", nargs=3, type=float, required=True, metavar=("X", "Y", "Z"), help="m")
     p.add_argument("--to-xyz", nargs=3, type=float, required=True, metavar=("X", "Y", "Z"), help="m")
-    p.add_argument("--rpy", nargs=3, type=float, metavar=("R", "P", "Y"),
-                   help="end-effector orientation as roll, pitch, yaw about the fixed x, y, z axes, "
-                        "R = Rz(yaw) Ry(pitch) Rx(roll), in degrees unless --rad; default: position only")
-    p.add_argument("--near", nargs="+", type=float, metavar="Q",
-                   help="start on the IK branch nearest this q (revolute in degrees unless --rad, prismatic in m)")
+    p.add_argument(
+        "--rpy",
+        nargs=3,
+        type=float,
+        metavar=("R", "P", "Y"),
+        help="end-effector orientation as roll, pitch, yaw about the fixed x, y, z axes, "
+        "R = Rz(yaw) Ry(pitch) Rx(roll), in degrees unless --rad; default: position only",
+    )
+    p.add_argument(
+        "--near",
+        nargs="+",
+        type=float,
+        metavar="Q",
+        help="start on the IK branch nearest this q (revolute in degrees unless --rad, prismatic in m)",
+    )
     p.add_argument("--duration", type=float, default=2.0, help="seconds (default 2)")
     p.add_argument("--profile", choices=["quintic", "cubic", "trapezoid"], default="quintic")
     p.add_argument("--dt", type=float, default=0.01, help="sample spacing, s (default 0.01)")
-    p.add_argument("--max-step", type=float, default=0.2, metavar="RAD",
-                   help="largest joint change between two samples, rad or m (default 0.2); raise it "
-                        "to accept a fast swing near a singularity")
+    p.add_argument(
+        "--max-step",
+        type=float,
+        default=0.2,
+        metavar="RAD",
+        help="largest joint change between two samples, rad or m (default 0.2); raise it "
+        "to accept a fast swing near a singularity",
+    )
     _outputs(p)
     p.set_defaults(func=line)
 
 
 def _outputs(p):
     p.add_argument("--rad", action="store_true", help="input angles in radians (default degrees)")
-    p.add_argument("--csv", metavar="OUT.csv",
-                   help="write the trajectory; SI units, named in the header (t_s, q1_rad, q3_m, qd1_rad_s, ...)")
+    p.add_argument(
+        "--csv",
+        metavar="OUT.csv",
+        help="write the trajectory; SI units, named in the header (t_s, q1_rad, q3_m, qd1_rad_s, ...)",
+    )
     p.add_argument("--plot", metavar="OUT.png", help="plot joint position, velocity, acceleration")
     p.add_argument("--plot-path", metavar="OUT.png", help="plot the 3D end-effector path")
 
@@ -92,8 +129,8 @@ def traj(args):
 
 def line(args):
     from .. import load_robot
-    from ..transforms import pose
     from ..trajectory import line as cartesian_line
+    from ..transforms import pose
 
     robot = load_robot(args.robot)
     near = None if args.near is None else _joint_input(robot, args.near, args.rad, "--near")
@@ -102,6 +139,7 @@ def line(args):
     else:
         rpy = np.array(args.rpy) if args.rad else np.radians(args.rpy)
         start, end = pose(args.from_xyz, rpy=rpy), pose(args.to_xyz, rpy=rpy)
-    tr = cartesian_line(robot, start, end, args.duration, profile=args.profile, dt=args.dt, q0=near,
-                        max_step=args.max_step)
+    tr = cartesian_line(
+        robot, start, end, args.duration, profile=args.profile, dt=args.dt, q0=near, max_step=args.max_step
+    )
     return _write(tr, args)

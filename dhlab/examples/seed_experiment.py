@@ -31,8 +31,7 @@ KINEMATIC_GOAL = 1e-6  # m
 # (robot, joint start, joint goal, line offset) in degrees and metres
 RUNS = {
     "planar_3r": ([0.0, 0.0, 0.0], [30.0, 45.0, -60.0], [-0.6, -0.3, 0.0]),
-    "puma560": ([0.0, 30.0, -60.0, 0.0, 40.0, 0.0], [40.0, 10.0, -30.0, 30.0, 60.0, -20.0],
-                [0.0, 0.2, -0.1]),
+    "puma560": ([0.0, 30.0, -60.0, 0.0, 40.0, 0.0], [40.0, 10.0, -30.0, 30.0, 60.0, -20.0], [0.0, 0.2, -0.1]),
 }
 
 
@@ -59,13 +58,17 @@ def run(out=None, duration=2.0, dt=0.01):
         robot, trajs = trajectories(name, duration, dt)
         for kind, traj in trajs.items():
             df = validate(robot, traj)
-            row = {"robot": name, "trajectory": kind, "samples": len(traj),
-                   "kinematic_m": float(df["kin_pos_all_m"].max()),
-                   "kinematic_rad": float(df["kin_rot_all_rad"].max()),
-                   "tracking_m": float(df["track_pos_m"].max()),
-                   "tracking_rad": float(df["track_rot_rad"].max()),
-                   "final_tracking_m": float(df["track_pos_m"].iloc[-1]),
-                   "real_time_factor": float(df.attrs["real_time_factor"])}
+            row = {
+                "robot": name,
+                "trajectory": kind,
+                "samples": len(traj),
+                "kinematic_m": float(df["kin_pos_all_m"].max()),
+                "kinematic_rad": float(df["kin_rot_all_rad"].max()),
+                "tracking_m": float(df["track_pos_m"].max()),
+                "tracking_rad": float(df["track_rot_rad"].max()),
+                "final_tracking_m": float(df["track_pos_m"].iloc[-1]),
+                "real_time_factor": float(df.attrs["real_time_factor"]),
+            }
             if out is not None:
                 row["csv"] = str(traj.to_csv(out / f"{name}_{kind}.csv"))
                 df.to_csv(out / f"{name}_{kind}_errors.csv", float_format="%.17g")
@@ -74,25 +77,32 @@ def run(out=None, duration=2.0, dt=0.01):
 
 
 def report(rows) -> str:
-    lines = [f"{'robot':10s} {'trajectory':10s} {'samples':>7s} {'kinematic (m)':>14s} "
-             f"{'kin. (rad)':>11s} {'tracking (m)':>13s} {'track (rad)':>12s} {'final (m)':>10s} {'RTF':>5s}"]
+    lines = [
+        f"{'robot':10s} {'trajectory':10s} {'samples':>7s} {'kinematic (m)':>14s} "
+        f"{'kin. (rad)':>11s} {'tracking (m)':>13s} {'track (rad)':>12s} {'final (m)':>10s} {'RTF':>5s}"
+    ]
     for r in rows:
-        lines.append(f"{r['robot']:10s} {r['trajectory']:10s} {r['samples']:7d} {r['kinematic_m']:14.2e} "
-                     f"{r['kinematic_rad']:11.2e} {r['tracking_m']:13.2e} {r['tracking_rad']:12.2e} "
-                     f"{r['final_tracking_m']:10.2e} {r['real_time_factor']:5.0f}")
+        lines.append(
+            f"{r['robot']:10s} {r['trajectory']:10s} {r['samples']:7d} {r['kinematic_m']:14.2e} "
+            f"{r['kinematic_rad']:11.2e} {r['tracking_m']:13.2e} {r['tracking_rad']:12.2e} "
+            f"{r['final_tracking_m']:10.2e} {r['real_time_factor']:5.0f}"
+        )
     worst = max(r["kinematic_m"] for r in rows)
     verdict = "met" if worst <= KINEMATIC_GOAL else "NOT met"
-    lines.append(f"kinematic goal <= {KINEMATIC_GOAL:g} m: {verdict} (worst {worst:.2e} m over every frame). "
-                 "Tracking = PyBullet POSITION_CONTROL vs FK of the commanded q, end effector, "
-                 "worst over the run; final = at the last sample; RTF = real-time factor.")
+    lines.append(
+        f"kinematic goal <= {KINEMATIC_GOAL:g} m: {verdict} (worst {worst:.2e} m over every frame). "
+        "Tracking = PyBullet POSITION_CONTROL vs FK of the commanded q, end effector, "
+        "worst over the run; final = at the last sample; RTF = real-time factor."
+    )
     if any("csv" in r for r in rows):
         lines.append("CSV: " + ", ".join(r["csv"] for r in rows))
     return "\n".join(lines)
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(prog="python -m dhlab.examples.seed_experiment",
-                                     description=__doc__.split("\n\n")[0])
+    parser = argparse.ArgumentParser(
+        prog="python -m dhlab.examples.seed_experiment", description=__doc__.split("\n\n")[0]
+    )
     parser.add_argument("--out", default="seed_experiment_out", help="directory for the CSV files")
     args = parser.parse_args(argv)
     rows = run(args.out)

@@ -15,5 +15,17 @@ from ._notebook import NotebookError
 from ._sandbox import bwrap_available
 from .exercises import EXERCISES, get_exercise
 
-__all__ = ["check", "grade_notebook", "grade_path", "graded_seed", "GradeReport", "NotebookError", "Limits",
-           "EXERCISES", "get_exercise", "Exercise", "Task", "bwrap_available"]
+__all__ = [
+    "check",
+    "grade_notebook",
+    "grade_path",
+    "graded_seed",
+    "GradeReport",
+    "NotebookError",
+    "Limits",
+    "EXERCISES",
+    "get_exercise",
+    "Exercise",
+    "Task",
+    "bwrap_available",
+]

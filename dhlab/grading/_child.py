@@ -198,8 +198,13 @@ def call_cases(functions: dict, tasks: list, case_timeout: float, emit, task_tim
         name = job["function"]
         fn = functions.get(name)
         if fn is None:
-            emit({"task": name, "missing": f"there is no function named `{name}`: run its cell, "
-                                           "and keep the name and the arguments of the stub"})
+            emit(
+                {
+                    "task": name,
+                    "missing": f"there is no function named `{name}`: run its cell, "
+                    "and keep the name and the arguments of the stub",
+                }
+            )
             continue
         if not callable(fn):
             emit({"task": name, "missing": f"`{name}` is a {type(fn).__name__}, not a function"})
@@ -218,8 +223,11 @@ def call_cases(functions: dict, tasks: list, case_timeout: float, emit, task_tim
                 if flags:
                     rec["low_precision"] = flags["low_precision"]
                 if len(json.dumps(rec)) > VALUE_LIMIT:
-                    rec = {"task": name, "i": i, "value": {"__repr__": "a value too large to grade "
-                                                           f"(more than {VALUE_LIMIT} characters)"}}
+                    rec = {
+                        "task": name,
+                        "i": i,
+                        "value": {"__repr__": f"a value too large to grade (more than {VALUE_LIMIT} characters)"},
+                    }
             except _Timeout:
                 rec = {"task": name, "i": i, "timeout": case_timeout}
             except BaseException as exc:  # noqa: BLE001 - any student error is feedback
@@ -304,8 +312,19 @@ class _NoIPython:
         return lambda *args, **kwargs: None
 
 
-AUDITED = ("os.kill", "os.killpg", "signal.pthread_kill", "subprocess.Popen", "os.system", "os.exec",
-           "os.posix_spawn", "os.fork", "os.forkpty", "ctypes.dlopen", "ctypes.dlsym")
+AUDITED = (
+    "os.kill",
+    "os.killpg",
+    "signal.pthread_kill",
+    "subprocess.Popen",
+    "os.system",
+    "os.exec",
+    "os.posix_spawn",
+    "os.fork",
+    "os.forkpty",
+    "ctypes.dlopen",
+    "ctypes.dlsym",
+)
 
 
 def _watch(emit) -> None:
@@ -316,6 +335,7 @@ def _watch(emit) -> None:
         if event in AUDITED and event not in seen:
             seen.add(event)
             emit({"event": event})
+
     sys.addaudithook(hook)
 
 

@@ -16,9 +16,24 @@ from typing import Any, Callable
 
 import numpy as np
 
-__all__ = ["Case", "Task", "Exercise", "ROBOT_MODULES", "Wrong", "fmt", "as_array", "compare_array",
-           "compare_scalar", "compare_solution_set", "compare_optional_solution", "unique_solutions",
-           "compare_label", "wrap", "where_off", "joint_names"]
+__all__ = [
+    "Case",
+    "Task",
+    "Exercise",
+    "ROBOT_MODULES",
+    "Wrong",
+    "fmt",
+    "as_array",
+    "compare_array",
+    "compare_scalar",
+    "compare_solution_set",
+    "compare_optional_solution",
+    "unique_solutions",
+    "compare_label",
+    "wrap",
+    "where_off",
+    "joint_names",
+]
 
 
 class Wrong(ValueError):
@@ -159,8 +174,9 @@ def fmt(x, limit=300) -> str:
             if arr.size == 0:
                 text = "[] (nothing)"
             else:
-                text = np.array2string(arr, precision=4, suppress_small=True, separator=", ",
-                                       max_line_width=10_000, floatmode="maxprec")
+                text = np.array2string(
+                    arr, precision=4, suppress_small=True, separator=", ", max_line_width=10_000, floatmode="maxprec"
+                )
         except (TypeError, ValueError):
             if isinstance(x, (list, tuple)):
                 text = "[" + ", ".join(fmt(v, limit) for v in x) + "]"
@@ -198,8 +214,9 @@ def as_array(got, shape, what="the result") -> np.ndarray:
         arr = arr.reshape(shape)  # a column or row vector (a sympy Matrix) is a vector
     if arr.shape != tuple(shape):
         if arr.size == math.prod(shape):
-            raise Wrong(f"expected shape {tuple(shape)}, got shape {arr.shape} (the right number "
-                        "of values: reshape it)")
+            raise Wrong(
+                f"expected shape {tuple(shape)}, got shape {arr.shape} (the right number of values: reshape it)"
+            )
         raise Wrong(f"expected shape {tuple(shape)}, got {_describe(got)}")
     if not np.all(np.isfinite(arr)):
         raise Wrong("the result contains NaN or inf")
@@ -230,7 +247,11 @@ def where_off(got, expected, tol, names=None, unit="") -> str:
 def _transform_parts(arr, exp, tol) -> str:
     """For 4x4 transforms: is it the rotation, the translation or the last row that is off."""
     parts = []
-    for what, sl in (("the rotation R", np.s_[:3, :3]), ("the translation p", np.s_[:3, 3]), ("the last row", np.s_[3])):
+    for what, sl in (
+        ("the rotation R", np.s_[:3, :3]),
+        ("the translation p", np.s_[:3, 3]),
+        ("the last row", np.s_[3]),
+    ):
         err = float(np.max(np.abs(arr[sl] - exp[sl])))
         parts.append(f"{what} matches" if err <= tol else f"{what} is off by {err:.3g}")
     return ", ".join(parts)
@@ -238,6 +259,7 @@ def _transform_parts(arr, exp, tol) -> str:
 
 def compare_array(shape, tol=1e-9):
     """Comparison of an array of fixed shape: accepted when every entry is within ``tol`` (absolute)."""
+
     def compare(got, case):
         arr = as_array(got, shape)
         exp = np.asarray(case.expected, dtype=float)
@@ -246,11 +268,13 @@ def compare_array(shape, tol=1e-9):
             return None
         detail = _transform_parts(arr, exp, tol) if tuple(shape) == (4, 4) else where_off(arr, exp, tol)
         return f"{detail} (accepted: every entry within {tol:g})"
+
     return compare
 
 
 def compare_scalar(tol=1e-9):
     """One number, accepted within ``tol`` (absolute)."""
+
     def compare(got, case):
         if isinstance(got, (list, tuple, np.ndarray)) and np.size(got) == 1:
             got = np.asarray(got, dtype=float).ravel()[0]
@@ -260,6 +284,7 @@ def compare_scalar(tol=1e-9):
         if not err <= tol:
             return f"off by {err:.3g} (accepted: within {tol:g})"
         return None
+
     return compare
 
 
@@ -298,11 +323,11 @@ def as_solutions(got, n) -> list:
     if arr.ndim == 3 and len(arr) and arr[0].size == n and max(arr.shape[1:]) == n:
         arr = arr.reshape(len(arr), n)  # a list of column or row vectors (sympy matrices)
     if arr.ndim == 1 and arr.size == n:
-        raise Wrong(f"expected a list of solutions, got one joint vector: wrap it as [q], "
-                    "since the task asks for every solution")
+        raise Wrong(
+            "expected a list of solutions, got one joint vector: wrap it as [q], since the task asks for every solution"
+        )
     if arr.ndim != 2 or arr.shape[1] != n:
-        raise Wrong(f"expected a list of joint vectors of {n} numbers each, got {_describe(got)} "
-                    f"(shape {arr.shape})")
+        raise Wrong(f"expected a list of joint vectors of {n} numbers each, got {_describe(got)} (shape {arr.shape})")
     if not np.all(np.isfinite(arr)):
         raise Wrong("a solution contains NaN or inf: leave a solution out when it does not exist")
     return list(arr)
@@ -349,8 +374,10 @@ def compare_solution_set(revolute, tol=1e-6, name=None, residual=None, family=No
             if bad:
                 return f"{len(bad)} returned vector(s) are not solutions, e.g. q = {fmt(bad[0][0])}: {bad[0][1]}"
             if len(G) < len(E):
-                return (f"{len(E)} distinct solutions expected here (one per branch), {len(G)} came back, e.g. "
-                        f"q = {label(E[0])} is missing (any member of its family is accepted)")
+                return (
+                    f"{len(E)} distinct solutions expected here (one per branch), {len(G)} came back, e.g. "
+                    f"q = {label(E[0])} is missing (any member of its family is accepted)"
+                )
             return None
         missing = [e for e in E if all(_distance(e, g, revolute) > tol for g in G)]
         extra = [g for g in G if all(_distance(g, e, revolute) > tol for e in E)]
@@ -362,14 +389,14 @@ def compare_solution_set(revolute, tol=1e-6, name=None, residual=None, family=No
             near = _closest(extra, missing[0], revolute)
             if near is not None:
                 d = np.abs(np.where(revolute, wrap(near - missing[0]), near - missing[0]))
-                text += (f"; your closest, q = {fmt(near)}: "
-                         + where_off(d, np.zeros(n), tol, names, unit=""))
+                text += f"; your closest, q = {fmt(near)}: " + where_off(d, np.zeros(n), tol, names, unit="")
             parts.append(text)
         if extra:
             text = f"{len(extra)} returned vector(s) are not solutions, e.g. q = {fmt(extra[0])}"
             why = residual(extra[0], case) if residual is not None else None
             parts.append(text + (f": {why}" if why else ""))
         return "; ".join(parts) + f" (accepted: each joint within {tol:g}, angles modulo 2 pi)"
+
     return compare
 
 
@@ -389,13 +416,17 @@ def compare_optional_solution(revolute, tol=1e-6):
             return None
         diff = q - np.asarray(case.expected, dtype=float)
         d = np.abs(np.where(revolute, wrap(diff), diff))
-        return where_off(d, np.zeros_like(d), tol, names, unit="rad" if revolute.all() else "") + \
-            " (angles compared modulo 2 pi)"
+        return (
+            where_off(d, np.zeros_like(d), tol, names, unit="rad" if revolute.all() else "")
+            + " (angles compared modulo 2 pi)"
+        )
+
     return compare
 
 
 def compare_label(choices):
     """Comparison of a string label (or a tuple of labels), with the allowed choices listed."""
+
     def compare(got, case):
         exp = case.expected
         if isinstance(exp, tuple):
@@ -407,4 +438,5 @@ def compare_label(choices):
         if got != exp:
             return f"the right answer is {exp!r}; the choices are {choices}"
         return None
+
     return compare

@@ -20,7 +20,7 @@ from concurrent.futures import ThreadPoolExecutor, as_completed
 from pathlib import Path
 
 from . import _sandbox
-from ._child import call_cases, decode, encode, plain
+from ._child import call_cases, decode, encode
 from ._exercise import Wrong, fmt
 from ._notebook import NotebookError, exercise_ids, graded_cells, read_notebook, student_of
 from ._sandbox import Limits
@@ -33,10 +33,14 @@ log = logging.getLogger(__name__)
 
 SEED_VARIABLE = "DHLAB_GRADING_SEED"
 SHOWN_FAILURES = 3
-NOT_WRITTEN = ("`{f}` is not written yet: replace `raise NotImplementedError` under `# YOUR CODE HERE` "
-               "with your code, run the cell, then run the check again")
-NOT_ISOLATED = ("not isolated: bubblewrap (bwrap) is not available, so this notebook ran as a plain "
-                "subprocess that could read or change the grader's files")
+NOT_WRITTEN = (
+    "`{f}` is not written yet: replace `raise NotImplementedError` under `# YOUR CODE HERE` "
+    "with your code, run the cell, then run the check again"
+)
+NOT_ISOLATED = (
+    "not isolated: bubblewrap (bwrap) is not available, so this notebook ran as a plain "
+    "subprocess that could read or change the grader's files"
+)
 
 
 class GradeReport:
@@ -46,8 +50,9 @@ class GradeReport:
     :meth:`to_dict` is what ``dhlab grade --json`` prints.
     """
 
-    def __init__(self, notebook, exercise, title, tasks, problems, output_chars=0, student=None,
-                 isolated=None, seed=None):
+    def __init__(
+        self, notebook, exercise, title, tasks, problems, output_chars=0, student=None, isolated=None, seed=None
+    ):
         self.notebook, self.exercise, self.title = notebook, exercise, title
         self.tasks, self.problems, self.output_chars = tasks, problems, output_chars
         self.student, self.isolated, self.seed = student, isolated, seed
@@ -57,17 +62,28 @@ class GradeReport:
         self.max_score = float(sum(t["points"] for t in tasks)) if tasks else (ex.max_score if ex else 0.0)
 
     def to_dict(self) -> dict:
-        return {"notebook": self.notebook, "student": self.student, "exercise": self.exercise, "title": self.title,
-                "score": self.score, "max_score": self.max_score, "isolated": self.isolated, "tasks": self.tasks,
-                "problems": self.problems}
+        return {
+            "notebook": self.notebook,
+            "student": self.student,
+            "exercise": self.exercise,
+            "title": self.title,
+            "score": self.score,
+            "max_score": self.max_score,
+            "isolated": self.isolated,
+            "tasks": self.tasks,
+            "problems": self.problems,
+        }
 
     def table(self) -> str:
         """The score table: one row per task and the total."""
         w = max([len(t["task"]) for t in self.tasks] + [5])
         rows = [f"  {'task':<{w}}  {'score':<11}  cases passed"]
         for t in self.tasks:
-            rows.append(f"  {t['task']:<{w}}  " + f"{t['score']:g} / {t['points']:g}".ljust(11)
-                        + f"  {t['passed']} of {t['cases']}")
+            rows.append(
+                f"  {t['task']:<{w}}  "
+                + f"{t['score']:g} / {t['points']:g}".ljust(11)
+                + f"  {t['passed']} of {t['cases']}"
+            )
         rows.append(f"  {'total':<{w}}  {self.score:g} / {self.max_score:g}")
         return "\n".join(rows)
 
@@ -100,18 +116,22 @@ def _explain_error(text: str, ex) -> str:
     """A missing dhlab module in the sandbox is the exercise's rule, not a bug: say so."""
     m = _NO_MODULE.search(text)
     if m:
-        return (f"{text}: {m.group(1)} is not available while {ex.id} is graded (the exercise asks you to "
-                "write this part yourself)")
+        return (
+            f"{text}: {m.group(1)} is not available while {ex.id} is graded (the exercise asks you to "
+            "write this part yourself)"
+        )
     if "has no attribute" in text and any(h.rpartition(".")[2] in text for h in ex.hidden_functions):
         return f"{text}: that function is not available while {ex.id} is graded: write it yourself"
     return text
 
 
 def _failure(i, n, case, got_text, problem, hint):
-    lines = [f"case {i + 1} of {n}" + (f" ({case.label})" if case.label else "") + f": {case.show or fmt(case.args)}",
-             f"  expected: {case.show_expected or fmt(case.expected)}",
-             f"  got:      {got_text}",
-             f"  problem:  {problem}"]
+    lines = [
+        f"case {i + 1} of {n}" + (f" ({case.label})" if case.label else "") + f": {case.show or fmt(case.args)}",
+        f"  expected: {case.show_expected or fmt(case.expected)}",
+        f"  got:      {got_text}",
+        f"  problem:  {problem}",
+    ]
     if hint:
         lines.append(f"  hint:     {hint}")
     return lines
@@ -129,8 +149,15 @@ def _is_empty(expected) -> bool:
 
 def _score_task(ex, task, cases, records, stop_note):
     """Score one task from its records (the first record of each case counts); the task's result dict."""
-    result = {"task": task.function, "summary": task.summary, "points": float(task.points),
-              "score": 0.0, "passed": 0, "cases": len(cases), "feedback": []}
+    result = {
+        "task": task.function,
+        "summary": task.summary,
+        "points": float(task.points),
+        "score": 0.0,
+        "passed": 0,
+        "cases": len(cases),
+        "feedback": [],
+    }
     missing = next((r for r in records if "missing" in r), None)
     if missing:
         result["feedback"].append(str(missing["missing"])[:300])
@@ -141,8 +168,10 @@ def _score_task(ex, task, cases, records, stop_note):
             doubled += r["i"] in by_i
             by_i.setdefault(r["i"], r)
     if doubled:  # the sandbox answers each case once: more is the notebook writing to the grader's channel
-        result["feedback"].append(f"{doubled} extra answer(s) arrived for this task's cases: the notebook's code wrote "
-                                  "to the grader's result channel, so the task gets no points")
+        result["feedback"].append(
+            f"{doubled} extra answer(s) arrived for this task's cases: the notebook's code wrote "
+            "to the grader's result channel, so the task gets no points"
+        )
         return result
     if by_i and all(r.get("type") == "NotImplementedError" for r in by_i.values()):
         result["feedback"].append(NOT_WRITTEN.format(f=task.function))
@@ -157,14 +186,32 @@ def _score_task(ex, task, cases, records, stop_note):
             skipped += 1
             continue
         if "timeout" in rec:
-            failures.append((case.label, [f"case {i + 1} of {len(cases)}: {case.show or fmt(case.args)}",
-                                          f"  did not finish within {rec['timeout']:g} s: an endless loop, "
-                                          "or far too slow? (this case fails; the others still ran)"]))
+            failures.append(
+                (
+                    case.label,
+                    [
+                        f"case {i + 1} of {len(cases)}: {case.show or fmt(case.args)}",
+                        f"  did not finish within {rec['timeout']:g} s: an endless loop, "
+                        "or far too slow? (this case fails; the others still ran)",
+                    ],
+                )
+            )
             continue
         if "error" in rec:
             where = f" ({rec['where']})" if rec.get("where") else ""
-            failures.append((case.label, _failure(i, len(cases), case, "an error",
-                                                  _explain_error(str(rec["error"]), ex) + where, case.hint or task.hint)))
+            failures.append(
+                (
+                    case.label,
+                    _failure(
+                        i,
+                        len(cases),
+                        case,
+                        "an error",
+                        _explain_error(str(rec["error"]), ex) + where,
+                        case.hint or task.hint,
+                    ),
+                )
+            )
             continue
         got = decode(rec.get("value"))
         try:
@@ -179,13 +226,20 @@ def _score_task(ex, task, cases, records, stop_note):
         else:
             if rec.get("low_precision"):
                 low_precision_cost += 1
-                problem += (f"; your values are {rec['low_precision']} (about 7 significant digits), which is not "
-                            "accurate enough: use float64")
+                problem += (
+                    f"; your values are {rec['low_precision']} (about 7 significant digits), which is not "
+                    "accurate enough: use float64"
+                )
             failures.append((case.label, _failure(i, len(cases), case, fmt(got), problem, case.hint or task.hint)))
-    if result["passed"] and passed_empty == result["passed"] < sum(not _is_empty(c.expected) for c in cases) + passed_empty:
+    if (
+        result["passed"]
+        and passed_empty == result["passed"] < sum(not _is_empty(c.expected) for c in cases) + passed_empty
+    ):
         # "no solution" answers alone are what `return []` (or a table of the practice cases) gets
-        result["feedback"].append(f"only the {passed_empty} case(s) whose answer is 'no solution' came back right; they "
-                                  "count once the function also solves a reachable case")
+        result["feedback"].append(
+            f"only the {passed_empty} case(s) whose answer is 'no solution' came back right; they "
+            "count once the function also solves a reachable case"
+        )
         result["passed"] = 0
     result["score"] = round(task.points * result["passed"] / max(len(cases), 1), 2)
     shown, labels_shown = [], set()
@@ -193,18 +247,22 @@ def _score_task(ex, task, cases, records, stop_note):
         if label not in labels_shown and len(shown) < SHOWN_FAILURES:
             labels_shown.add(label)
             shown.append(lines)
-    for label, lines in failures:
+    for _label, lines in failures:
         if len(shown) >= SHOWN_FAILURES:
             break
         if lines not in shown:
             shown.append(lines)
     fb = result["feedback"]
     if failures or not_run or skipped:
-        fb.append(f"passed {result['passed']} of {len(cases)} cases"
-                  + (f"; {len(failures) - len(shown)} more failing case(s) not shown" if len(failures) > len(shown) else ""))
+        fb.append(
+            f"passed {result['passed']} of {len(cases)} cases"
+            + (f"; {len(failures) - len(shown)} more failing case(s) not shown" if len(failures) > len(shown) else "")
+        )
         if low_precision_cost:
-            fb.append(f"float32 is not accurate enough: {low_precision_cost} case(s) failed with float32 values; "
-                      "use float64 (numpy's default)")
+            fb.append(
+                f"float32 is not accurate enough: {low_precision_cost} case(s) failed with float32 values; "
+                "use float64 (numpy's default)"
+            )
         for lines in shown:
             fb += lines
     if skipped:
@@ -220,21 +278,29 @@ def _report(ex, path, records, problem, cases, student=None, isolated=None, seed
     for r in records:
         if "cell" in r and isinstance(r.get("cell"), int):
             if "timeout" in r:
-                problems.append(f"cell {r['cell']} did not finish within {r['timeout']:g} s (an endless loop?); "
-                                "the cells after it were not run")
+                problems.append(
+                    f"cell {r['cell']} did not finish within {r['timeout']:g} s (an endless loop?); "
+                    "the cells after it were not run"
+                )
             elif "error" in r:
                 where = f" ({r['where']})" if r.get("where") else ""
-                problems.append(f"cell {r['cell']} raised {_explain_error(str(r['error']), ex)}{where}; "
-                                "the rest of the notebook still ran")
+                problems.append(
+                    f"cell {r['cell']} raised {_explain_error(str(r['error']), ex)}{where}; "
+                    "the rest of the notebook still ran"
+                )
     done = next((r for r in records if r.get("done") is True), None)
     chars = int(done.get("output_chars", 0)) if done and isinstance(done.get("output_chars"), int) else 0
     if chars > 10_000:
-        problems.append(f"the notebook printed {chars:,} characters; the grader kept the first 10,000 "
-                        "and ignored the rest (printing is not needed for grading)")
+        problems.append(
+            f"the notebook printed {chars:,} characters; the grader kept the first 10,000 "
+            "and ignored the rest (printing is not needed for grading)"
+        )
     if problem:
         problems.append(problem)
-    tasks = [_score_task(ex, t, cases[t.function], [r for r in records if r.get("task") == t.function], problem)
-             for t in ex.tasks]
+    tasks = [
+        _score_task(ex, t, cases[t.function], [r for r in records if r.get("task") == t.function], problem)
+        for t in ex.tasks
+    ]
     if isolated is False:
         problems.append(NOT_ISOLATED)
     return GradeReport(str(path) if path else None, ex.id, ex.title, tasks, problems, chars, student, isolated, seed)
@@ -277,19 +343,31 @@ def check(exercise: str, namespace: dict, case_timeout: float = 5.0):
     call_cases(namespace, _jobs(ex, cases), case_timeout, records.append)
     report = _report(ex, None, records, None, cases)
     allowed = ", ".join(f"dhlab.{m}" for m in ex.dhlab_modules if m != "robots") or "none of dhlab"
-    report.notes.append(f"these are the practice cases, run in this kernel; the grader runs your saved notebook on "
-                        f"hidden cases in a sandbox that has only {allowed}")
+    report.notes.append(
+        f"these are the practice cases, run in this kernel; the grader runs your saved notebook on "
+        f"hidden cases in a sandbox that has only {allowed}"
+    )
     return report
 
 
 def _unreadable(path, student, problem, exercise=None, isolated=None):
     ex = EXERCISES.get(exercise) if exercise else None
-    return GradeReport(str(path), exercise, ex.title if ex else "(not graded)", [], [problem], student=student,
-                       isolated=isolated)
+    return GradeReport(
+        str(path), exercise, ex.title if ex else "(not graded)", [], [problem], student=student, isolated=isolated
+    )
 
 
-def grade_notebook(path, seed=None, sandbox=True, limits: Limits | None = None, root=None, case_timeout=None,
-                   notebook_timeout=None, total_timeout=None, exercise=None) -> GradeReport:
+def grade_notebook(
+    path,
+    seed=None,
+    sandbox=True,
+    limits: Limits | None = None,
+    root=None,
+    case_timeout=None,
+    notebook_timeout=None,
+    total_timeout=None,
+    exercise=None,
+) -> GradeReport:
     """Grade one saved exercise notebook in its own sandbox.
 
     A file that cannot be graded (not a notebook, unreadable, no exercise, its name and its
@@ -299,8 +377,15 @@ def grade_notebook(path, seed=None, sandbox=True, limits: Limits | None = None, 
     """
     path = Path(path)
     limits = limits or Limits()
-    overrides = {k: v for k, v in (("case_timeout", case_timeout), ("notebook_timeout", notebook_timeout),
-                                   ("total_timeout", total_timeout)) if v is not None}
+    overrides = {
+        k: v
+        for k, v in (
+            ("case_timeout", case_timeout),
+            ("notebook_timeout", notebook_timeout),
+            ("total_timeout", total_timeout),
+        )
+        if v is not None
+    }
     if overrides:
         limits = Limits(**{**limits.__dict__, **overrides})
     seed = graded_seed(seed)
@@ -313,17 +398,29 @@ def grade_notebook(path, seed=None, sandbox=True, limits: Limits | None = None, 
     student = student_of(path, nb, root)
     meta, named = exercise_ids(nb, path)
     if meta and named and meta != named:
-        return _unreadable(path, student, f"the file name says {named} but the notebook is {meta} (its metadata "
-                           f"dhlab_exercise): not graded; hand in the {named} notebook, or rename the file", named)
+        return _unreadable(
+            path,
+            student,
+            f"the file name says {named} but the notebook is {meta} (its metadata "
+            f"dhlab_exercise): not graded; hand in the {named} notebook, or rename the file",
+            named,
+        )
     ex_id = meta or named
     if exercise is not None:
         if ex_id is not None and ex_id != exercise:
-            return _unreadable(path, student, f"this notebook is {ex_id}, not {exercise}: not graded; hand in the "
-                               f"{exercise} notebook", exercise)
+            return _unreadable(
+                path,
+                student,
+                f"this notebook is {ex_id}, not {exercise}: not graded; hand in the {exercise} notebook",
+                exercise,
+            )
         ex_id = exercise
     if ex_id is None:
-        return _unreadable(path, student, f"{path}: not a dhlab exercise (no `dhlab_exercise` in the notebook "
-                           "metadata and no exNN in the file name)")
+        return _unreadable(
+            path,
+            student,
+            f"{path}: not a dhlab exercise (no `dhlab_exercise` in the notebook metadata and no exNN in the file name)",
+        )
     if ex_id not in EXERCISES:
         return _unreadable(path, student, f"unknown exercise {ex_id!r}: the exercises are {', '.join(EXERCISES)}")
     ex = EXERCISES[ex_id]
@@ -381,6 +478,7 @@ def grade_path(path, jobs=None, seed=None, sandbox=True, progress=None, **limits
 
 def progress_bar(stream=sys.stderr):
     """A ``progress(done, total)`` that draws a one-line bar on ``stream``."""
+
     def show(done, total):
         width = 30
         filled = int(width * done / max(total, 1))
@@ -388,4 +486,5 @@ def progress_bar(stream=sys.stderr):
         if done == total:
             stream.write("\n")
         stream.flush()
+
     return show

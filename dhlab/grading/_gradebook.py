@@ -17,8 +17,7 @@ import json
 import re
 from pathlib import Path
 
-__all__ = ["by_student", "write_csv", "write_long_csv", "write_feedback_dir", "gradescope_results",
-           "write_gradescope"]
+__all__ = ["by_student", "write_csv", "write_long_csv", "write_feedback_dir", "gradescope_results", "write_gradescope"]
 
 
 def _student(r) -> str:
@@ -58,9 +57,16 @@ def write_csv(reports, path) -> Path:
                 maxes[key] = r.max_score
                 problems += [f"{Path(r.notebook).name}: {p}" for p in r.problems]
             total = sum(v for k, v in best.items() if k)
-            w.writerow([student, *[best.get(e, "") for e in exs], round(total, 2),
-                        sum(maxes.get(e, 0.0) for e in exs), all(r.isolated is not False for r in rs),
-                        " | ".join(problems)])
+            w.writerow(
+                [
+                    student,
+                    *[best.get(e, "") for e in exs],
+                    round(total, 2),
+                    sum(maxes.get(e, 0.0) for e in exs),
+                    all(r.isolated is not False for r in rs),
+                    " | ".join(problems),
+                ]
+            )
     return path
 
 
@@ -69,16 +75,30 @@ def write_long_csv(reports, path) -> Path:
     path = Path(path)
     with path.open("w", newline="", encoding="utf-8") as f:
         w = csv.writer(f)
-        w.writerow(["student", "exercise", "notebook", "task", "score", "points", "passed", "cases", "isolated",
-                    "problems"])
+        w.writerow(
+            ["student", "exercise", "notebook", "task", "score", "points", "passed", "cases", "isolated", "problems"]
+        )
         for r in reports:
             problems = " | ".join(r.problems)
             if not r.tasks:
-                w.writerow([_student(r), r.exercise or "", r.notebook, "", 0.0, r.max_score, "", "", r.isolated,
-                            problems])
+                w.writerow(
+                    [_student(r), r.exercise or "", r.notebook, "", 0.0, r.max_score, "", "", r.isolated, problems]
+                )
             for t in r.tasks:
-                w.writerow([_student(r), r.exercise, r.notebook, t["task"], t["score"], t["points"], t["passed"],
-                            t["cases"], r.isolated, problems])
+                w.writerow(
+                    [
+                        _student(r),
+                        r.exercise,
+                        r.notebook,
+                        t["task"],
+                        t["score"],
+                        t["points"],
+                        t["passed"],
+                        t["cases"],
+                        r.isolated,
+                        problems,
+                    ]
+                )
     return path
 
 
@@ -94,15 +114,21 @@ def write_feedback_dir(reports, folder) -> list:
     for student, rs in by_student(reports).items():
         lines = [f"# Feedback for {student}", ""]
         for r in sorted(rs, key=lambda r: r.exercise or ""):
-            lines += [f"## {r.exercise or '?'} {r.title}: {r.score:g} / {r.max_score:g}", "",
-                      f"Notebook: `{Path(r.notebook).name}`", ""]
+            lines += [
+                f"## {r.exercise or '?'} {r.title}: {r.score:g} / {r.max_score:g}",
+                "",
+                f"Notebook: `{Path(r.notebook).name}`",
+                "",
+            ]
             lines += [f"- **Problem:** {p}" for p in r.problems]
             if r.problems:
                 lines.append("")
             if r.tasks:
                 lines += ["| task | score | cases passed |", "|---|---|---|"]
-                lines += [f"| `{t['task']}` | {t['score']:g} / {t['points']:g} | {t['passed']} of {t['cases']} |"
-                          for t in r.tasks]
+                lines += [
+                    f"| `{t['task']}` | {t['score']:g} / {t['points']:g} | {t['passed']} of {t['cases']} |"
+                    for t in r.tasks
+                ]
                 lines.append("")
             for t in r.tasks:
                 if t["feedback"]:
@@ -119,15 +145,35 @@ def gradescope_results(reports) -> dict:
     for r in reports:
         prefix = f"{r.exercise or '?'} " if len(reports) > 1 else ""
         if not r.tasks:
-            tests.append({"name": f"{prefix}{Path(r.notebook).name}", "score": 0.0, "max_score": r.max_score,
-                          "output": "\n".join(r.problems), "visibility": "visible", "status": "failed"})
+            tests.append(
+                {
+                    "name": f"{prefix}{Path(r.notebook).name}",
+                    "score": 0.0,
+                    "max_score": r.max_score,
+                    "output": "\n".join(r.problems),
+                    "visibility": "visible",
+                    "status": "failed",
+                }
+            )
         for t in r.tasks:
-            tests.append({"name": f"{prefix}{t['task']}: {t['summary']}", "score": t["score"],
-                          "max_score": t["points"], "output": "\n".join(t["feedback"]) or "all cases pass",
-                          "visibility": "visible", "status": "passed" if t["score"] == t["points"] else "failed"})
+            tests.append(
+                {
+                    "name": f"{prefix}{t['task']}: {t['summary']}",
+                    "score": t["score"],
+                    "max_score": t["points"],
+                    "output": "\n".join(t["feedback"]) or "all cases pass",
+                    "visibility": "visible",
+                    "status": "passed" if t["score"] == t["points"] else "failed",
+                }
+            )
     output = "\n".join(f"{Path(r.notebook).name}: {p}" for r in reports for p in r.problems)
-    return {"score": round(sum(r.score for r in reports), 2), "output": output or "graded", "visibility": "visible",
-            "stdout_visibility": "hidden", "tests": tests}
+    return {
+        "score": round(sum(r.score for r in reports), 2),
+        "output": output or "graded",
+        "visibility": "visible",
+        "stdout_visibility": "hidden",
+        "tests": tests,
+    }
 
 
 def write_gradescope(reports, path) -> Path:

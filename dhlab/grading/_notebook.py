@@ -19,8 +19,16 @@ import json
 import re
 from pathlib import Path
 
-__all__ = ["NotebookError", "read_notebook", "exercise_ids", "exercise_id", "graded_cells", "student_of",
-           "python_source", "without_check_calls"]
+__all__ = [
+    "NotebookError",
+    "read_notebook",
+    "exercise_ids",
+    "exercise_id",
+    "graded_cells",
+    "student_of",
+    "python_source",
+    "without_check_calls",
+]
 
 SKIP_TAGS = {"demo"}
 _EX = re.compile(r"(?:^|[^a-z0-9])(ex\d\d)(?:[^0-9]|$)", re.IGNORECASE)
@@ -35,8 +43,10 @@ def read_notebook(path) -> dict:
     if not path.exists():
         raise FileNotFoundError(f"{path}: no such file or folder")
     if path.suffix != ".ipynb":
-        raise NotebookError(f"{path}: not a notebook (expected a .ipynb file saved from Jupyter, got "
-                            f"{path.suffix or 'a file without extension'})")
+        raise NotebookError(
+            f"{path}: not a notebook (expected a .ipynb file saved from Jupyter, got "
+            f"{path.suffix or 'a file without extension'})"
+        )
     try:
         nb = json.loads(path.read_text(encoding="utf-8"))
     except (UnicodeDecodeError, json.JSONDecodeError) as exc:
@@ -124,8 +134,8 @@ def without_check_calls(source: str) -> str:
     lines = source.splitlines(keepends=True)
     for node in sorted(calls, key=lambda n: (n.lineno, n.col_offset), reverse=True):
         a, b = node.lineno - 1, node.end_lineno - 1
-        head, tail = lines[a][: _col(lines[a], node.col_offset)], lines[b][_col(lines[b], node.end_col_offset):]
-        lines[a: b + 1] = [head + "None" + tail] + ["\n"] * (b - a)
+        head, tail = lines[a][: _col(lines[a], node.col_offset)], lines[b][_col(lines[b], node.end_col_offset) :]
+        lines[a : b + 1] = [head + "None" + tail] + ["\n"] * (b - a)
     return "".join(lines)
 
 

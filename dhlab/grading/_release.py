@@ -60,12 +60,19 @@ def strip_solution(source: str) -> str:
     tree = ast.parse(source)
     for node in reversed([n for n in tree.body if isinstance(n, (ast.FunctionDef, ast.AsyncFunctionDef))]):
         body = node.body
-        keep = body[0] if (isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant)
-                           and isinstance(body[0].value.value, str)) else None
+        keep = (
+            body[0]
+            if (
+                isinstance(body[0], ast.Expr)
+                and isinstance(body[0].value, ast.Constant)
+                and isinstance(body[0].value.value, str)
+            )
+            else None
+        )
         first = body[1] if keep is not None and len(body) > 1 else (None if keep is not None else body[0])
         indent = " " * (first.col_offset if first is not None else keep.col_offset)
-        start = (keep.end_lineno if keep is not None else node.body[0].lineno - 1)
-        lines[start: node.end_lineno] = [indent + s for s in STUB]
+        start = keep.end_lineno if keep is not None else node.body[0].lineno - 1
+        lines[start : node.end_lineno] = [indent + s for s in STUB]
     return "\n".join(lines)
 
 
@@ -143,8 +150,11 @@ def _wheel(dest: Path) -> Path:
         elif (root / name).exists():
             src.mkdir(exist_ok=True)
             shutil.copy(root / name, src / name)
-    proc = subprocess.run([sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps", "-w", str(dest), str(src)],
-                          capture_output=True, text=True)
+    proc = subprocess.run(
+        [sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps", "-w", str(dest), str(src)],
+        capture_output=True,
+        text=True,
+    )
     if proc.returncode:
         raise RuntimeError(f"could not build dhlab's wheel: {proc.stderr.strip()[-500:]}")
     wheels = sorted(dest.glob("dhlab-*.whl"))

@@ -52,8 +52,8 @@ __all__ = ["Limits", "SandboxResult", "bwrap_available", "run", "explain_exit"]
 
 log = logging.getLogger(__name__)
 
-READ_LIMIT = 20_000_000   # bytes read from the sandbox's stdout in all
-LINE_LIMIT = 1_000_000    # a longer line is not a record
+READ_LIMIT = 20_000_000  # bytes read from the sandbox's stdout in all
+LINE_LIMIT = 1_000_000  # a longer line is not a record
 SANDBOX_HOME = "/home/student"
 
 
@@ -61,15 +61,15 @@ SANDBOX_HOME = "/home/student"
 class Limits:
     """The limits of one sandbox run (seconds, MiB, counts)."""
 
-    case_timeout: float = 2.0       # one call of a student function
-    task_timeout: float = 30.0      # all the calls of one task
+    case_timeout: float = 2.0  # one call of a student function
+    task_timeout: float = 30.0  # all the calls of one task
     notebook_timeout: float = 30.0  # running the notebook's cells
-    total_timeout: float = 180.0    # the whole sandbox, wall clock; then it is killed
-    memory_mb: int = 2048           # RLIMIT_AS (and the memory cgroup when there is one)
-    cpu_seconds: int = 120          # RLIMIT_CPU
-    file_mb: int = 20               # RLIMIT_FSIZE, and the size of the tmpfs home and /tmp
-    processes: int = 64             # RLIMIT_NPROC (pids.max of the cgroup)
-    output_limit: int = 10_000      # characters of the student's prints kept (the rest is counted)
+    total_timeout: float = 180.0  # the whole sandbox, wall clock; then it is killed
+    memory_mb: int = 2048  # RLIMIT_AS (and the memory cgroup when there is one)
+    cpu_seconds: int = 120  # RLIMIT_CPU
+    file_mb: int = 20  # RLIMIT_FSIZE, and the size of the tmpfs home and /tmp
+    processes: int = 64  # RLIMIT_NPROC (pids.max of the cgroup)
+    output_limit: int = 10_000  # characters of the student's prints kept (the rest is counted)
 
 
 @dataclass
@@ -93,8 +93,11 @@ def bwrap_available() -> bool:
         return False
     if exe not in _bwrap_ok:
         try:
-            p = subprocess.run([exe, "--unshare-all", "--die-with-parent", "--ro-bind", "/", "/", "true"],
-                               capture_output=True, timeout=20)
+            p = subprocess.run(
+                [exe, "--unshare-all", "--die-with-parent", "--ro-bind", "/", "/", "true"],
+                capture_output=True,
+                timeout=20,
+            )
             _bwrap_ok[exe] = p.returncode == 0
             if p.returncode:
                 log.warning("bwrap cannot create a sandbox here: %s", p.stderr.decode(errors="replace").strip())
@@ -112,8 +115,15 @@ def _system_binds() -> list:
             args += ["--symlink", os.readlink(p), d]
         elif p.is_dir():
             args += ["--ro-bind", d, d]
-    for f in ("/etc/ld.so.cache", "/etc/ld.so.conf", "/etc/ld.so.conf.d", "/etc/localtime", "/etc/fonts",
-              "/etc/alternatives", "/etc/mime.types"):
+    for f in (
+        "/etc/ld.so.cache",
+        "/etc/ld.so.conf",
+        "/etc/ld.so.conf.d",
+        "/etc/localtime",
+        "/etc/fonts",
+        "/etc/alternatives",
+        "/etc/mime.types",
+    ):
         args += ["--ro-bind-try", f, f]
     return args
 
@@ -138,10 +148,31 @@ def _bwrap_command(view: Path, notebook: Path | None, limits: Limits) -> list:
     size = str(limits.file_mb * 2**20)
     # the empty /tmp and home come first: binds made after them show through, so a virtualenv or a
     # clone that lives under /tmp (a CI checkout, say) is still there, read-only, inside the sandbox
-    cmd = [shutil.which("bwrap"), "--unshare-all", "--die-with-parent", "--new-session",
-           "--hostname", "grader", *_system_binds(), "--proc", "/proc", "--dev", "/dev",
-           "--size", size, "--tmpfs", "/tmp", "--size", size, "--tmpfs", SANDBOX_HOME,
-           *_python_binds(), "--ro-bind", str(view / "dhlab"), str(package_dir())]
+    cmd = [
+        shutil.which("bwrap"),
+        "--unshare-all",
+        "--die-with-parent",
+        "--new-session",
+        "--hostname",
+        "grader",
+        *_system_binds(),
+        "--proc",
+        "/proc",
+        "--dev",
+        "/dev",
+        "--size",
+        size,
+        "--tmpfs",
+        "/tmp",
+        "--size",
+        size,
+        "--tmpfs",
+        SANDBOX_HOME,
+        *_python_binds(),
+        "--ro-bind",
+        str(view / "dhlab"),
+        str(package_dir()),
+    ]
     if (view / "robots").is_dir() and robots_dir() is not None:
         cmd += ["--ro-bind", str(view / "robots"), str(robots_dir())]
     cmd += ["--ro-bind", str(view / "_grader"), "/grader"]
@@ -155,9 +186,19 @@ def _bwrap_command(view: Path, notebook: Path | None, limits: Limits) -> list:
 
 
 def _environment(limits: Limits) -> dict:
-    return {"HOME": SANDBOX_HOME, "TMPDIR": "/tmp", "PATH": "/usr/local/bin:/usr/bin:/bin", "LANG": "C.UTF-8",
-            "DHLAB_GRADING": "1", "MPLBACKEND": "Agg", "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1",
-            "MKL_NUM_THREADS": "1", "PYTHONIOENCODING": "utf-8", "PYTHONHASHSEED": "0"}
+    return {
+        "HOME": SANDBOX_HOME,
+        "TMPDIR": "/tmp",
+        "PATH": "/usr/local/bin:/usr/bin:/bin",
+        "LANG": "C.UTF-8",
+        "DHLAB_GRADING": "1",
+        "MPLBACKEND": "Agg",
+        "OPENBLAS_NUM_THREADS": "1",
+        "OMP_NUM_THREADS": "1",
+        "MKL_NUM_THREADS": "1",
+        "PYTHONIOENCODING": "utf-8",
+        "PYTHONHASHSEED": "0",
+    }
 
 
 # ---------------------------------------------------------------------- cgroups (root)
@@ -182,8 +223,10 @@ class _Cgroups:
                 if d.is_dir() and not self.dirs:
                     d.rmdir()
             return
-        wanted = {"pids": ("pids.max", str(limits.processes)),
-                  "memory": ("memory.limit_in_bytes", str(limits.memory_mb * 2**20))}
+        wanted = {
+            "pids": ("pids.max", str(limits.processes)),
+            "memory": ("memory.limit_in_bytes", str(limits.memory_mb * 2**20)),
+        }
         for ctl, (knob, value) in wanted.items():
             d = base / ctl / name
             try:
@@ -258,14 +301,26 @@ def _parse(data: bytes) -> list:
     return records
 
 
-def run(cells, tasks, view: Path, limits: Limits = Limits(), notebook: Path | None = None,
-        sandbox: bool = True) -> SandboxResult:
+def run(
+    cells, tasks, view: Path, limits: Limits = Limits(), notebook: Path | None = None, sandbox: bool = True
+) -> SandboxResult:
     """Run the cells and the task calls in a sandbox; the records and why it stopped, if it did."""
-    job = json.dumps({"cells": cells, "tasks": tasks, "case_timeout": limits.case_timeout,
-                      "task_timeout": limits.task_timeout, "notebook_timeout": limits.notebook_timeout,
-                      "output_limit": limits.output_limit,
-                      "limits": {"memory_mb": limits.memory_mb, "cpu_seconds": limits.cpu_seconds,
-                                 "file_mb": limits.file_mb, "processes": limits.processes}}).encode()
+    job = json.dumps(
+        {
+            "cells": cells,
+            "tasks": tasks,
+            "case_timeout": limits.case_timeout,
+            "task_timeout": limits.task_timeout,
+            "notebook_timeout": limits.notebook_timeout,
+            "output_limit": limits.output_limit,
+            "limits": {
+                "memory_mb": limits.memory_mb,
+                "cpu_seconds": limits.cpu_seconds,
+                "file_mb": limits.file_mb,
+                "processes": limits.processes,
+            },
+        }
+    ).encode()
     isolated = sandbox and bwrap_available()
     groups = _Cgroups(limits) if isolated else None
     with tempfile.TemporaryDirectory(prefix="dhlab-grade-") as tmp:
@@ -283,11 +338,20 @@ def run(cells, tasks, view: Path, limits: Limits = Limits(), notebook: Path | No
             cmd, cwd = [sys.executable, "-s", "-B", str(view / "_grader" / "_child.py")], tmp
         oom_before = machine_oom_kills()
         start = time.monotonic()
-        proc = subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                                cwd=cwd, env=env, start_new_session=True)
+        proc = subprocess.Popen(
+            cmd,
+            stdin=subprocess.PIPE,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            cwd=cwd,
+            env=env,
+            start_new_session=True,
+        )
         out, err = [], []
-        readers = [threading.Thread(target=_reader, args=(proc.stdout, out, READ_LIMIT), daemon=True),
-                   threading.Thread(target=_reader, args=(proc.stderr, err, 20_000), daemon=True)]
+        readers = [
+            threading.Thread(target=_reader, args=(proc.stdout, out, READ_LIMIT), daemon=True),
+            threading.Thread(target=_reader, args=(proc.stderr, err, 20_000), daemon=True),
+        ]
         for t in readers:
             t.start()
         try:
@@ -324,12 +388,22 @@ def run(cells, tasks, view: Path, limits: Limits = Limits(), notebook: Path | No
     records = _parse(b"".join(out))
     res = SandboxResult(records, isolated=isolated)
     if killed:
-        res.problem = (f"grading stopped after {limits.total_timeout:g} s (the notebook's code kept running); "
-                       "the results so far are kept")
+        res.problem = (
+            f"grading stopped after {limits.total_timeout:g} s (the notebook's code kept running); "
+            "the results so far are kept"
+        )
     elif not any(r.get("done") is True for r in records):
         res.problem, res.signal, res.machine_kill = explain_exit(
-            proc.returncode, usage, isolated, records, limits, cg_oom, oom_before, machine_oom_kills(),
-            b"".join(err).decode("utf-8", "replace"))
+            proc.returncode,
+            usage,
+            isolated,
+            records,
+            limits,
+            cg_oom,
+            oom_before,
+            machine_oom_kills(),
+            b"".join(err).decode("utf-8", "replace"),
+        )
     if res.problem:
         log.warning("%s", res.problem)
     return res
@@ -353,25 +427,51 @@ def explain_exit(code, usage, isolated, records, limits, cgroup_oom=0, oom_befor
     cpu = (usage.ru_utime + usage.ru_stime) if usage is not None else 0.0
     tail = " | ".join(stderr.strip().splitlines()[-3:])[:500]
     if sig is None and not records and stderr.lstrip().startswith("bwrap:"):
-        return (f"the sandbox could not start (a problem of the grading machine, not of the notebook): {tail}",
-                None, False)
+        return (
+            f"the sandbox could not start (a problem of the grading machine, not of the notebook): {tail}",
+            None,
+            False,
+        )
     if sig is None:
-        return (f"the grading process ended early (exit code {code}): the notebook's code called exit() or "
-                "os._exit(), or crashed Python" + (f": {tail}" if tail else ""), None, False)
+        return (
+            f"the grading process ended early (exit code {code}): the notebook's code called exit() or "
+            "os._exit(), or crashed Python" + (f": {tail}" if tail else ""),
+            None,
+            False,
+        )
     name = signal.Signals(sig).name if sig in signal.Signals._value2member_map_ else f"signal {sig}"
     if sig == signal.SIGXCPU or (sig == signal.SIGKILL and cpu >= limits.cpu_seconds - 0.5):
-        return (f"the notebook's code used more than {limits.cpu_seconds} s of CPU time (the limit) and was "
-                f"stopped ({name})", sig, False)
+        return (
+            f"the notebook's code used more than {limits.cpu_seconds} s of CPU time (the limit) and was "
+            f"stopped ({name})",
+            sig,
+            False,
+        )
     if sig == signal.SIGKILL and cgroup_oom > 0:
-        return (f"the notebook's code used more than {limits.memory_mb} MiB of memory (the limit) and was "
-                "stopped (signal 9)", sig, False)
+        return (
+            f"the notebook's code used more than {limits.memory_mb} MiB of memory (the limit) and was "
+            "stopped (signal 9)",
+            sig,
+            False,
+        )
     if sig == signal.SIGKILL and oom_before >= 0 and oom_after > oom_before:
-        return ("killed by the machine (out of memory: the kernel's OOM killer ran while this notebook was "
-                "graded), not by your code", sig, True)
+        return (
+            "killed by the machine (out of memory: the kernel's OOM killer ran while this notebook was "
+            "graded), not by your code",
+            sig,
+            True,
+        )
     if own:
         return (f"your code ended with signal {sig} ({name}); it used {', '.join(own)}", sig, False)
     if sig == signal.SIGKILL:
-        return ("killed by the machine (out of memory?): signal 9 came from outside the sandbox, nothing in "
-                "your code sent it", sig, True)
-    return (f"your code ended with signal {sig} ({name}): it crashed Python" + (f": {tail}" if tail else ""),
-            sig, False)
+        return (
+            "killed by the machine (out of memory?): signal 9 came from outside the sandbox, nothing in "
+            "your code sent it",
+            sig,
+            True,
+        )
+    return (
+        f"your code ended with signal {sig} ({name}): it crashed Python" + (f": {tail}" if tail else ""),
+        sig,
+        False,
+    )

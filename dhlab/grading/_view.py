@@ -141,14 +141,16 @@ def _build(root: Path, allowed: set, hidden_functions) -> None:
             if name in cut:
                 text = _without_functions(text, cut[name])
             dest.write_text(text, encoding="utf-8")
-    (out / "__init__.py").write_text(_filtered_init((pkg / "__init__.py").read_text(encoding="utf-8"), allowed),
-                                     encoding="utf-8")
+    (out / "__init__.py").write_text(
+        _filtered_init((pkg / "__init__.py").read_text(encoding="utf-8"), allowed), encoding="utf-8"
+    )
     (out / "grading").mkdir(exist_ok=True)
     (out / "grading" / "__init__.py").write_text(GRADING_STUB, encoding="utf-8")
     if "robots" in allowed:
         if (pkg / "robots").is_dir():
-            shutil.copytree(pkg / "robots", out / "robots", dirs_exist_ok=True,
-                            ignore=shutil.ignore_patterns("__pycache__"))
+            shutil.copytree(
+                pkg / "robots", out / "robots", dirs_exist_ok=True, ignore=shutil.ignore_patterns("__pycache__")
+            )
         if robots_dir() is not None:
             shutil.copytree(robots_dir(), root / "robots", ignore=shutil.ignore_patterns("__pycache__"))
     (root / "_grader").mkdir()

@@ -14,8 +14,7 @@ ordering) are in :mod:`dhlab.ik.pipeline`; its :func:`solve` is ``dhlab.ik.solve
 """
 
 from .classify import Geometry, classify
-from .solutions import IKBatch, IKSolution, IKSolutions, NoClosedForm
 from .pipeline import solve, solve_batch
+from .solutions import IKBatch, IKSolution, IKSolutions, NoClosedForm
 
-__all__ = ["classify", "Geometry", "solve", "solve_batch", "IKSolution", "IKSolutions", "IKBatch",
-           "NoClosedForm"]
+__all__ = ["classify", "Geometry", "solve", "solve_batch", "IKSolution", "IKSolutions", "IKBatch", "NoClosedForm"]

@@ -70,8 +70,7 @@ class Chain:
 
     def SPH(self, i):
         """Revolute axes i, i+1, i+2 meet in one point: INT(i), INT(i+1) and :math:`d_{i+1} = 0`."""
-        return (self.types[i - 1:i + 2] == "RRR" and self.INT(i) and self.INT(i + 1)
-                and self.zero_length(self.d[i]))
+        return self.types[i - 1 : i + 2] == "RRR" and self.INT(i) and self.INT(i + 1) and self.zero_length(self.d[i])
 
     def PAR3(self, i):
         """Axes i, i+1 and i+2 are parallel."""

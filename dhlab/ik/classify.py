@@ -29,15 +29,15 @@ __all__ = ["classify", "Geometry", "SOLVERS"]
 
 # Order matters only where two rules could both match; n and joint types separate most.
 SOLVERS = (
-    "single",         # R, P
-    "planar",         # planar-2R, planar-3R
-    "prismatic",      # cartesian-PPP, cylindrical-RPP, PRP
+    "single",  # R, P
+    "planar",  # planar-2R, planar-3R
+    "prismatic",  # cartesian-PPP, cylindrical-RPP, PRP
     "spherical_arm",  # spherical-RRP
-    "scara",          # scara-RRP, scara-RRPR
-    "elbow",          # elbow-3R
-    "elbow_wrist",    # elbow-wrist-6R
-    "stanford",       # stanford-6R
-    "ur",             # ur-6R
+    "scara",  # scara-RRP, scara-RRPR
+    "elbow",  # elbow-3R
+    "elbow_wrist",  # elbow-wrist-6R
+    "stanford",  # stanford-6R
+    "ur",  # ur-6R
     "spherical_wrist_general",  # spherical-wrist-6R: any other arm whose axes 4, 5, 6 meet in a point
 )
 
@@ -77,8 +77,7 @@ class Geometry:
     (``joint_table``, ``fast_path``) is computed on first use by the geometry itself.
     """
 
-    def __init__(self, name, reasons, failed, module=None, chain=None, consts=None, base=None, tool=None,
-                 limits=()):
+    def __init__(self, name, reasons, failed, module=None, chain=None, consts=None, base=None, tool=None, limits=()):
         self.name = name
         self.reasons = reasons
         self.failed = failed
@@ -164,12 +163,18 @@ def _pieper_note(chain):
     notes = []
     for i in range(1, 5):
         if chain.SPH(i):
-            notes.append(f"axes {i}, {i + 1}, {i + 2} meet in a point (Pieper's condition): a closed form exists "
-                         "(e.g. IK-Geo's subproblems), but it is not one of dhlab's textbook classes")
-        elif chain.types[i - 1:i + 2] == "RRR" and chain.PAR3(i):
-            notes.append(f"axes {i}, {i + 1}, {i + 2} are parallel (Pieper's condition): a closed form exists, "
-                         "but it is not one of dhlab's textbook classes")
+            notes.append(
+                f"axes {i}, {i + 1}, {i + 2} meet in a point (Pieper's condition): a closed form exists "
+                "(e.g. IK-Geo's subproblems), but it is not one of dhlab's textbook classes"
+            )
+        elif chain.types[i - 1 : i + 2] == "RRR" and chain.PAR3(i):
+            notes.append(
+                f"axes {i}, {i + 1}, {i + 2} are parallel (Pieper's condition): a closed form exists, "
+                "but it is not one of dhlab's textbook classes"
+            )
     if not notes:
-        notes.append("no three consecutive axes meet in a point or are parallel: a general 6R has up to 16 "
-                     "solutions and no closed form (Raghavan-Roth, Manocha-Canny)")
+        notes.append(
+            "no three consecutive axes meet in a point or are parallel: a general 6R has up to 16 "
+            "solutions and no closed form (Raghavan-Roth, Manocha-Canny)"
+        )
     return notes

@@ -66,8 +66,19 @@ import numpy as np
 from .chain import deg, fmt
 from .wrist import nan_where_invalid
 
-__all__ = ["NAME", "CONTROLS", "COUNT", "recognise", "prepare", "solve", "solve_batch",
-           "arm_prepare", "arm_solve", "arm_solve_batch", "arm_rules"]
+__all__ = [
+    "NAME",
+    "CONTROLS",
+    "COUNT",
+    "recognise",
+    "prepare",
+    "solve",
+    "solve_batch",
+    "arm_prepare",
+    "arm_solve",
+    "arm_solve_batch",
+    "arm_rules",
+]
 
 NAME = "elbow-3R"
 CONTROLS = "position"  # of the origin of frame 3; orientation ignored
@@ -120,8 +131,7 @@ def arm_prepare(chain, h, u):
     gamma = math.atan2(u, a3)
     kup = -sigma * eps * (1.0 if a2 > 0 else -1.0)  # up <=> sign(m) * kup * S > 0
     tol = 1e-11 * chain.scale
-    return (a1, sigma, chain.d[0], a2, eps, D, a2 * a2 + R3 * R3, 2.0 * a2, R3, gamma, kup, tol,
-            abs(a2))
+    return (a1, sigma, chain.d[0], a2, eps, D, a2 * a2 + R3 * R3, 2.0 * a2, R3, gamma, kup, tol, abs(a2))
 
 
 def prepare(chain):
@@ -184,12 +194,16 @@ def arm_solve(arm, px, py, pz, theta1=None):
     a1, sigma, d1, a2, eps, D, sumsq, two_a2, R3, gamma, kup, tol, abs_a2 = arm
     m, short, kind = shoulder_distance(px, py, D, tol, NEAR)
     if m is None:
-        return [], (f"out of reach: the target point is {fmt(short, 'm')} too close to axis 1 "
-                    f"(the lateral offset D = d2 + cos(alpha2) d3 = {fmt(D, 'm')} keeps it at least "
-                    f"|D| from the axis)")
-    shoulder_note = {None: None, "on axis": "the point is on axis 1: theta1 is free",
-                     "coincide": "shoulder singular: the point is at distance |D| from axis 1, left and right "
-                                 "coincide"}[kind]
+        return [], (
+            f"out of reach: the target point is {fmt(short, 'm')} too close to axis 1 "
+            f"(the lateral offset D = d2 + cos(alpha2) d3 = {fmt(D, 'm')} keeps it at least "
+            f"|D| from the axis)"
+        )
+    shoulder_note = {
+        None: None,
+        "on axis": "the point is on axis 1: theta1 is free",
+        "coincide": "shoulder singular: the point is at distance |D| from axis 1, left and right coincide",
+    }[kind]
     if theta1 is None or kind != "on axis":
         phi = math.atan2(py, px)
     else:  # so that theta1 = phi - atan2(-sigma D, 0) below is the caller's value (D is ~0)
@@ -233,8 +247,9 @@ def arm_solve(arm, px, py, pz, theta1=None):
             out.append((t1, t2, t3, shoulder, "up", elbow_note if note is None else f"{note}; {elbow_note}"))
             continue
         out.append((t1, t2, t3, shoulder, "up", note))
-        out.append((t1, math.atan2(A * y1 + B * x1, A * x1 - B * y1), math.atan2(-s, K) - gamma,
-                    shoulder, "down", note))
+        out.append(
+            (t1, math.atan2(A * y1 + B * x1, A * x1 - B * y1), math.atan2(-s, K) - gamma, shoulder, "down", note)
+        )
     if not out:
         where, by = miss
         return [], f"out of reach: the target point is {fmt(by, 'm')} {where} workspace boundary"

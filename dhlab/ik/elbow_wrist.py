@@ -36,8 +36,21 @@ import numpy as np
 
 from .chain import deg, fmt
 from .elbow import arm_branches, arm_prepare, arm_rules, arm_solve, arm_solve_batch
-from .wrist import (SINGULAR_SIN, in_blocks, nan_where_invalid, rotate_back, rotate_back_batch, rotated_target, rotated_target_batch,
-                    solve_wrist, solve_wrist_batch, split_pose, tool_offset, wrist_center_batch, wrist_constants)
+from .wrist import (
+    SINGULAR_SIN,
+    in_blocks,
+    nan_where_invalid,
+    rotate_back,
+    rotate_back_batch,
+    rotated_target,
+    rotated_target_batch,
+    solve_wrist,
+    solve_wrist_batch,
+    split_pose,
+    tool_offset,
+    wrist_center_batch,
+    wrist_constants,
+)
 
 __all__ = ["NAME", "CONTROLS", "COUNT", "recognise", "prepare", "solve", "solve_rows", "solve_batch", "wrist_rules"]
 
@@ -50,13 +63,16 @@ def wrist_rules(chain, first=4):
     """(passed, failed) reasons for a spherical, orthogonal wrist on joints first..first+2 (1-based)."""
     i = first
     good, bad = [], []
-    for name, ok, text in (
-            (f"a_{i}", chain.zero_length(chain.a[i - 1]), f"a_{i} = {fmt(chain.a[i - 1], 'm')}"),
-            (f"a_{i + 1}", chain.zero_length(chain.a[i]), f"a_{i + 1} = {fmt(chain.a[i], 'm')}"),
-            (f"d_{i + 1}", chain.zero_length(chain.d[i]), f"d_{i + 1} = {fmt(chain.d[i], 'm')}")):
+    for _name, ok, text in (
+        (f"a_{i}", chain.zero_length(chain.a[i - 1]), f"a_{i} = {fmt(chain.a[i - 1], 'm')}"),
+        (f"a_{i + 1}", chain.zero_length(chain.a[i]), f"a_{i + 1} = {fmt(chain.a[i], 'm')}"),
+        (f"d_{i + 1}", chain.zero_length(chain.d[i]), f"d_{i + 1} = {fmt(chain.d[i], 'm')}"),
+    ):
         (good if ok else bad).append(
-            f"axes {i}, {i + 1}, {i + 2} meet in a point ({text})" if ok else
-            f"axes {i}, {i + 1}, {i + 2} do not meet in a point ({text}, need 0)")
+            f"axes {i}, {i + 1}, {i + 2} meet in a point ({text})"
+            if ok
+            else f"axes {i}, {i + 1}, {i + 2} do not meet in a point ({text}, need 0)"
+        )
     for k in (i, i + 1):
         if chain.ORTHO(k):
             good.append(f"axes {k} and {k + 1} are perpendicular (alpha_{k} = {deg(chain.alpha[k - 1])})")
@@ -132,9 +148,13 @@ def solve_rows(consts, rows, wrap=False, theta1=None):
     """
     arm, (s, e, cb, sb), (b1, b2, b3), (ca1, sa1, ca23, sa23, eps) = consts
     (r11, r12, r13, px), (r21, r22, r23, py), (r31, r32, r33, pz), _ = rows
-    sols, reason = arm_solve(arm, px - (r11 * b1 + r12 * b2 + r13 * b3),
-                             py - (r21 * b1 + r22 * b2 + r23 * b3),
-                             pz - (r31 * b1 + r32 * b2 + r33 * b3), theta1)
+    sols, reason = arm_solve(
+        arm,
+        px - (r11 * b1 + r12 * b2 + r13 * b3),
+        py - (r21 * b1 + r22 * b2 + r23 * b3),
+        pz - (r31 * b1 + r32 * b2 + r33 * b3),
+        theta1,
+    )
     if not sols:
         return [], reason.replace("target point", "wrist centre")
     Rb = rotated_target((r11, r12, r13, r21, r22, r23, r31, r32, r33), cb, sb)
@@ -186,9 +206,13 @@ def branches():
 # the labels dicts, built once and shared by all candidates (treat them as read-only)
 _LABELS = {(b["shoulder"], b["elbow"], b["wrist"]): b for b in branches()}
 # per sign of s (s > 0: the first wrist solution is "noflip"): (shoulder, elbow) -> (first, second) labels
-_PAIRS = {positive: {(sh, el): (_LABELS[sh, el, "noflip" if positive else "flip"],
-                                _LABELS[sh, el, "flip" if positive else "noflip"]) for sh, el in arm_branches()}
-          for positive in (True, False)}
+_PAIRS = {
+    positive: {
+        (sh, el): (_LABELS[sh, el, "noflip" if positive else "flip"], _LABELS[sh, el, "flip" if positive else "noflip"])
+        for sh, el in arm_branches()
+    }
+    for positive in (True, False)
+}
 _PI = math.pi
 _TWO_PI = 2.0 * math.pi
 

@@ -41,8 +41,8 @@ import numpy as np
 
 __all__ = ["free_direction", "serve"]
 
-NULL_SIGMA = 1e-7   # singular values below this (relative to the largest) span the null space
-ON_FAMILY = 1e-9    # FK residual (m, rad) of q0 + v against q0 for v to be a family direction
+NULL_SIGMA = 1e-7  # singular values below this (relative to the largest) span the null space
+ON_FAMILY = 1e-9  # FK residual (m, rad) of q0 + v against q0 for v to be a family direction
 _TWO_PI = 2.0 * math.pi
 
 
@@ -78,13 +78,13 @@ def _feasible(q0, v, lo, hi, revolute, t_pref):
     """The t nearest t_pref with every joint of q0 + t v inside [lo, hi] (revolute joints
     modulo 2 pi), or None when no member of the family is inside the limits."""
     intervals = [(-math.inf, math.inf)]
-    for qi, vi, l, h, rev in zip(q0, v, lo, hi, revolute):
+    for qi, vi, lo_i, hi_i, rev in zip(q0, v, lo, hi, revolute):
         if vi == 0.0:
             continue
         shifts = range(-3, 4) if rev else (0,)
         mine = []
         for k in shifts:
-            a, b = (l - qi - _TWO_PI * k) / vi, (h - qi - _TWO_PI * k) / vi
+            a, b = (lo_i - qi - _TWO_PI * k) / vi, (hi_i - qi - _TWO_PI * k) / vi
             mine.append((min(a, b), max(a, b)))
         intervals = [(max(a, c), min(b, d)) for a, b in intervals for c, d in mine if max(a, c) <= min(b, d)]
         if not intervals:
@@ -109,7 +109,7 @@ def serve(robot, geometry, values, offsets, near, limits, singular=""):
     revolute = [not p for p in robot.is_prismatic]
     lo, hi = robot.limits[:, 0].tolist(), robot.limits[:, 1].tolist()
     if near is None:
-        inside = all(_in(qi, l, h, rev) for qi, l, h, rev in zip(q0, lo, hi, revolute))
+        inside = all(_in(qi, lo_i, hi_i, rev) for qi, lo_i, hi_i, rev in zip(q0, lo, hi, revolute))
         if not limits or inside:
             return values, singular
     v = free_direction(robot, geometry, q0)
@@ -118,8 +118,9 @@ def serve(robot, geometry, values, offsets, near, limits, singular=""):
     v = v.tolist()
     t, why = 0.0, "the representative"
     if near is not None:
-        t = sum(vi * (_wrap(ni - qi) if rev else ni - qi) for vi, ni, qi, rev in zip(v, near, q0, revolute)) \
-            / sum(vi * vi for vi in v)
+        t = sum(vi * (_wrap(ni - qi) if rev else ni - qi) for vi, ni, qi, rev in zip(v, near, q0, revolute)) / sum(
+            vi * vi for vi in v
+        )
         why = "the member nearest near"
     if limits:
         t_in = _feasible(q0, v, lo, hi, revolute, t)

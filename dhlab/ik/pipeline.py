@@ -39,8 +39,10 @@ _ZEROS = (0.0,) * 6
 def _geometry(robot):
     geo = robot.geometry
     if geo.name == "none":
-        raise NoClosedForm(f"{robot.name}: no closed-form IK class matches this DH table:\n  - "
-                           + "\n  - ".join(geo.reasons), geo.reasons)
+        raise NoClosedForm(
+            f"{robot.name}: no closed-form IK class matches this DH table:\n  - " + "\n  - ".join(geo.reasons),
+            geo.reasons,
+        )
     return geo
 
 
@@ -55,8 +57,20 @@ class JointTable:
     angle is always outside), and then step 3 only compares.
     """
 
-    __slots__ = ("off", "rev", "lo", "hi", "lo_tol", "hi_tol", "plain", "two_pis", "shifts", "any_shift", "joints",
-                 "checked")
+    __slots__ = (
+        "off",
+        "rev",
+        "lo",
+        "hi",
+        "lo_tol",
+        "hi_tol",
+        "plain",
+        "two_pis",
+        "shifts",
+        "any_shift",
+        "joints",
+        "checked",
+    )
 
     def __init__(self, offsets, prismatic, limits):
         self.off = tuple(float(v) for v in offsets)
@@ -66,16 +80,24 @@ class JointTable:
         self.plain = all(self.rev) and not any(self.off)
         self.two_pis = (TWO_PI,) * len(self.off)
         margin = 1e-9
-        self.shifts = tuple(rev and not ((lo <= -math.pi - margin and hi >= math.pi + margin)
-                                         or (lo > -math.pi + margin and hi < math.pi - margin))
-                            for rev, lo, hi in zip(self.rev, self.lo, self.hi))
+        self.shifts = tuple(
+            rev
+            and not (
+                (lo <= -math.pi - margin and hi >= math.pi + margin)
+                or (lo > -math.pi + margin and hi < math.pi - margin)
+            )
+            for rev, lo, hi in zip(self.rev, self.lo, self.hi)
+        )
         self.any_shift = any(self.shifts)
         self.lo_tol = tuple(lo - 1e-12 for lo in self.lo)
         self.hi_tol = tuple(hi + 1e-12 for hi in self.hi)
         self.joints = tuple(zip(range(len(self.off)), self.rev, self.shifts, self.lo, self.hi))
         # (i, lo, hi) of the joints a wrapped angle can leave: the rest hold all of [-pi, pi]
-        self.checked = tuple((i, lo, hi) for i, lo, hi in zip(range(len(self.off)), self.lo_tol, self.hi_tol)
-                             if not (lo <= -math.pi and hi >= math.pi))
+        self.checked = tuple(
+            (i, lo, hi)
+            for i, lo, hi in zip(range(len(self.off)), self.lo_tol, self.hi_tol)
+            if not (lo <= -math.pi and hi >= math.pi)
+        )
 
 
 def _to_q(values, table, limits, near):
@@ -142,10 +164,14 @@ def _fast_rows(target):
     if last != [0.0, 0.0, 0.0, 1.0]:
         return None
     # columns orthonormal and right-handed (x cross y = z)
-    if (abs(r11 * r11 + r21 * r21 + r31 * r31 - 1.0) > 1e-6 or abs(r12 * r12 + r22 * r22 + r32 * r32 - 1.0) > 1e-6
-            or abs(r11 * r12 + r21 * r22 + r31 * r32) > 1e-6
-            or abs(r21 * r32 - r31 * r22 - r13) > 1e-6 or abs(r31 * r12 - r11 * r32 - r23) > 1e-6
-            or abs(r11 * r22 - r21 * r12 - r33) > 1e-6):
+    if (
+        abs(r11 * r11 + r21 * r21 + r31 * r31 - 1.0) > 1e-6
+        or abs(r12 * r12 + r22 * r22 + r32 * r32 - 1.0) > 1e-6
+        or abs(r11 * r12 + r21 * r22 + r31 * r32) > 1e-6
+        or abs(r21 * r32 - r31 * r22 - r13) > 1e-6
+        or abs(r31 * r12 - r11 * r32 - r23) > 1e-6
+        or abs(r11 * r22 - r21 * r12 - r33) > 1e-6
+    ):
         return None
     return rows
 
@@ -181,8 +207,15 @@ class FastPath:
 def fast_path(geo):
     """The :class:`FastPath` of a geometry, or False when it does not apply."""
     table = geo.joint_table
-    usable = (geo.name != "none" and geo.module is not None and hasattr(geo.module, "solve_rows")
-              and geo.base_inv is None and geo.tool_inv is None and table.plain and not table.any_shift)
+    usable = (
+        geo.name != "none"
+        and geo.module is not None
+        and hasattr(geo.module, "solve_rows")
+        and geo.base_inv is None
+        and geo.tool_inv is None
+        and table.plain
+        and not table.any_shift
+    )
     return FastPath(geo, table) if usable else False
 
 
@@ -197,7 +230,7 @@ def _solve_fast(robot, fast, target, rows):
     check_dups = False
     for q, branch, singular in candidates:
         if singular is not None:  # a free family: a member inside the limits (see dhlab.ik.family)
-            q, singular = serve(robot, fast.geo, q, _ZEROS[:len(q)], None, True, singular)
+            q, singular = serve(robot, fast.geo, q, _ZEROS[: len(q)], None, True, singular)
         for i, lo, hi in checked:  # only joints whose limits do not hold all of [-pi, pi]
             if not lo <= q[i] <= hi:
                 out_of_limits.append(i)
@@ -214,8 +247,19 @@ def _solve_fast(robot, fast, target, rows):
     return result
 
 
-def solve(robot, target=None, *, position=None, orientation=None, rpy=None, zyz=None, quat=None,
-          coords="cartesian", limits=True, near=None):
+def solve(
+    robot,
+    target=None,
+    *,
+    position=None,
+    orientation=None,
+    rpy=None,
+    zyz=None,
+    quat=None,
+    coords="cartesian",
+    limits=True,
+    near=None,
+):
     """All closed-form IK solutions of ``robot`` for a target.
 
     Parameters
@@ -265,10 +309,11 @@ def solve(robot, target=None, *, position=None, orientation=None, rpy=None, zyz=
     if geo.base_inv is not None:
         Tc = geo.base_inv @ Tc
     if geo.tool_inv is not None:
-        if geo.controls != "pose" and target is None and not orientation_given \
-                and np.any(geo.tool[:3, 3] != 0.0):
-            raise ValueError(f"{robot.name}: its tool has an offset {geo.tool[:3, 3].tolist()} m, so the tool "
-                             "position depends on the orientation; give a full 4x4 target pose")
+        if geo.controls != "pose" and target is None and not orientation_given and np.any(geo.tool[:3, 3] != 0.0):
+            raise ValueError(
+                f"{robot.name}: its tool has an offset {geo.tool[:3, 3].tolist()} m, so the tool "
+                "position depends on the orientation; give a full 4x4 target pose"
+            )
         Tc = Tc @ geo.tool_inv
     candidates, reason = geo.module.solve(geo.consts, Tc)
     if near is not None and getattr(geo.module, "SERVES_NEAR", False) and any(c[2] for c in candidates):
@@ -343,8 +388,10 @@ def _keep_reached_orientation(robot, geo, result):
     errs = [float(rotation_error(robot.fk(s.q)[:3, :3], result.target[:3, :3])) for s in result]
     kept = [s for s, e in zip(result, errs) if e < 1e-9]
     if not kept:
-        result.reason = (f"{robot.name} ({geo.name}) controls {geo.controls} only; the requested orientation "
-                         f"is not reachable: the nearest reachable one differs by {math.degrees(min(errs)):.3g}°")
+        result.reason = (
+            f"{robot.name} ({geo.name}) controls {geo.controls} only; the requested orientation "
+            f"is not reachable: the nearest reachable one differs by {math.degrees(min(errs)):.3g}°"
+        )
         result.notes.append("orientation not reachable")
     result._solutions = kept
     return result
@@ -375,7 +422,7 @@ def solve_batch(robot, T, *, limits=True):
     q = valid = branches = None
     fewer = []  # poses that may be singular
     for start in range(0, max(N, 1), BLOCK):
-        Tb = T[start:start + BLOCK]
+        Tb = T[start : start + BLOCK]
         if not np.isfinite(Tb).all():
             raise ValueError("ik_batch: the targets contain NaN or inf")
         if geo.base_inv is not None:
@@ -390,8 +437,8 @@ def solve_batch(robot, T, *, limits=True):
         # every singular pose drops a branch in the class solver (twins, a flagged representative)
         fewer.append(start + np.flatnonzero((count > 0) & (count < geo.count)))
         _to_q_batch(values, ok, table, limits)
-        q[start:start + len(Tb)] = values
-        valid[start:start + len(Tb)] = ok
+        q[start : start + len(Tb)] = values
+        valid[start : start + len(Tb)] = ok
     singular = np.zeros(valid.shape if valid is not None else (0, 0), dtype=bool)
     for i in np.concatenate(fewer).tolist() if fewer else ():
         _from_solve(robot, T[i], limits, q[i], valid[i], singular[i], branches)
@@ -435,7 +482,7 @@ def _to_q_batch(q, valid, table, limits):
     if not table.plain:
         q[..., rev] = cols
     if limits:
-        for j, (rev_j, shifts, lo, hi) in enumerate(zip(table.rev, table.shifts, table.lo, table.hi)):
+        for j, (_rev_j, shifts, lo, hi) in enumerate(zip(table.rev, table.shifts, table.lo, table.hi)):
             qj = qs[:, j]
             if shifts:  # a 2 pi shift may bring it inside (see JointTable)
                 qj[...] = np.where(qj < lo, qj + TWO_PI * np.ceil((lo - qj) / TWO_PI - 1e-12), qj)

@@ -63,10 +63,14 @@ def two_link(a1, a2, eps, x, y):
         r = math.sqrt(r2)
         outer, inner = abs(a1) + abs(a2), abs(abs(a1) - abs(a2))
         if r > outer:
-            return [], (f"out of reach by {fmt(r - outer)} m: the point is {fmt(r)} m from axis 1, "
-                        f"the arm reaches {fmt(outer)} m")
-        return [], (f"inside the inner workspace boundary by {fmt(inner - r)} m: the point is {fmt(r)} m "
-                    f"from axis 1, the arm cannot fold closer than {fmt(inner)} m")
+            return [], (
+                f"out of reach by {fmt(r - outer)} m: the point is {fmt(r)} m from axis 1, "
+                f"the arm reaches {fmt(outer)} m"
+            )
+        return [], (
+            f"inside the inner workspace boundary by {fmt(inner - r)} m: the point is {fmt(r)} m "
+            f"from axis 1, the arm cannot fold closer than {fmt(inner)} m"
+        )
     phi = math.atan2(y, x)
     if abs(c2) >= 1.0 - STRETCH_TOL:
         c2 = 1.0 if c2 > 0 else -1.0
@@ -87,7 +91,7 @@ def two_link(a1, a2, eps, x, y):
 
 
 def elbow_label(a1, a2, sigma):
-    """"up" when the elbow E = a1 (cos t1, sin t1) is counter-clockwise of the line from the
+    """ "up" when the elbow E = a1 (cos t1, sin t1) is counter-clockwise of the line from the
     shoulder to the point p, seen from +z_0: the cross product p x E = -a1 a2 sigma is positive."""
     return "up" if a1 * a2 * sigma < 0.0 else "down"
 
@@ -135,12 +139,17 @@ class Rules:
 
 def _planar_rules(rules, chain, k):
     for i in range(1, k):
-        rules.check(chain.PAR(i), f"axes {i} and {i + 1} are parallel (alpha_{i} = {deg(chain.alpha[i - 1])})",
-                    f"axes {i} and {i + 1} are not parallel (alpha_{i} = {deg(chain.alpha[i - 1])}, need 0° or 180°)")
+        rules.check(
+            chain.PAR(i),
+            f"axes {i} and {i + 1} are parallel (alpha_{i} = {deg(chain.alpha[i - 1])})",
+            f"axes {i} and {i + 1} are not parallel (alpha_{i} = {deg(chain.alpha[i - 1])}, need 0° or 180°)",
+        )
     for i in (1, 2):  # the two links of the 2R core need a length
-        rules.check(not chain.zero_length(chain.a[i - 1]),
-                    f"link {i} has length a_{i} = {fmt(chain.a[i - 1])} m in the plane",
-                    f"link {i} has no length (a_{i} = 0): the arm needs a_{i} != 0 in its plane")
+        rules.check(
+            not chain.zero_length(chain.a[i - 1]),
+            f"link {i} has length a_{i} = {fmt(chain.a[i - 1])} m in the plane",
+            f"link {i} has no length (a_{i} = 0): the arm needs a_{i} != 0 in its plane",
+        )
     return rules
 
 

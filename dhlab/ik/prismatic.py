@@ -69,8 +69,9 @@ class CartesianPPP:
         reasons = ["n = 3 prismatic joints: the orientation is constant and p is affine in (d1, d2, d3)"]
         if abs(det) > 1e-9:
             return True, reasons + [f"the joint axes z0, z1, z2 are independent (det[z0 z1 z2] = {fmt(det)})"]
-        return False, reasons + [f"the joint axes z0, z1, z2 are not independent (det = {fmt(det)}): "
-                                 "some positions cannot be reached"]
+        return False, reasons + [
+            f"the joint axes z0, z1, z2 are not independent (det = {fmt(det)}): some positions cannot be reached"
+        ]
 
     @staticmethod
     def prepare(chain):
@@ -94,15 +95,19 @@ def _rp_reasons(chain, types, par_i, ortho_i):
     if chain.types != types:
         return False, []
     rules = Rules(f"n = 3 joints of types {types}")
-    rules.check(chain.PAR(par_i),
-                f"axes {par_i} and {par_i + 1} are parallel (alpha_{par_i} = {deg(chain.alpha[par_i - 1])})",
-                f"axes {par_i} and {par_i + 1} are not parallel (alpha_{par_i} = {deg(chain.alpha[par_i - 1])}, "
-                "need 0° or 180°)")
-    rules.check(chain.ORTHO(ortho_i),
-                f"axis {ortho_i + 1} is perpendicular to axis {ortho_i} (alpha_{ortho_i} = "
-                f"{deg(chain.alpha[ortho_i - 1])}): the last joint slides radially",
-                f"axis {ortho_i + 1} is not perpendicular to axis {ortho_i} (alpha_{ortho_i} = "
-                f"{deg(chain.alpha[ortho_i - 1])}, need ±90°)")
+    rules.check(
+        chain.PAR(par_i),
+        f"axes {par_i} and {par_i + 1} are parallel (alpha_{par_i} = {deg(chain.alpha[par_i - 1])})",
+        f"axes {par_i} and {par_i + 1} are not parallel (alpha_{par_i} = {deg(chain.alpha[par_i - 1])}, "
+        "need 0° or 180°)",
+    )
+    rules.check(
+        chain.ORTHO(ortho_i),
+        f"axis {ortho_i + 1} is perpendicular to axis {ortho_i} (alpha_{ortho_i} = "
+        f"{deg(chain.alpha[ortho_i - 1])}): the last joint slides radially",
+        f"axis {ortho_i + 1} is not perpendicular to axis {ortho_i} (alpha_{ortho_i} = "
+        f"{deg(chain.alpha[ortho_i - 1])}, need ±90°)",
+    )
     return rules.result()
 
 
@@ -136,8 +141,10 @@ class CylindricalRPP:
         disc = b * b - g2 + rho2
         if disc < 0.0:
             r_min = math.sqrt(max(g2 - b * b, 0.0))
-            return [], (f"out of reach: the point is {fmt(math.sqrt(rho2))} m from axis 1, inside the "
-                        f"cylinder of radius {fmt(r_min)} m that the arm cannot enter")
+            return [], (
+                f"out of reach: the point is {fmt(math.sqrt(rho2))} m from axis 1, inside the "
+                f"cylinder of radius {fmt(r_min)} m that the arm cannot enter"
+            )
         root = math.sqrt(disc)
         out = []
         for d3, label in ((b + root, "forward"), (b - root, "backward")):
@@ -201,8 +208,10 @@ class PRP:
         Y = e1 * (-s1 * x + c1 * y)
         disc = X * X + Y * Y - W * W
         if disc < 0.0:
-            return [], (f"out of reach: the point is {fmt(math.hypot(X, Y))} m from axis 2, inside the "
-                        f"cylinder of radius {fmt(abs(W))} m that the arm cannot enter")
+            return [], (
+                f"out of reach: the point is {fmt(math.hypot(X, Y))} m from axis 2, inside the "
+                f"cylinder of radius {fmt(abs(W))} m that the arm cannot enter"
+            )
         root = math.sqrt(disc)
         out = []
         for d3, label in ((root, "forward"), (-root, "backward")):

@@ -52,18 +52,30 @@ def residual(geometry, robot, q, target):
     if part == "position":
         return {"position": full["position"], "orientation": 0.0, "ignored_orientation": rot}
     if part == "xy":
-        return {"position": float(math.hypot(dp[0], dp[1])), "orientation": 0.0,
-                "ignored_position": abs(float(dp[2])), "ignored_orientation": rot}
+        return {
+            "position": float(math.hypot(dp[0], dp[1])),
+            "orientation": 0.0,
+            "ignored_position": abs(float(dp[2])),
+            "ignored_orientation": rot,
+        }
     if part == "xy-phi":
         yaw = _yaw_error(Tc[:3, :3], Tt[:3, :3])
-        return {"position": float(math.hypot(dp[0], dp[1])), "orientation": yaw,
-                "ignored_position": abs(float(dp[2])), "ignored_orientation": rot}
+        return {
+            "position": float(math.hypot(dp[0], dp[1])),
+            "orientation": yaw,
+            "ignored_position": abs(float(dp[2])),
+            "ignored_orientation": rot,
+        }
     if part == "xyz-yaw":
         yaw = _yaw_error(Tc[:3, :3], Tt[:3, :3])
         return {"position": full["position"], "orientation": yaw, "ignored_orientation": rot}
     if part == "distance":  # a single P joint: the extension along z_0
-        return {"position": abs(float(dp[2])), "orientation": 0.0,
-                "ignored_position": float(math.hypot(dp[0], dp[1])), "ignored_orientation": rot}
+        return {
+            "position": abs(float(dp[2])),
+            "orientation": 0.0,
+            "ignored_position": float(math.hypot(dp[0], dp[1])),
+            "ignored_orientation": rot,
+        }
     if part == "angle":  # a single R joint: the azimuth of the origin about z_0, or (on the axis) the yaw
         rc, rt = math.hypot(Tc[0, 3], Tc[1, 3]), math.hypot(Tt[0, 3], Tt[1, 3])
         if rc > _ON_AXIS and rt > _ON_AXIS:
@@ -72,6 +84,5 @@ def residual(geometry, robot, q, target):
             angle = abs(math.atan2(cross, dot))
         else:
             angle = _yaw_error(Tc[:3, :3], Tt[:3, :3])
-        return {"position": 0.0, "orientation": angle,
-                "ignored_position": full["position"], "ignored_orientation": rot}
+        return {"position": 0.0, "orientation": angle, "ignored_position": full["position"], "ignored_orientation": rot}
     raise ValueError(f"residual: unknown controlled part {part!r}; add it to dhlab/ik/residual.py")

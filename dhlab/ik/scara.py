@@ -25,8 +25,16 @@ import math
 import numpy as np
 
 from .chain import deg, fmt
-from .planar import (Rules, _best_yaw, _best_yaw_batch, _constant_rotation, _planar_rules, elbow_label, two_link,
-                     two_link_batch)
+from .planar import (
+    Rules,
+    _best_yaw,
+    _best_yaw_batch,
+    _constant_rotation,
+    _planar_rules,
+    elbow_label,
+    two_link,
+    two_link_batch,
+)
 
 __all__ = ["ScaraRRP", "ScaraRRPR", "VARIANTS"]
 
@@ -39,12 +47,16 @@ def _recognise(chain, types):
     k = len(types)
     rules = _planar_rules(Rules(f"n = {k} joints of types {types}"), chain, 2)
     for i in range(2, k):
-        rules.check(chain.PAR(i), f"axes {i} and {i + 1} are parallel (alpha_{i} = {deg(chain.alpha[i - 1])}): "
-                    "all axes vertical",
-                    f"axes {i} and {i + 1} are not parallel (alpha_{i} = {deg(chain.alpha[i - 1])}, need 0° or 180°)")
-    rules.check(chain.zero_length(chain.a[2]),
-                "a_3 = 0: the prismatic quill moves along axis 3 without a horizontal offset",
-                f"a_3 = {fmt(chain.a[2])} m: dhlab's SCARA form needs a_3 = 0")
+        rules.check(
+            chain.PAR(i),
+            f"axes {i} and {i + 1} are parallel (alpha_{i} = {deg(chain.alpha[i - 1])}): all axes vertical",
+            f"axes {i} and {i + 1} are not parallel (alpha_{i} = {deg(chain.alpha[i - 1])}, need 0° or 180°)",
+        )
+    rules.check(
+        chain.zero_length(chain.a[2]),
+        "a_3 = 0: the prismatic quill moves along axis 3 without a horizontal offset",
+        f"a_3 = {fmt(chain.a[2])} m: dhlab's SCARA form needs a_3 = 0",
+    )
     return rules
 
 
@@ -105,8 +117,18 @@ class ScaraRRPR:
     @staticmethod
     def prepare(chain):
         e, h = _heights(chain)
-        return (chain.a[0], chain.a[1], e[0], e[0] * e[1], e[0] * e[1] * e[2], h, chain.a[3], chain.d[3],
-                chain.theta[2], _constant_rotation(chain.alpha))
+        return (
+            chain.a[0],
+            chain.a[1],
+            e[0],
+            e[0] * e[1],
+            e[0] * e[1] * e[2],
+            h,
+            chain.a[3],
+            chain.d[3],
+            chain.theta[2],
+            _constant_rotation(chain.alpha),
+        )
 
     @staticmethod
     def solve(consts, T):
@@ -117,8 +139,7 @@ class ScaraRRPR:
         z = T[2, 3] - e123 * d4
         sols, reason = two_link(a1, a2, e1, x, y)
         d3 = e12 * (z - h)
-        out = [([t1, t2, d3, e123 * (yaw - t1 - e1 * t2 - e12 * th3)], {"arm": ARM[e]}, s)
-               for t1, t2, e, s in sols]
+        out = [([t1, t2, d3, e123 * (yaw - t1 - e1 * t2 - e12 * th3)], {"arm": ARM[e]}, s) for t1, t2, e, s in sols]
         return out, reason
 
     @staticmethod

@@ -30,9 +30,11 @@ class Revolute:
     def recognise(chain):
         if chain.types != "R":
             return False, []
-        how = (f"a_1 = {fmt(chain.a[0])} m, so theta1 = atan2(y, x) of the target position"
-               if not chain.zero_length(chain.a[0]) else
-               "a_1 = 0, so theta1 is read from the target's rotation about z_0")
+        how = (
+            f"a_1 = {fmt(chain.a[0])} m, so theta1 = atan2(y, x) of the target position"
+            if not chain.zero_length(chain.a[0])
+            else "a_1 = 0, so theta1 is read from the target's rotation about z_0"
+        )
         return True, ["n = 1 revolute joint: one angle about z_0", how]
 
     @staticmethod

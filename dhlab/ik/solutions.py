@@ -84,7 +84,7 @@ class IKSolutions:
         self.robot = robot
         self.target = target
         self._built = solutions  # IKSolution objects, or None until first asked for
-        self._rows = None        # the hot path stores (q list, branch, singular) rows instead
+        self._rows = None  # the hot path stores (q list, branch, singular) rows instead
         self.reason = reason
         self.geometry = geometry
         self.notes = list(notes)

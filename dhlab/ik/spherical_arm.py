@@ -47,8 +47,20 @@ from .chain import deg, fmt
 from .elbow import shoulder_distance, shoulder_distance_batch
 from .wrist import nan_where_invalid
 
-__all__ = ["NAME", "CONTROLS", "COUNT", "recognise", "prepare", "solve", "solve_batch",
-           "rrp_rules", "rrp_prepare", "rrp_solve", "rrp_solve_batch", "rrp_branches"]
+__all__ = [
+    "NAME",
+    "CONTROLS",
+    "COUNT",
+    "recognise",
+    "prepare",
+    "solve",
+    "solve_batch",
+    "rrp_rules",
+    "rrp_prepare",
+    "rrp_solve",
+    "rrp_solve_batch",
+    "rrp_branches",
+]
 
 NAME = "spherical-RRP"
 CONTROLS = "position"  # of the origin of frame 3; orientation ignored
@@ -98,10 +110,15 @@ def rrp_solve(c, px, py, pz):
     s1, s2, d1, d2, h, tol = c
     m, short, kind = shoulder_distance(px, py, d2, tol, NEAR)
     if m is None:
-        return [], (f"out of reach: the target point is {fmt(short, 'm')} too close to axis 1 "
-                    f"(the shoulder offset d2 = {fmt(d2, 'm')} keeps it at least |d2| from the axis)")
-    note = {None: None, "on axis": "the point is on axis 1: theta1 is free",
-            "coincide": "shoulder singular: the point is at distance |d2| from axis 1, left and right coincide"}[kind]
+        return [], (
+            f"out of reach: the target point is {fmt(short, 'm')} too close to axis 1 "
+            f"(the shoulder offset d2 = {fmt(d2, 'm')} keeps it at least |d2| from the axis)"
+        )
+    note = {
+        None: None,
+        "on axis": "the point is on axis 1: theta1 is free",
+        "coincide": "shoulder singular: the point is at distance |d2| from axis 1, left and right coincide",
+    }[kind]
     phi = math.atan2(py, px)
     z = -s1 * s2 * (pz - d1)
     out = []

@@ -91,12 +91,37 @@ import numpy as np
 
 from ..poe import common_normal, poe_from_dh
 from .chain import deg, fmt
-from .subproblems import (_add, _axpy, _cross, _dot, _norm, _rotate, _sp1, _sp2, _sp3_coefficients, _sp4_coefficients,
-                          _sp5, _sp5_terms, _sub, _two_sinusoids_batch, sinusoid)
+from .subproblems import (
+    _add,
+    _axpy,
+    _cross,
+    _dot,
+    _norm,
+    _rotate,
+    _sp1,
+    _sp2,
+    _sp3_coefficients,
+    _sp4_coefficients,
+    _sp5,
+    _sp5_terms,
+    _sub,
+    _two_sinusoids_batch,
+    sinusoid,
+)
 from .wrist import SINGULAR_SIN, nan_where_invalid, rotate_back, rotated_target, split_pose
 
-__all__ = ["NAME", "CONTROLS", "COUNT", "WristArm", "recognise", "prepare", "solve", "solve_rows", "solve_batch",
-           "branches"]
+__all__ = [
+    "NAME",
+    "CONTROLS",
+    "COUNT",
+    "WristArm",
+    "recognise",
+    "prepare",
+    "solve",
+    "solve_rows",
+    "solve_batch",
+    "branches",
+]
 
 NAME = "spherical-wrist-6R"
 CONTROLS = "pose"
@@ -173,48 +198,71 @@ def _case(chain):
     """(case, reasons) for the positioning arm, or (None, failed reasons)."""
     if chain.types[:3] == "RRP":
         if not chain.INT(1):
-            return None, [f"an R-R-P positioning arm needs axes 1 and 2 to intersect (a_1 = {fmt(chain.a[0], 'm')}, "
-                          f"alpha_1 = {deg(chain.alpha[0])}, need a_1 = 0 and alpha_1 not 0° or 180°)"]
-        return PRISMATIC, [f"axes 1 and 2 intersect (a_1 = 0, alpha_1 = {deg(chain.alpha[0])}): d3 from the distance "
-                           "of the wrist centre to their common point (a quadratic), theta1 and theta2 by subproblem 2"]
+            return None, [
+                f"an R-R-P positioning arm needs axes 1 and 2 to intersect (a_1 = {fmt(chain.a[0], 'm')}, "
+                f"alpha_1 = {deg(chain.alpha[0])}, need a_1 = 0 and alpha_1 not 0° or 180°)"
+            ]
+        return PRISMATIC, [
+            f"axes 1 and 2 intersect (a_1 = 0, alpha_1 = {deg(chain.alpha[0])}): d3 from the distance "
+            "of the wrist centre to their common point (a quadratic), theta1 and theta2 by subproblem 2"
+        ]
     if chain.PAR(1) and chain.PAR(2):
         return None, ["axes 1, 2 and 3 are parallel: the arm moves the wrist centre in a plane only"]
     _, H, o = _geometry(chain)
     c0 = _meeting_point(H[3], o[3], H[4], o[4])
     dist3 = _line_distance(H[2], o[2], c0)
     if chain.zero_length(dist3):
-        return None, ["the wrist centre lies on axis 3, so joint 3 does not move it "
-                      f"(a_3 = {fmt(chain.a[2], 'm')}, d_4 sin alpha_3 = {fmt(chain.d[3] * math.sin(chain.alpha[2]), 'm')})"]
+        return None, [
+            "the wrist centre lies on axis 3, so joint 3 does not move it "
+            f"(a_3 = {fmt(chain.a[2], 'm')}, d_4 sin alpha_3 = {fmt(chain.d[3] * math.sin(chain.alpha[2]), 'm')})"
+        ]
     off3 = f"the wrist centre is {fmt(dist3, 'm')} from axis 3 (sqrt(a_3^2 + (d_4 sin alpha_3)^2))"
     if chain.PAR(1) and chain.zero_length(chain.a[0]):
         return None, ["axes 1 and 2 are the same line (a_1 = 0, alpha_1 = 0° or 180°)"]
     if chain.PAR(2) and chain.zero_length(chain.a[1]):
         return None, ["axes 2 and 3 are the same line (a_2 = 0, alpha_2 = 0° or 180°)"]
     if chain.INT(1) and chain.INT(2) and chain.zero_length(chain.d[1]):
-        return None, ["axes 1, 2 and 3 meet in one point (a_1 = a_2 = d_2 = 0): the wrist centre keeps its distance "
-                      "from it"]
+        return None, [
+            "axes 1, 2 and 3 meet in one point (a_1 = a_2 = d_2 = 0): the wrist centre keeps its distance from it"
+        ]
     if chain.INT(1):
-        return SHOULDER_FIRST, [off3, f"axes 1 and 2 intersect (a_1 = 0, alpha_1 = {deg(chain.alpha[0])}): theta3 by "
-                                "subproblem 3 (distance from their common point to the wrist centre), theta1 and "
-                                "theta2 by subproblem 2"]
+        return SHOULDER_FIRST, [
+            off3,
+            f"axes 1 and 2 intersect (a_1 = 0, alpha_1 = {deg(chain.alpha[0])}): theta3 by "
+            "subproblem 3 (distance from their common point to the wrist centre), theta1 and "
+            "theta2 by subproblem 2",
+        ]
     if chain.INT(2):
-        return ELBOW_FIRST, [off3, f"axes 2 and 3 intersect (a_2 = 0, alpha_2 = {deg(chain.alpha[1])}): theta1 by "
-                             "subproblem 3, theta2 and theta3 by subproblem 2"]
+        return ELBOW_FIRST, [
+            off3,
+            f"axes 2 and 3 intersect (a_2 = 0, alpha_2 = {deg(chain.alpha[1])}): theta1 by "
+            "subproblem 3, theta2 and theta3 by subproblem 2",
+        ]
     if chain.PAR(2):
-        return PARALLEL_23, [off3, f"axes 2 and 3 are parallel (alpha_2 = {deg(chain.alpha[1])}): theta1 by subproblem 4, "
-                             "theta3 by subproblem 3, theta2 by subproblem 1"]
+        return PARALLEL_23, [
+            off3,
+            f"axes 2 and 3 are parallel (alpha_2 = {deg(chain.alpha[1])}): theta1 by subproblem 4, "
+            "theta3 by subproblem 3, theta2 by subproblem 1",
+        ]
     if chain.PAR(1):
-        return PARALLEL_12, [off3, f"axes 1 and 2 are parallel (alpha_1 = {deg(chain.alpha[0])}): theta3 by subproblem 4, "
-                             "theta1 by subproblem 3, theta2 by subproblem 1"]
-    return GENERAL, [off3, "axes 1, 2, 3: no two meet or are parallel: theta1, theta2, theta3 by subproblem 5 "
-                     "(a quartic, closed form)"]
+        return PARALLEL_12, [
+            off3,
+            f"axes 1 and 2 are parallel (alpha_1 = {deg(chain.alpha[0])}): theta3 by subproblem 4, "
+            "theta1 by subproblem 3, theta2 by subproblem 1",
+        ]
+    return GENERAL, [
+        off3,
+        "axes 1, 2, 3: no two meet or are parallel: theta1, theta2, theta3 by subproblem 5 (a quartic, closed form)",
+    ]
 
 
 def recognise(chain):
     """Spherical wrist (axes 4, 5, 6 meet in a point) after an R-R-R (or R-R-P) positioning arm; see the module docstring."""
     if chain.n != 6 or chain.types not in ("RRRRRR", "RRPRRR"):
-        return False, [f"needs 6 joints RRRRRR or RRPRRR (a positioning arm and a revolute wrist), got {chain.n} "
-                       f"joints {chain.types}"]
+        return False, [
+            f"needs 6 joints RRRRRR or RRPRRR (a positioning arm and a revolute wrist), got {chain.n} "
+            f"joints {chain.types}"
+        ]
     good, bad = _wrist_rules(chain)
     if bad:
         return False, bad
@@ -240,12 +288,23 @@ def prepare(chain):
     offsets = tuple(d if t == "P" else th for t, d, th in zip(chain.types, chain.d, chain.theta))
     scale = max(1.0, sum(abs(v) for v in chain.a) + sum(abs(v) for v in chain.d))
     al = chain.alpha
-    return WristArm(case, tuple(H), tuple(o[:3]), meet, c0, b,
-                    tuple((math.cos(v), math.sin(v)) for v in al[:3]), math.cos(chain.theta[2]),
-                    math.sin(chain.theta[2]), (math.cos(al[3]), math.sin(al[3]), math.cos(al[4]), math.sin(al[4])),
-                    math.cos(al[5]), math.sin(al[5]), offsets,
-                    _sp5_terms(_sub(o[2], o[1]), _sub(c0, o[2]), H[2], H[1]) if case == GENERAL else None,
-                    ACCEPT * scale)
+    return WristArm(
+        case,
+        tuple(H),
+        tuple(o[:3]),
+        meet,
+        c0,
+        b,
+        tuple((math.cos(v), math.sin(v)) for v in al[:3]),
+        math.cos(chain.theta[2]),
+        math.sin(chain.theta[2]),
+        (math.cos(al[3]), math.sin(al[3]), math.cos(al[4]), math.sin(al[4])),
+        math.cos(al[5]),
+        math.sin(al[5]),
+        offsets,
+        _sp5_terms(_sub(o[2], o[1]), _sub(c0, o[2]), H[2], H[1]) if case == GENERAL else None,
+        ACCEPT * scale,
+    )
 
 
 # ------------------------------------------------------------------------ the arm
@@ -343,7 +402,9 @@ def _arm_elbow_first(k, pc):
             continue
         pairs, ok = _sp2(_unit(y), p2, (-h2[0], -h2[1], -h2[2]), h3)
         for (q2, q3), el in _signs(pairs):
-            out.append((q1, q2, q3, {"shoulder": sign, "elbow": el}, note or (None if ok and len(pairs) == 2 else _EDGE)))
+            out.append(
+                (q1, q2, q3, {"shoulder": sign, "elbow": el}, note or (None if ok and len(pairs) == 2 else _EDGE))
+            )
     return out
 
 
@@ -360,8 +421,9 @@ def _last_two(k, pc, q1, labels, note):
     out = []
     for q3, sign in _signs(q3s):
         v = _sub(_about(h3, o3, q3, k.c0), o2)
-        out.append((q1, _sp1(v, z, h2), q3, dict(labels, elbow=sign),
-                    note or (None if exact and len(q3s) == 2 else _EDGE)))
+        out.append(
+            (q1, _sp1(v, z, h2), q3, dict(labels, elbow=sign), note or (None if exact and len(q3s) == 2 else _EDGE))
+        )
     return out
 
 
@@ -405,24 +467,33 @@ def _arm_parallel_12(k, pc):
 def _arm_general(k, pc):
     (h1, h2, h3), (o1, o2, o3) = k.h[:3], k.o
     if _axis1_free(k, pc):
-        return [s[:3] + ({"arm": "1" if s[3]["elbow"] == "+" else "2"}, s[4])
-                for s in _last_two(k, pc, -k.offsets[0], {}, _ON_AXIS1)]
+        return [
+            s[:3] + ({"arm": "1" if s[3]["elbow"] == "+" else "2"}, s[4])
+            for s in _last_two(k, pc, -k.offsets[0], {}, _ON_AXIS1)
+        ]
     try:
-        sols = _sp5(_sub(o1, o2), _sub(pc, o1), _sub(o3, o2), _sub(k.c0, o3), (-h1[0], -h1[1], -h1[2]), h2, h3,
-                    k.sp5_w)
+        sols = _sp5(_sub(o1, o2), _sub(pc, o1), _sub(o3, o2), _sub(k.c0, o3), (-h1[0], -h1[1], -h1[2]), h2, h3, k.sp5_w)
     except ValueError:  # a degenerate instance of this target: no isolated solutions
         return []
     sols.sort(key=lambda s: math.remainder(s[0], 2 * math.pi))
     return [(q1, q2, q3, {"arm": str(i + 1)}, None) for i, (q1, q2, q3) in enumerate(sols)]
 
 
-_ARM = {SHOULDER_FIRST: _arm_shoulder_first, ELBOW_FIRST: _arm_elbow_first, PARALLEL_23: _arm_parallel_23,
-        PARALLEL_12: _arm_parallel_12, GENERAL: _arm_general, PRISMATIC: _arm_prismatic}
+_ARM = {
+    SHOULDER_FIRST: _arm_shoulder_first,
+    ELBOW_FIRST: _arm_elbow_first,
+    PARALLEL_23: _arm_parallel_23,
+    PARALLEL_12: _arm_parallel_12,
+    GENERAL: _arm_general,
+    PRISMATIC: _arm_prismatic,
+}
 
 
 # ------------------------------------------------------------------------ the wrist
-_WRIST_SINGULAR = ("wrist singular (axis 6 in line with axis 4): theta4 and theta6 are free, only their combination "
-                   "is fixed; theta4 = 0 chosen")
+_WRIST_SINGULAR = (
+    "wrist singular (axis 6 in line with axis 4): theta4 and theta6 are free, only their combination "
+    "is fixed; theta4 = 0 chosen"
+)
 
 
 def _wrist(k, W, base, out, labels, note):
@@ -448,7 +519,7 @@ def _wrist(k, W, base, out, labels, note):
         return False
     x = math.sqrt(gap) if gap > 0.0 else 0.0
     phi = math.atan2(w23, w13)
-    for xs in ((x, -x) if x > 0.0 else (x,)):
+    for xs in (x, -x) if x > 0.0 else (x,):
         s5 = xs / sa5
         t5 = math.atan2(s5, c5)
         t4 = phi - math.atan2(y, xs)  # SP1: Rz(theta4) turns (x, y) onto (w13, w23)
@@ -480,8 +551,11 @@ def solve_rows(consts, rows, wrap=False):
 def _solve_rows(k, rows):
     (r11, r12, r13, px), (r21, r22, r23, py), (r31, r32, r33, pz), _ = rows
     b = k.b
-    pc = (px - (r11 * b[0] + r12 * b[1] + r13 * b[2]), py - (r21 * b[0] + r22 * b[1] + r23 * b[2]),
-          pz - (r31 * b[0] + r32 * b[1] + r33 * b[2]))
+    pc = (
+        px - (r11 * b[0] + r12 * b[1] + r13 * b[2]),
+        py - (r21 * b[0] + r22 * b[1] + r23 * b[2]),
+        pz - (r31 * b[0] + r32 * b[1] + r33 * b[2]),
+    )
     arm = _ARM[k.case](k, pc)
     Rb = rotated_target((r11, r12, r13, r21, r22, r23, r31, r32, r33), k.cb, k.sb)
     (ca1, sa1), (ca2, sa2), (ca3, sa3) = k.twists
@@ -500,7 +574,11 @@ def _solve_rows(k, rows):
             M1 = rotate_back(Rb, cos(t1), sin(t1), ca1, sa1)
             last = t1
         M2 = rotate_back(M1, cos(t2), sin(t2), ca2, sa2)
-        W = rotate_back(M2, k.c3, k.s3, ca3, sa3) if k.case == PRISMATIC else rotate_back(M2, cos(t3), sin(t3), ca3, sa3)
+        W = (
+            rotate_back(M2, k.c3, k.s3, ca3, sa3)
+            if k.case == PRISMATIC
+            else rotate_back(M2, cos(t3), sin(t3), ca3, sa3)
+        )
         _wrist(k, W, [t1, t2, t3], out, labels, note)
     if out:
         return out, None
@@ -511,12 +589,14 @@ def _solve_rows(k, rows):
 
 def branches(consts):
     """The branch labels of :func:`solve_batch`'s slots, arm branches x (noflip, flip)."""
-    arms = {SHOULDER_FIRST: [{"elbow": e, "shoulder": s} for e in "+-" for s in "+-"],
-            PRISMATIC: [{"d3": e, "shoulder": s} for e in "+-" for s in "+-"],
-            ELBOW_FIRST: [{"shoulder": s, "elbow": e} for s in "+-" for e in "+-"],
-            PARALLEL_23: [{"shoulder": s, "elbow": e} for s in "+-" for e in "+-"],
-            PARALLEL_12: [{"shoulder": s, "elbow": e} for s in "+-" for e in "+-"],
-            GENERAL: [{"arm": str(i)} for i in range(1, 5)]}[consts.case]
+    arms = {
+        SHOULDER_FIRST: [{"elbow": e, "shoulder": s} for e in "+-" for s in "+-"],
+        PRISMATIC: [{"d3": e, "shoulder": s} for e in "+-" for s in "+-"],
+        ELBOW_FIRST: [{"shoulder": s, "elbow": e} for s in "+-" for e in "+-"],
+        PARALLEL_23: [{"shoulder": s, "elbow": e} for s in "+-" for e in "+-"],
+        PARALLEL_12: [{"shoulder": s, "elbow": e} for s in "+-" for e in "+-"],
+        GENERAL: [{"arm": str(i)} for i in range(1, 5)],
+    }[consts.case]
     return [dict(a, wrist=w) for a in arms for w in ("noflip", "flip")]
 
 
@@ -531,7 +611,7 @@ def solve_batch(consts, T):
     labels = branches(consts)
     values, valid, redo = [], [], []
     for start in range(0, len(T), 4096):
-        v, ok, again = _block(consts, T[start:start + 4096])
+        v, ok, again = _block(consts, T[start : start + 4096])
         values.append(v)
         valid.append(ok)
         redo.append(np.flatnonzero(again) + start)
@@ -722,8 +802,9 @@ def _block(k, T):
     elif k.case in (SHOULDER_FIRST, PRISMATIC):
         arms, again = _arms_shoulder_first(k, pc, k.case == PRISMATIC)  # (elbow +: shoulder +, -), (elbow -: ...)
     else:
-        arms, again = {ELBOW_FIRST: _arms_elbow_first, PARALLEL_23: _arms_parallel_23,
-                       PARALLEL_12: _arms_parallel_12}[k.case](k, pc)
+        arms, again = {ELBOW_FIRST: _arms_elbow_first, PARALLEL_23: _arms_parallel_23, PARALLEL_12: _arms_parallel_12}[
+            k.case
+        ](k, pc)
     redo |= again
     off = k.offsets
     Rb = rotated_target(tuple(R[i, j] for i in range(3) for j in range(3)), k.cb, k.sb)
@@ -734,8 +815,11 @@ def _block(k, T):
     for a, (q1, q2, q3, ok) in enumerate(arms):
         th1, th2, th3 = q1 + off[0], q2 + off[1], q3 + off[2]
         M2 = rotate_back(rotate_back(Rb, np.cos(th1), np.sin(th1), ca1, sa1), np.cos(th2), np.sin(th2), ca2, sa2)
-        W = rotate_back(M2, k.c3, k.s3, ca3, sa3) if k.case == PRISMATIC else \
-            rotate_back(M2, np.cos(th3), np.sin(th3), ca3, sa3)
+        W = (
+            rotate_back(M2, k.c3, k.s3, ca3, sa3)
+            if k.case == PRISMATIC
+            else rotate_back(M2, np.cos(th3), np.sin(th3), ca3, sa3)
+        )
         w11, w12, w13, w21, w22, w23, w31, w32, w33 = W
         c5 = (ca4 * ca5 - w33) / (sa4 * sa5)
         y = -(ca4 * sa5 * c5 + sa4 * ca5)

@@ -34,8 +34,20 @@ import numpy as np
 from .chain import fmt
 from .elbow_wrist import wrist_rules
 from .spherical_arm import rrp_branches, rrp_prepare, rrp_rules, rrp_solve, rrp_solve_batch
-from .wrist import (in_blocks, nan_where_invalid, rotate_back, rotate_back_batch, rotated_target, rotated_target_batch,
-                    solve_wrist, solve_wrist_batch, split_pose, tool_offset, wrist_center_batch, wrist_constants)
+from .wrist import (
+    in_blocks,
+    nan_where_invalid,
+    rotate_back,
+    rotate_back_batch,
+    rotated_target,
+    rotated_target_batch,
+    solve_wrist,
+    solve_wrist_batch,
+    split_pose,
+    tool_offset,
+    wrist_center_batch,
+    wrist_constants,
+)
 
 __all__ = ["NAME", "CONTROLS", "COUNT", "recognise", "prepare", "solve", "solve_batch"]
 
@@ -63,8 +75,16 @@ def recognise(chain):
 def prepare(chain):
     a, alpha, d, theta = chain.a, chain.alpha, chain.d, chain.theta
     arm = rrp_prepare(chain, d[3] * math.cos(alpha[2]))
-    rot = (math.cos(alpha[0]), math.sin(alpha[0]), math.cos(alpha[1]), math.sin(alpha[1]),
-           math.cos(theta[2]), math.sin(theta[2]), math.cos(alpha[2]), math.sin(alpha[2]))
+    rot = (
+        math.cos(alpha[0]),
+        math.sin(alpha[0]),
+        math.cos(alpha[1]),
+        math.sin(alpha[1]),
+        math.cos(theta[2]),
+        math.sin(theta[2]),
+        math.cos(alpha[2]),
+        math.sin(alpha[2]),
+    )
     return arm, wrist_constants(alpha[3], alpha[4], alpha[5]), tool_offset(a[5], d[5], alpha[5]), rot
 
 
@@ -72,9 +92,12 @@ def solve(consts, T):
     """All candidates (8: 4 with d3 > 0) for the pose T (4, 4) of frame 6."""
     arm, (s, e, cb, sb), (b1, b2, b3), (ca1, sa1, ca2, sa2, c3, s3, ca3, sa3) = consts
     (r11, r12, r13, px), (r21, r22, r23, py), (r31, r32, r33, pz), _ = T.tolist()
-    sols, reason = rrp_solve(arm, px - (r11 * b1 + r12 * b2 + r13 * b3),
-                             py - (r21 * b1 + r22 * b2 + r23 * b3),
-                             pz - (r31 * b1 + r32 * b2 + r33 * b3))
+    sols, reason = rrp_solve(
+        arm,
+        px - (r11 * b1 + r12 * b2 + r13 * b3),
+        py - (r21 * b1 + r22 * b2 + r23 * b3),
+        pz - (r31 * b1 + r32 * b2 + r33 * b3),
+    )
     if not sols:
         return [], reason.replace("target point", "wrist centre")
     Rb = rotated_target((r11, r12, r13, r21, r22, r23, r31, r32, r33), cb, sb)

@@ -85,7 +85,11 @@ def _rotate(k, c, s, p):
     kp = _dot(k, p)
     kx = _cross(k, p)
     u = 1.0 - c
-    return (c * p[0] + s * kx[0] + u * kp * k[0], c * p[1] + s * kx[1] + u * kp * k[1], c * p[2] + s * kx[2] + u * kp * k[2])
+    return (
+        c * p[0] + s * kx[0] + u * kp * k[0],
+        c * p[1] + s * kx[1] + u * kp * k[1],
+        c * p[2] + s * kx[2] + u * kp * k[2],
+    )
 
 
 def _vector(v, name):
@@ -184,7 +188,7 @@ def _sp2(p1, p2, k1, k2):
         return [(_sp1(p1, in_plane, k1), _sp1(p2, in_plane, k2))], False
     c = math.sqrt(rest / ww)
     pairs = []
-    for sign in ((1.0, -1.0) if c > 0.0 else (1.0,)):
+    for sign in (1.0, -1.0) if c > 0.0 else (1.0,):
         x = _axpy(sign * c, w, in_plane)
         pairs.append((_sp1(p1, x, k1), _sp1(p2, x, k2)))
     return pairs, True
@@ -226,8 +230,10 @@ def sp2(p1, p2, k1, k2):
     if n1 == 0.0 or n2 == 0.0:
         raise ValueError("sp2: p1 and p2 must be nonzero (a zero vector is unchanged by every rotation)")
     if _norm(_cross(k1, k2)) < 1e-12:
-        raise ValueError("sp2: k1 and k2 are parallel: R(k1, t1) p1 = R(k2, t2) p2 then fixes only t1 - t2; "
-                         "use sp1 with the one axis")
+        raise ValueError(
+            "sp2: k1 and k2 are parallel: R(k1, t1) p1 = R(k2, t2) p2 then fixes only t1 - t2; "
+            "use sp1 with the one axis"
+        )
     pairs, exact = _sp2(tuple(v / n1 for v in p1), tuple(v / n2 for v in p2), k1, k2)
     return pairs, exact and abs(n1 - n2) <= EXACT_TOL * max(1.0, n1, n2)
 
@@ -302,8 +308,8 @@ def sp4(h, p, k, d):
 def _cubic_root_largest(A, B, C):
     """The root of largest modulus of :math:`m^3 + A m^2 + B m + C` (Cardano, complex arithmetic)."""
     P = B - A * A / 3.0
-    Q = 2.0 * A ** 3 / 27.0 - A * B / 3.0 + C
-    disc = cmath.sqrt(Q * Q / 4.0 + P ** 3 / 27.0)
+    Q = 2.0 * A**3 / 27.0 - A * B / 3.0 + C
+    disc = cmath.sqrt(Q * Q / 4.0 + P**3 / 27.0)
     u3 = -Q / 2.0 + disc if abs(-Q / 2.0 + disc) >= abs(-Q / 2.0 - disc) else -Q / 2.0 - disc
     if u3 == 0:
         return -A / 3.0  # triple root
@@ -340,10 +346,10 @@ def quartic_roots(c4, c3, c2, c1, c0):
         raise ValueError("quartic_roots: the leading coefficient c4 is 0 (not a quartic)")
     b, c, d, e = c3 / c4, c2 / c4, c1 / c4, c0 / c4
     p = c - 3.0 * b * b / 8.0
-    q = d - b * c / 2.0 + b ** 3 / 8.0
-    r = e - b * d / 4.0 + b * b * c / 16.0 - 3.0 * b ** 4 / 256.0
+    q = d - b * c / 2.0 + b**3 / 8.0
+    r = e - b * d / 4.0 + b * b * c / 16.0 - 3.0 * b**4 / 256.0
     size = 1.0 + abs(p) + abs(r) ** 0.5
-    if abs(q) <= 1e-14 * size ** 1.5:
+    if abs(q) <= 1e-14 * size**1.5:
         disc = cmath.sqrt(p * p - 4.0 * r)
         ys = []
         for z in ((-p + disc) / 2.0, (-p - disc) / 2.0):
@@ -420,8 +426,11 @@ def _two_sinusoids(first, second, name):
     K = m[0] * m[0] + m[1] * m[1] - 1.0
     # pick the shift phi (t = phi + t') whose t' = pi is farthest from a root: the leading coefficient
     lead, phi = G11 - 2.0 * h1 + K, 0.0
-    for value, shift in ((G22 - 2.0 * h2 + K, 0.5 * math.pi), (G11 + 2.0 * h1 + K, math.pi),
-                         (G22 + 2.0 * h2 + K, -0.5 * math.pi)):
+    for value, shift in (
+        (G22 - 2.0 * h2 + K, 0.5 * math.pi),
+        (G11 + 2.0 * h1 + K, math.pi),
+        (G22 + 2.0 * h2 + K, -0.5 * math.pi),
+    ):
         if abs(value) > abs(lead):
             lead, phi = value, shift
     size = abs(G11) + abs(G12) + abs(G22) + abs(h1) + abs(h2) + abs(K)
@@ -538,6 +547,7 @@ def sp5(p0, p1, p2, p3, k1, k2, k3):
 # --------------------------------------------------------------------- SP6
 def _sp6(h, k, p, d1, d2):
     """SP6 on float tuples (h, k: 4 unit vectors each, p: 4 vectors): list of (theta1, theta2), exact only."""
+
     def terms(i):
         return _sinusoid_terms(k[i], p[i], h[i])
 
@@ -609,15 +619,15 @@ def quartic_roots_batch(c4, c3, c2, c1, c0):
     c4 = np.asarray(c4, dtype=complex)
     b, c, d, e = (np.asarray(v, dtype=complex) / c4 for v in (c3, c2, c1, c0))
     p = c - 3.0 * b * b / 8.0
-    q = d - b * c / 2.0 + b ** 3 / 8.0
-    r = e - b * d / 4.0 + b * b * c / 16.0 - 3.0 * b ** 4 / 256.0
+    q = d - b * c / 2.0 + b**3 / 8.0
+    r = e - b * d / 4.0 + b * b * c / 16.0 - 3.0 * b**4 / 256.0
     size = 1.0 + np.abs(p) + np.abs(r) ** 0.5
-    biquadratic = np.abs(q) <= 1e-14 * size ** 1.5
+    biquadratic = np.abs(q) <= 1e-14 * size**1.5
     # resolvent cubic m^3 + A m^2 + B m + C = 0, its root of largest modulus (Cardano)
     A, B, C = p, p * p / 4.0 - r, -q * q / 8.0
     P = B - A * A / 3.0
-    Q = 2.0 * A ** 3 / 27.0 - A * B / 3.0 + C
-    disc = np.sqrt(Q * Q / 4.0 + P ** 3 / 27.0)
+    Q = 2.0 * A**3 / 27.0 - A * B / 3.0 + C
+    disc = np.sqrt(Q * Q / 4.0 + P**3 / 27.0)
     u3 = np.where(np.abs(-Q / 2.0 + disc) >= np.abs(-Q / 2.0 - disc), -Q / 2.0 + disc, -Q / 2.0 - disc)
     triple = u3 == 0
     u = np.where(triple, 1.0, u3) ** (1.0 / 3.0)
@@ -665,8 +675,11 @@ def _two_sinusoids_batch(first, second):
     scale2 = np.hypot(g1, g2) * np.hypot(e1, e2)
     scale1 = np.hypot(a1, a2) * np.hypot(b1, b2)
     free_first = np.abs(det2) * np.maximum(scale1, 1e-300) >= np.abs(det1) * np.maximum(scale2, 1e-300)
-    degenerate = np.where(free_first, (scale2 == 0.0) | (np.abs(det2) <= 1e-12 * scale2),
-                          (scale1 == 0.0) | (np.abs(det1) <= 1e-12 * scale1))
+    degenerate = np.where(
+        free_first,
+        (scale2 == 0.0) | (np.abs(det2) <= 1e-12 * scale2),
+        (scale1 == 0.0) | (np.abs(det1) <= 1e-12 * scale1),
+    )
     pick = lambda x, y: np.where(free_first, x, y)  # noqa: E731
     m11, m12, m21, m22 = pick(g1, a1), pick(g2, a2), pick(e1, b1), pick(e2, b2)
     r0, r1 = pick(a0 - g0, g0 - a0), pick(b0 - e0, e0 - b0)
@@ -679,8 +692,11 @@ def _two_sinusoids_batch(first, second):
     h1, h2 = n11 * mu[0] + n21 * mu[1], n12 * mu[0] + n22 * mu[1]
     K = mu[0] * mu[0] + mu[1] * mu[1] - 1.0
     lead, phi = G11 - 2.0 * h1 + K, np.zeros(shape)
-    for value, shift in ((G22 - 2.0 * h2 + K, 0.5 * math.pi), (G11 + 2.0 * h1 + K, math.pi),
-                         (G22 + 2.0 * h2 + K, -0.5 * math.pi)):
+    for value, shift in (
+        (G22 - 2.0 * h2 + K, 0.5 * math.pi),
+        (G11 + 2.0 * h1 + K, math.pi),
+        (G22 + 2.0 * h2 + K, -0.5 * math.pi),
+    ):
         better = np.abs(value) > np.abs(lead)
         lead, phi = np.where(better, value, lead), np.where(better, shift, phi)
     size = np.abs(G11) + np.abs(G12) + np.abs(G22) + np.abs(h1) + np.abs(h2) + np.abs(K)

@@ -5,8 +5,16 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..transforms import (cartesian_from_cylindrical, cartesian_from_spherical, check_rotation,
-                          check_transform, check_vector, matrix_from_quaternion, matrix_from_rpy, matrix_from_zyz)
+from ..transforms import (
+    cartesian_from_cylindrical,
+    cartesian_from_spherical,
+    check_rotation,
+    check_transform,
+    check_vector,
+    matrix_from_quaternion,
+    matrix_from_rpy,
+    matrix_from_zyz,
+)
 from ..units import check_target_angles
 
 __all__ = ["parse_target"]
@@ -14,8 +22,7 @@ __all__ = ["parse_target"]
 COORDS = ("cartesian", "cylindrical", "spherical")
 
 
-def parse_target(target=None, position=None, orientation=None, rpy=None, zyz=None, quat=None,
-                 coords="cartesian"):
+def parse_target(target=None, position=None, orientation=None, rpy=None, zyz=None, quat=None, coords="cartesian"):
     """Return ``(T, orientation_given)``: a (4, 4) pose and whether its rotation was asked for.
 
     Exactly one of ``target`` (a 4x4 rigid transform) and ``position`` must be given.
@@ -39,8 +46,7 @@ def parse_target(target=None, position=None, orientation=None, rpy=None, zyz=Non
         p = cartesian_from_cylindrical(p)
     elif coords == "spherical":
         p = cartesian_from_spherical(p)
-    given = [k for k, v in (("orientation", orientation), ("rpy", rpy), ("zyz", zyz), ("quat", quat))
-             if v is not None]
+    given = [k for k, v in (("orientation", orientation), ("rpy", rpy), ("zyz", zyz), ("quat", quat)) if v is not None]
     if len(given) > 1:
         raise ValueError(f"give at most one orientation, got {', '.join(given)}")
     T = np.eye(4)

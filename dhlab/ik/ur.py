@@ -76,22 +76,39 @@ def recognise(chain):
         (good if ok else bad).append(yes if ok else no)
 
     a, al, d = chain.a, chain.alpha, chain.d
-    rule(chain.ORTHO(1), f"axes 1 and 2 are perpendicular (alpha_1 = {deg(al[0])})",
-         f"axes 1 and 2 are not perpendicular (alpha_1 = {deg(al[0])}, need ±90°)")
-    rule(chain.zero_length(a[0]), "axes 1 and 2 intersect (a_1 = 0 m)",
-         f"axes 1 and 2 do not intersect (a_1 = {fmt(a[0], 'm')}, need 0)")
+    rule(
+        chain.ORTHO(1),
+        f"axes 1 and 2 are perpendicular (alpha_1 = {deg(al[0])})",
+        f"axes 1 and 2 are not perpendicular (alpha_1 = {deg(al[0])}, need ±90°)",
+    )
+    rule(
+        chain.zero_length(a[0]),
+        "axes 1 and 2 intersect (a_1 = 0 m)",
+        f"axes 1 and 2 do not intersect (a_1 = {fmt(a[0], 'm')}, need 0)",
+    )
     for k in (2, 3):
-        rule(chain.PAR(k), f"axes {k} and {k + 1} are parallel (alpha_{k} = {deg(al[k - 1])})",
-             f"axes {k} and {k + 1} are not parallel (alpha_{k} = {deg(al[k - 1])}, need 0° or 180°)")
-        rule(not chain.zero_length(a[k - 1]), f"link {k} has length a_{k} = {fmt(a[k - 1], 'm')}",
-             f"link {k} has no length (a_{k} = 0 m, need a_{k} != 0)")
+        rule(
+            chain.PAR(k),
+            f"axes {k} and {k + 1} are parallel (alpha_{k} = {deg(al[k - 1])})",
+            f"axes {k} and {k + 1} are not parallel (alpha_{k} = {deg(al[k - 1])}, need 0° or 180°)",
+        )
+        rule(
+            not chain.zero_length(a[k - 1]),
+            f"link {k} has length a_{k} = {fmt(a[k - 1], 'm')}",
+            f"link {k} has no length (a_{k} = 0 m, need a_{k} != 0)",
+        )
     for k in (4, 5):
-        rule(chain.ORTHO(k), f"axes {k} and {k + 1} are perpendicular (alpha_{k} = {deg(al[k - 1])})",
-             f"axes {k} and {k + 1} are not perpendicular (alpha_{k} = {deg(al[k - 1])}, need ±90°)")
-        rule(chain.zero_length(a[k - 1]), f"a_{k} = 0 m",
-             f"a_{k} = {fmt(a[k - 1], 'm')}, need 0")
-    rule(not chain.zero_length(d[4]), f"the wrist has an offset d_5 = {fmt(d[4], 'm')} (not spherical)",
-         "d_5 = 0 m: the wrist is spherical, not a UR wrist")
+        rule(
+            chain.ORTHO(k),
+            f"axes {k} and {k + 1} are perpendicular (alpha_{k} = {deg(al[k - 1])})",
+            f"axes {k} and {k + 1} are not perpendicular (alpha_{k} = {deg(al[k - 1])}, need ±90°)",
+        )
+        rule(chain.zero_length(a[k - 1]), f"a_{k} = 0 m", f"a_{k} = {fmt(a[k - 1], 'm')}, need 0")
+    rule(
+        not chain.zero_length(d[4]),
+        f"the wrist has an offset d_5 = {fmt(d[4], 'm')} (not spherical)",
+        "d_5 = 0 m: the wrist is spherical, not a UR wrist",
+    )
     return (False, bad) if bad else (True, good)
 
 
@@ -105,8 +122,24 @@ def prepare(chain):
     s5 = 1.0 if math.sin(al[4]) > 0 else -1.0
     a2, a3 = a[1], a[2]
     kup = -s1 * (1.0 if a2 * a3 > 0 else -1.0)
-    return (s1, e2, e3, D, tau, s5, math.cos(al[5]), math.sin(al[5]), d[0], a2, a3, d[4], kup,
-            tool_offset(a[5], d[5], al[5]), 1e-11 * chain.scale, (abs(a2) + abs(a3)) / 2)
+    return (
+        s1,
+        e2,
+        e3,
+        D,
+        tau,
+        s5,
+        math.cos(al[5]),
+        math.sin(al[5]),
+        d[0],
+        a2,
+        a3,
+        d[4],
+        kup,
+        tool_offset(a[5], d[5], al[5]),
+        1e-11 * chain.scale,
+        (abs(a2) + abs(a3)) / 2,
+    )
 
 
 def _singular_theta6(R, c1, s1, px, py, d5, mid, sa5, ca6, sa6, sig1):
@@ -130,9 +163,14 @@ def _frame4(R, ox, oy, oz, c5, s5, c6, s6, d5, sa5, ca6, sa6):
     r11, r12, r13, r21, r22, r23, r31, r32, r33 = R
     z4a, z4b, z4c = sa5 * s6, sa5 * c6 * ca6, -sa5 * sa6 * c6
     x4a, x4b, x4c = c6 * c5, -ca6 * s6 * c5 + sa6 * sa5 * s5, sa6 * s6 * c5 + ca6 * sa5 * s5
-    return (ox - d5 * (r11 * z4a + r12 * z4b + r13 * z4c), oy - d5 * (r21 * z4a + r22 * z4b + r23 * z4c),
-            oz - d5 * (r31 * z4a + r32 * z4b + r33 * z4c),
-            r11 * x4a + r12 * x4b + r13 * x4c, r21 * x4a + r22 * x4b + r23 * x4c, r31 * x4a + r32 * x4b + r33 * x4c)
+    return (
+        ox - d5 * (r11 * z4a + r12 * z4b + r13 * z4c),
+        oy - d5 * (r21 * z4a + r22 * z4b + r23 * z4c),
+        oz - d5 * (r31 * z4a + r32 * z4b + r33 * z4c),
+        r11 * x4a + r12 * x4b + r13 * x4c,
+        r21 * x4a + r22 * x4b + r23 * x4c,
+        r31 * x4a + r32 * x4b + r33 * x4c,
+    )
 
 
 def solve(consts, T, near=None):
@@ -149,10 +187,15 @@ def solve(consts, T, near=None):
     oz = pz - (r31 * b1 + r32 * b2 + r33 * b3)
     m, short, kind = shoulder_distance(ox, oy, D, tol, NEAR)
     if m is None:
-        return [], (f"out of reach: the wrist point o5 is {fmt(short, 'm')} too close to axis 1 "
-                    f"(the offset D = d2 + d3 + d4 = {fmt(D, 'm')} keeps it at least |D| from the axis)")
-    sh_note = {None: None, "on axis": "o5 is on axis 1: theta1 is free",
-               "coincide": "shoulder singular: o5 is at distance |D| from axis 1, left and right coincide"}[kind]
+        return [], (
+            f"out of reach: the wrist point o5 is {fmt(short, 'm')} too close to axis 1 "
+            f"(the offset D = d2 + d3 + d4 = {fmt(D, 'm')} keeps it at least |D| from the axis)"
+        )
+    sh_note = {
+        None: None,
+        "on axis": "o5 is on axis 1: theta1 is free",
+        "coincide": "shoulder singular: o5 is at distance |D| from axis 1, left and right coincide",
+    }[kind]
     phi = math.atan2(oy, ox)
     P = 2.0 * a2 * a3
     absP = abs(P)
@@ -177,17 +220,22 @@ def solve(consts, T, near=None):
         if sh_note and sh_note.startswith("o5 is on"):
             notes[0] += f"; theta1 = {fmt(t1)} rad chosen"
         if S5 < SINGULAR_SIN:
-            t6 = _singular_theta6(R, c1, s1, mm,
-                                  sig1 * (oz - d1), d5, mid, sa5, ca6, sa6, sig1) if near is None else near[5]
+            t6 = (
+                _singular_theta6(R, c1, s1, mm, sig1 * (oz - d1), d5, mid, sa5, ca6, sa6, sig1)
+                if near is None
+                else near[5]
+            )
             wrists = ((t5, t6, "noflip"),)
-            notes.append("wrist singular (sin theta5 = 0): axes 2, 3, 4 and 6 are parallel, theta6 is free "
-                         f"(theta2..theta4 follow it); theta6 = {fmt(t6)} rad chosen")
+            notes.append(
+                "wrist singular (sin theta5 = 0): axes 2, 3, 4 and 6 are parallel, theta6 is free "
+                f"(theta2..theta4 follow it); theta6 = {fmt(t6)} rad chosen"
+            )
         else:
-            wrists = ((t5, math.atan2(-tau * w2, tau * v1), "noflip"),
-                      (-t5, math.atan2(tau * w2, -tau * v1), "flip"))
+            wrists = ((t5, math.atan2(-tau * w2, tau * v1), "noflip"), (-t5, math.atan2(tau * w2, -tau * v1), "flip"))
         for t5, t6, wr in wrists:
-            qx, qy, qz, xx, xy, xz = _frame4(R, ox, oy, oz, math.cos(t5), math.sin(t5), math.cos(t6), math.sin(t6),
-                                             d5, sa5, ca6, sa6)
+            qx, qy, qz, xx, xy, xz = _frame4(
+                R, ox, oy, oz, math.cos(t5), math.sin(t5), math.cos(t6), math.sin(t6), d5, sa5, ca6, sa6
+            )
             p1x = qx * c1 + qy * s1
             p1y = sig1 * (qz - d1)
             phi4 = math.atan2(sig1 * xz, xx * c1 + xy * s1)
@@ -215,9 +263,13 @@ def solve(consts, T, near=None):
                 t2 = math.atan2(A * p1y - B * p1x, A * p1x + B * p1y)
                 t3p = math.atan2(s3, c3)
                 allnotes = notes + [el_note] if el_note else notes
-                out.append(([t1, t2, e2 * t3p, e2 * e3 * (phi4 - t2 - t3p), t5, t6],
-                            {"shoulder": ("right", "left")[sh < 0.0], "elbow": ("up", "down")[el < 0.0],
-                             "wrist": wr}, "; ".join(allnotes) if allnotes else None))
+                out.append(
+                    (
+                        [t1, t2, e2 * t3p, e2 * e3 * (phi4 - t2 - t3p), t5, t6],
+                        {"shoulder": ("right", "left")[sh < 0.0], "elbow": ("up", "down")[el < 0.0], "wrist": wr},
+                        "; ".join(allnotes) if allnotes else None,
+                    )
+                )
     if not out:
         where, by = miss
         return [], f"out of reach: joint 4's axis is {fmt(by, 'm')} {where} boundary of the planar arm (links 2, 3)"
@@ -226,8 +278,12 @@ def solve(consts, T, near=None):
 
 def branches():
     """Branch order of :func:`solve_batch`: shoulder x wrist x elbow."""
-    return [{"shoulder": sh, "elbow": el, "wrist": wr}
-            for sh in ("right", "left") for wr in ("noflip", "flip") for el in ("up", "down")]
+    return [
+        {"shoulder": sh, "elbow": el, "wrist": wr}
+        for sh in ("right", "left")
+        for wr in ("noflip", "flip")
+        for el in ("up", "down")
+    ]
 
 
 def solve_batch(consts, T):
@@ -270,16 +326,27 @@ def _solve_block(consts, T):
             t6s = np.zeros(N)
             for i in np.flatnonzero(singular):
                 Ri = (r11[i], r12[i], r13[i], r21[i], r22[i], r23[i], r31[i], r32[i], r33[i])
-                t6s[i] = _singular_theta6(Ri, c1[i], s1[i], mm[i], sig1 * (oz[i] - d1), d5, mid,
-                                          sa5, ca6, sa6, sig1)
+                t6s[i] = _singular_theta6(Ri, c1[i], s1[i], mm[i], sig1 * (oz[i] - d1), d5, mid, sa5, ca6, sa6, sig1)
         for wr in (1.0, -1.0):
             t5w = wr * t5
             t6 = np.arctan2(-wr * tau * w2, wr * tau * v1)
             if t6s is not None and wr > 0:
                 t6 = np.where(singular, t6s, t6)
             ok_w = ok_sh if wr > 0 else ok_sh & ~singular
-            qx, qy, qz, xx, xy, xz = _frame4((r11, r12, r13, r21, r22, r23, r31, r32, r33), ox, oy, oz,
-                                             np.cos(t5w), np.sin(t5w), np.cos(t6), np.sin(t6), d5, sa5, ca6, sa6)
+            qx, qy, qz, xx, xy, xz = _frame4(
+                (r11, r12, r13, r21, r22, r23, r31, r32, r33),
+                ox,
+                oy,
+                oz,
+                np.cos(t5w),
+                np.sin(t5w),
+                np.cos(t6),
+                np.sin(t6),
+                d5,
+                sa5,
+                ca6,
+                sa6,
+            )
             p1x = qx * c1 + qy * s1
             p1y = sig1 * (qz - d1)
             phi4 = np.arctan2(sig1 * xz, xx * c1 + xy * s1)

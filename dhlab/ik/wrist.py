@@ -54,9 +54,22 @@ import numpy as np
 
 from .chain import fmt
 
-__all__ = ["SINGULAR_SIN", "in_blocks", "nan_where_invalid", "split_pose", "tool_offset", "wrist_center",
-           "wrist_center_batch", "wrist_constants", "rotate_back", "rotate_back_batch", "rotated_target",
-           "rotated_target_batch", "solve_wrist", "solve_wrist_batch"]
+__all__ = [
+    "SINGULAR_SIN",
+    "in_blocks",
+    "nan_where_invalid",
+    "split_pose",
+    "tool_offset",
+    "wrist_center",
+    "wrist_center_batch",
+    "wrist_constants",
+    "rotate_back",
+    "rotate_back_batch",
+    "rotated_target",
+    "rotated_target_batch",
+    "solve_wrist",
+    "solve_wrist_batch",
+]
 
 SINGULAR_SIN = 1e-10  # |sin theta5| below this: the wrist is treated as exactly singular
 _PI = math.pi
@@ -108,17 +121,33 @@ def rotate_back(m, c, s, ca, sa):
     """
     m11, m12, m13, m21, m22, m23, m31, m32, m33 = m
     r21, r22, r23 = c * m21 - s * m11, c * m22 - s * m12, c * m23 - s * m13
-    return (c * m11 + s * m21, c * m12 + s * m22, c * m13 + s * m23,
-            ca * r21 + sa * m31, ca * r22 + sa * m32, ca * r23 + sa * m33,
-            ca * m31 - sa * r21, ca * m32 - sa * r22, ca * m33 - sa * r23)
+    return (
+        c * m11 + s * m21,
+        c * m12 + s * m22,
+        c * m13 + s * m23,
+        ca * r21 + sa * m31,
+        ca * r22 + sa * m32,
+        ca * r23 + sa * m33,
+        ca * m31 - sa * r21,
+        ca * m32 - sa * r22,
+        ca * m33 - sa * r23,
+    )
 
 
 def rotated_target(R, cb, sb):
     """:math:`R\\, R_x(-\\beta)` row by row (9 numbers) from R given row by row; ``cb, sb`` of beta."""
     r11, r12, r13, r21, r22, r23, r31, r32, r33 = R
-    return (r11, cb * r12 - sb * r13, sb * r12 + cb * r13,
-            r21, cb * r22 - sb * r23, sb * r22 + cb * r23,
-            r31, cb * r32 - sb * r33, sb * r32 + cb * r33)
+    return (
+        r11,
+        cb * r12 - sb * r13,
+        sb * r12 + cb * r13,
+        r21,
+        cb * r22 - sb * r23,
+        sb * r22 + cb * r23,
+        r31,
+        cb * r32 - sb * r33,
+        sb * r32 + cb * r33,
+    )
 
 
 def solve_wrist(m, s, e):
@@ -137,30 +166,32 @@ def solve_wrist(m, s, e):
     if m33 >= 0.0:
         total = math.atan2(m21 - m12, m11 + m22)  # theta4 + gamma
         if sb < SINGULAR_SIN:
-            text = (f"wrist singular (theta5 = 0): theta4 and theta6 are free, only theta4 {'+' if e > 0 else '-'} theta6 = "
-                    f"{fmt(total)} rad is fixed; theta4 = 0 chosen")
+            text = (
+                f"wrist singular (theta5 = 0): theta4 and theta6 are free, only theta4 {'+' if e > 0 else '-'} theta6 = "
+                f"{fmt(total)} rad is fixed; theta4 = 0 chosen"
+            )
             return [(0.0, s * beta, e * total, "noflip", text)]
         t4 = math.atan2(m23, m13)
         gamma = total - t4
     else:
         diff = math.atan2(-(m21 + m12), m22 - m11)  # theta4 - gamma
         if sb < SINGULAR_SIN:
-            text = (f"wrist singular (theta5 = ±180°): theta4 and theta6 are free, only theta4 {'-' if e > 0 else '+'} theta6 = "
-                    f"{fmt(diff)} rad is fixed; theta4 = 0 chosen")
+            text = (
+                f"wrist singular (theta5 = ±180°): theta4 and theta6 are free, only theta4 {'-' if e > 0 else '+'} theta6 = "
+                f"{fmt(diff)} rad is fixed; theta4 = 0 chosen"
+            )
             return [(0.0, s * beta, -e * diff, "noflip", text)]
         t4 = math.atan2(m23, m13)
         gamma = t4 - diff
     first, second = ("noflip", "flip") if s > 0 else ("flip", "noflip")
-    return [(t4, s * beta, e * gamma, first, None),
-            (t4 + _PI, -s * beta, e * (gamma + _PI), second, None)]
+    return [(t4, s * beta, e * gamma, first, None), (t4 + _PI, -s * beta, e * (gamma + _PI), second, None)]
 
 
 def split_pose(T):
     """T (N, 4, 4) as structure-of-arrays: R (3, 3, N) with ``R[i, j]`` the contiguous (N,) array of
     :math:`r_{i+1, j+1}`, and p (3, N). Every batch step then works on whole contiguous rows."""
     T = np.asarray(T, dtype=float)
-    return (np.ascontiguousarray(T[:, :3, :3].transpose(1, 2, 0)),
-            np.ascontiguousarray(T[:, :3, 3].T))
+    return (np.ascontiguousarray(T[:, :3, :3].transpose(1, 2, 0)), np.ascontiguousarray(T[:, :3, 3].T))
 
 
 def wrist_center_batch(T, b):
@@ -228,7 +259,7 @@ def in_blocks(block_solver, consts, T, block=4096):
     T = np.asarray(T, dtype=float)
     if T.shape[0] <= block:
         return block_solver(consts, T)
-    parts = [block_solver(consts, T[i:i + block]) for i in range(0, T.shape[0], block)]
+    parts = [block_solver(consts, T[i : i + block]) for i in range(0, T.shape[0], block)]
     return (np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts]), parts[0][2])
 
 

@@ -15,7 +15,17 @@ from __future__ import annotations
 
 import importlib
 
-__all__ = ["plot_robot", "plot_solutions", "share_limits", "plot_workspace", "plot_path", "draw_triad", "View", "configure", "display_mode"]
+__all__ = [
+    "plot_robot",
+    "plot_solutions",
+    "share_limits",
+    "plot_workspace",
+    "plot_path",
+    "draw_triad",
+    "View",
+    "configure",
+    "display_mode",
+]
 
 _WHERE = {
     "plot_robot": "matplotlib_plots",

@@ -75,7 +75,6 @@ def joint_frames(robot, frames):
     return F[:-1] if robot.convention == "standard" else F[1:]
 
 
-
 def cylinder_along(p0, p1, radius, segments=16):
     """Side quads of a cylinder from p0 to p1, shape (segments, 4, 3) (for Poly3DCollection)."""
     p0, p1 = np.asarray(p0, float), np.asarray(p1, float)

@@ -47,8 +47,8 @@ class Server:
 
 
 _server: Server | None = None
-_vis = None          # the shared meshcat.Visualizer
-_vis_server = None   # the Server it is connected to
+_vis = None  # the shared meshcat.Visualizer
+_vis_server = None  # the Server it is connected to
 _lock = threading.Lock()
 
 
@@ -70,8 +70,11 @@ def start_server() -> Server:
         env["PYTHONUNBUFFERED"] = "1"
         proc = subprocess.Popen(
             [sys.executable, "-u", "-m", __name__, "--parent", str(os.getpid())],
-            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
-            env=env, start_new_session=True,  # a kernel interrupt (SIGINT to the group) leaves it alone
+            stdin=subprocess.PIPE,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.DEVNULL,
+            env=env,
+            start_new_session=True,  # a kernel interrupt (SIGINT to the group) leaves it alone
         )
         lines = []
         timer = threading.Timer(START_TIMEOUT, proc.kill)
@@ -88,8 +91,9 @@ def start_server() -> Server:
         if len(lines) < 2:
             proc.kill()
             proc.wait()
-            raise RuntimeError("the meshcat server did not start: run "
-                               f"`{sys.executable} -m {__name__}` to see its error")
+            raise RuntimeError(
+                f"the meshcat server did not start: run `{sys.executable} -m {__name__}` to see its error"
+            )
         urls = dict(line.split("=", 1) for line in lines)
         proc.stdout.close()
         _server = Server(proc, urls["zmq_url"], urls["web_url"], os.getpid())
@@ -144,6 +148,7 @@ def _set_pdeathsig():
 
 def _watch_parent(parent_pid):
     """Exit as soon as the parent's pipe (our stdin) closes or the parent is gone."""
+
     def watch():
         with contextlib.suppress(Exception):
             while sys.stdin.buffer.read(1):
@@ -168,11 +173,16 @@ def serve(parent_pid=None):
 
     class LocalBridge(zmqserver.ZMQWebSocketBridge):
         def make_app(self):  # meshcat's two routes, served by LocalApplication
-            return LocalApplication([
-                (r"/static/(.*)", zmqserver.StaticFileHandlerNoCache,
-                 {"path": zmqserver.VIEWER_ROOT, "default_filename": zmqserver.VIEWER_HTML}),
-                (r"/", zmqserver.WebSocketHandler, {"bridge": self}),
-            ])
+            return LocalApplication(
+                [
+                    (
+                        r"/static/(.*)",
+                        zmqserver.StaticFileHandlerNoCache,
+                        {"path": zmqserver.VIEWER_ROOT, "default_filename": zmqserver.VIEWER_HTML},
+                    ),
+                    (r"/", zmqserver.WebSocketHandler, {"bridge": self}),
+                ]
+            )
 
     bridge = LocalBridge(host=HOST)
     sys.stdout.write(f"zmq_url={bridge.zmq_url}\nweb_url={bridge.web_url}\n")

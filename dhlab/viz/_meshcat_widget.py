@@ -41,8 +41,9 @@ def viewer_bundle() -> tuple[str, str]:
 
     path = Path(meshcat.__file__).resolve().parent / "viewer" / "dist" / "main.min.js"
     if not path.is_file():
-        raise FileNotFoundError(f"meshcat's viewer bundle is missing: {path}; reinstall meshcat "
-                                "(pip install --force-reinstall meshcat)")
+        raise FileNotFoundError(
+            f"meshcat's viewer bundle is missing: {path}; reinstall meshcat (pip install --force-reinstall meshcat)"
+        )
     text = path.read_text(encoding="utf-8")
     return text, hashlib.sha256(text.encode("utf-8")).hexdigest()[:16]
 
@@ -309,9 +310,11 @@ def widget_class():
     return MeshcatWidget
 
 
-NO_KERNEL_HTML = ("<p><i>dhlab 3D view: live in Jupyter with a running kernel. For a page that works "
-                  "without one, use <code>view.save_html(path)</code> or "
-                  "<code>dhlab.viz.configure(mode=\"static\")</code>.</i></p>")
+NO_KERNEL_HTML = (
+    "<p><i>dhlab 3D view: live in Jupyter with a running kernel. For a page that works "
+    "without one, use <code>view.save_html(path)</code> or "
+    '<code>dhlab.viz.configure(mode="static")</code>.</i></p>'
+)
 
 
 def new_widget(height=420):

@@ -19,8 +19,16 @@ import numpy as np
 
 from ._geometry import box_along, cylinder_along, joint_frames, robot_scale, skeleton
 
-__all__ = ["plot_robot", "plot_solutions", "share_limits", "plot_workspace", "plot_path", "draw_triad",
-           "place_labels", "has_wrist"]
+__all__ = [
+    "plot_robot",
+    "plot_solutions",
+    "share_limits",
+    "plot_workspace",
+    "plot_path",
+    "draw_triad",
+    "place_labels",
+    "has_wrist",
+]
 
 log = logging.getLogger(__name__)
 
@@ -95,8 +103,7 @@ def draw_triad(ax, T, length, label=None, linewidth=1.8, fontsize=9):
         tips.append(tip)
         if label is not None:
             at = o + 1.12 * length * T[:3, k]
-            ax.text(*at, f"${name}_{{{label}}}$", color=color, fontsize=fontsize, ha="center", va="center",
-                    zorder=4)
+            ax.text(*at, f"${name}_{{{label}}}$", color=color, fontsize=fontsize, ha="center", va="center", zorder=4)
     return np.array(tips)
 
 
@@ -132,9 +139,11 @@ def place_labels(boxes, pad=1.0, rings=8, spokes=12):
     placed = []
     for k, box in enumerate(B):
         step = max(box[3] - box[1], 1.0)
-        tries = [(0.0, 0.0)] + [(r * step * np.cos(t), r * step * np.sin(t))
-                                for r in np.arange(1, rings + 1) * 1.2
-                                for t in np.linspace(0, 2 * np.pi, spokes, endpoint=False)]
+        tries = [(0.0, 0.0)] + [
+            (r * step * np.cos(t), r * step * np.sin(t))
+            for r in np.arange(1, rings + 1) * 1.2
+            for t in np.linspace(0, 2 * np.pi, spokes, endpoint=False)
+        ]
         best, best_cost = tries[0], np.inf
         for dx, dy in tries:
             moved = box + [dx, dy, dx, dy]
@@ -163,8 +172,17 @@ def _label_layout_artist():
 
         def add(self, anchor, text, color, fontsize):
             make = self.ax.text2D if self.three_d else self.ax.text
-            t = make(0.0, 0.0, text, color=color, fontsize=fontsize, ha="center", va="center",
-                     transform=IdentityTransform(), zorder=LABEL_ZORDER)
+            t = make(
+                0.0,
+                0.0,
+                text,
+                color=color,
+                fontsize=fontsize,
+                ha="center",
+                va="center",
+                transform=IdentityTransform(),
+                zorder=LABEL_ZORDER,
+            )
             t.set_in_layout(False)  # placed at draw time: tight_layout must not see the (0, 0) start
             self.items.append((np.asarray(anchor, dtype=float), t))
             return t
@@ -241,8 +259,16 @@ class _Pen:
         """A joint seen along its axis (top view): a disc in the x-y plane."""
         from matplotlib.patches import Circle
 
-        self.ax.add_patch(Circle(tuple(np.asarray(centre, dtype=float)[:2]), radius, facecolor=color,
-                                 edgecolor="none", alpha=0.55, zorder=zorder))
+        self.ax.add_patch(
+            Circle(
+                tuple(np.asarray(centre, dtype=float)[:2]),
+                radius,
+                facecolor=color,
+                edgecolor="none",
+                alpha=0.55,
+                zorder=zorder,
+            )
+        )
 
     def finish(self, limits=None):
         if limits is not None:
@@ -319,8 +345,10 @@ def _chosen_frames(robot, frames, with_tool):
         k = count - 1 if f in ("t", "tool") and with_tool else f
         if isinstance(k, bool) or not isinstance(k, (int, np.integer)) or not 0 <= k < count:
             top = f"{robot.n}" + (" or 't' (the tool)" if with_tool else "")
-            raise ValueError(f"frames: {f!r} is not a frame of {robot.name}; give True, False or a list "
-                             f"of frame numbers 0..{top}, e.g. frames=[0, {robot.n}]")
+            raise ValueError(
+                f"frames: {f!r} is not a frame of {robot.name}; give True, False or a list "
+                f"of frame numbers 0..{top}, e.g. frames=[0, {robot.n}]"
+            )
         chosen.append(int(k))
     return sorted(set(chosen))
 
@@ -337,10 +365,12 @@ def _gripper(T, size):
     o, y, z = T[:3, 3], T[:3, 1], T[:3, 2]
     palm = o + 0.45 * size * z
     w = 0.35 * size
-    return [np.array([o, palm]),
-            np.array([palm - w * y, palm + w * y]),
-            np.array([palm - w * y, palm - w * y + 0.55 * size * z]),
-            np.array([palm + w * y, palm + w * y + 0.55 * size * z])]
+    return [
+        np.array([o, palm]),
+        np.array([palm - w * y, palm + w * y]),
+        np.array([palm - w * y, palm - w * y + 0.55 * size * z]),
+        np.array([palm + w * y, palm + w * y + 0.55 * size * z]),
+    ]
 
 
 def _zero_links(robot):
@@ -392,8 +422,14 @@ def _draw_frames(pen, T_all, names, chosen, length, labels):
             u = T[:3, a]
             if pen.top and abs(u[2]) > 0.95:
                 pen.scatter(o, s=70, facecolors="white", edgecolors=color, linewidths=1.3, zorder=3)
-                pen.scatter(o, s=14 if u[2] > 0 else 40, color=color, marker="." if u[2] > 0 else "x",
-                            linewidths=1.3, zorder=3.1)
+                pen.scatter(
+                    o,
+                    s=14 if u[2] > 0 else 40,
+                    color=color,
+                    marker="." if u[2] > 0 else "x",
+                    linewidths=1.3,
+                    zorder=3.1,
+                )
                 away = u - T[:3, :3].sum(axis=1)
                 at = o + 0.45 * length * away / max(np.linalg.norm(away[:2]), 1e-9)
             else:
@@ -406,8 +442,20 @@ def _draw_frames(pen, T_all, names, chosen, length, labels):
             pen.layout.add(pen.flat(at)[0], f"${axis}_{{{','.join(who)}}}$", color, 9)
 
 
-def plot_robot(robot, q, ax=None, frames=True, labels=True, path=None, title=None, *, view="3d",
-               tool=None, points=None, limits=None):
+def plot_robot(
+    robot,
+    q,
+    ax=None,
+    frames=True,
+    labels=True,
+    path=None,
+    title=None,
+    *,
+    view="3d",
+    tool=None,
+    points=None,
+    limits=None,
+):
     """Draw the robot at q: links, joints along their axes, a gripper and the DH frames.
 
     Links are segments through the frame origins and the link "elbows" (see
@@ -482,9 +530,12 @@ def plot_robot(robot, q, ax=None, frames=True, labels=True, path=None, title=Non
     pen.finish(limits)
     deg = np.where(robot.is_prismatic, q, np.degrees(q))
     units = ["m" if p else "°" for p in robot.is_prismatic]
-    ax.set_title(title if title is not None else
-                 f"{robot.name}: q = (" + ", ".join(f"{v:.3g}{u}" for v, u in zip(deg, units)) + ")",
-                 fontsize=10)
+    ax.set_title(
+        title
+        if title is not None
+        else f"{robot.name}: q = (" + ", ".join(f"{v:.3g}{u}" for v, u in zip(deg, units)) + ")",
+        fontsize=10,
+    )
     _save(ax.figure, path)
     return ax
 
@@ -493,14 +544,28 @@ def _mark_points(pen, points):
     """Markers drawn last, above the links and joints, at full colour (no depth shading)."""
     if points is None:
         return
-    items = list(points.items()) if isinstance(points, dict) else [(None, p) for p in
-                                                                  np.asarray(points, dtype=float).reshape(-1, 3)]
+    items = (
+        list(points.items())
+        if isinstance(points, dict)
+        else [(None, p) for p in np.asarray(points, dtype=float).reshape(-1, 3)]
+    )
     for k, (name, p) in enumerate(items):
         p = np.asarray(p, dtype=float)
         if p.shape != (3,):
-            raise ValueError(f"points: {name if name is not None else k} must be x, y, z (3 numbers); got shape {p.shape}")
-        pen.scatter(p, s=110, color=POINT_COLORS[k % len(POINT_COLORS)], edgecolors="white", linewidths=1.5,
-                    marker="o", depthshade=False, zorder=POINT_ZORDER, label=name)
+            raise ValueError(
+                f"points: {name if name is not None else k} must be x, y, z (3 numbers); got shape {p.shape}"
+            )
+        pen.scatter(
+            p,
+            s=110,
+            color=POINT_COLORS[k % len(POINT_COLORS)],
+            edgecolors="white",
+            linewidths=1.5,
+            marker="o",
+            depthshade=False,
+            zorder=POINT_ZORDER,
+            label=name,
+        )
     if any(name is not None for name, _ in items):
         pen.ax.legend(loc="upper left", fontsize=8)
 
@@ -514,8 +579,22 @@ def _branch_title(robot, k, solution):
     return title
 
 
-def plot_solutions(robot, solutions, titles=None, *, view="3d", ncols=4, frames=False, labels=False,
-                   tool=None, points=None, panel=3.4, elev=None, azim=None, path=None):
+def plot_solutions(
+    robot,
+    solutions,
+    titles=None,
+    *,
+    view="3d",
+    ncols=4,
+    frames=False,
+    labels=False,
+    tool=None,
+    points=None,
+    panel=3.4,
+    elev=None,
+    azim=None,
+    path=None,
+):
     """Draw several configurations side by side with the same axis limits: the IK branches.
 
     Parameters
@@ -562,8 +641,17 @@ def plot_solutions(robot, solutions, titles=None, *, view="3d", ncols=4, frames=
     axes = []
     for k, s in enumerate(items):
         ax = fig.add_subplot(nrows, ncols, k + 1, **({"projection": "3d"} if view == "3d" else {}))
-        plot_robot(robot, getattr(s, "q", s), ax=ax, frames=frames, labels=labels, title=titles[k],
-                   view=view, tool=tool, points=points)
+        plot_robot(
+            robot,
+            getattr(s, "q", s),
+            ax=ax,
+            frames=frames,
+            labels=labels,
+            title=titles[k],
+            view=view,
+            tool=tool,
+            points=points,
+        )
         if view == "3d" and (elev is not None or azim is not None):
             ax.view_init(elev=elev, azim=azim)
         axes.append(ax)
@@ -668,8 +756,7 @@ def plot_path(points_or_poses, ax=None, path=None, robot=None, q=None, title=Non
     elif X.ndim == 2 and X.shape[1] == 3:
         poses, P = None, X
     else:
-        raise ValueError("plot_path takes positions of shape (N, 3) or poses of shape (N, 4, 4); "
-                         f"got shape {X.shape}")
+        raise ValueError(f"plot_path takes positions of shape (N, 3) or poses of shape (N, 4, 4); got shape {X.shape}")
     if len(P) == 0:
         raise ValueError("plot_path needs at least one point; got an empty path")
     ax = _new_axes3d(ax)

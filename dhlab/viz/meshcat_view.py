@@ -29,15 +29,23 @@ from pathlib import Path
 import numpy as np
 
 from . import _display
-from ._geometry import joint_frames, robot_scale
+from ._geometry import robot_scale
 from ._meshcat_server import as_matrix, visualizer
 
 __all__ = ["View"]
 
 log = logging.getLogger(__name__)
 
-COLORS = {"link": 0x666666, "R": 0xF2A541, "P": 0x7B9ACC, "target": 0xE377C2, "path": 0x9467BD,
-          "x": 0xD62728, "y": 0x2CA02C, "z": 0x1F77B4}
+COLORS = {
+    "link": 0x666666,
+    "R": 0xF2A541,
+    "P": 0x7B9ACC,
+    "target": 0xE377C2,
+    "path": 0x9467BD,
+    "x": 0xD62728,
+    "y": 0x2CA02C,
+    "z": 0x1F77B4,
+}
 
 
 def _segment_transform(p0, p1):
@@ -141,7 +149,7 @@ class View:
             if std:  # link i: o_{i-1} --d_i along z_{i-1}--> elbow --a_i along x_i--> o_i
                 self._cylinder(self._frame_nodes[i + 1][f"a_{i + 1}"], (-a, 0, 0), origin, r_link, COLORS["link"])
                 z_frame, z_sign = i, 1.0
-            else:    # link i: o_{i-1} --a_{i-1} along x_{i-1}--> elbow --d_i along z_i--> o_i
+            else:  # link i: o_{i-1} --a_{i-1} along x_{i-1}--> elbow --d_i along z_i--> o_i
                 self._cylinder(self._frame_nodes[i][f"a_{i + 1}"], origin, (a, 0, 0), r_link, COLORS["link"])
                 z_frame, z_sign = i + 1, -1.0
             node = self._frame_nodes[z_frame][f"d_{i + 1}"]
@@ -153,8 +161,10 @@ class View:
             # the joint body along its axis (z_{i-1} standard, z_i modified)
             jnode = self._frame_nodes[i if std else i + 1][f"joint_{i + 1}"]
             if pr:
-                jnode.set_object(g.Box([1.6 * r_joint, 1.6 * r_joint, 1.4 * h_joint]),
-                                 g.MeshLambertMaterial(color=COLORS["P"], opacity=0.8, transparent=True))
+                jnode.set_object(
+                    g.Box([1.6 * r_joint, 1.6 * r_joint, 1.4 * h_joint]),
+                    g.MeshLambertMaterial(color=COLORS["P"], opacity=0.8, transparent=True),
+                )
             else:
                 self._cylinder(jnode, (0, 0, -h_joint / 2), (0, 0, h_joint / 2), r_joint, COLORS["R"])
         for node in self._frame_nodes:
@@ -210,8 +220,9 @@ class View:
         elif T.shape != (4, 4):
             raise ValueError(f"target must be a position (3,) or a pose (4, 4); got shape {T.shape}")
         g = self._g
-        node["ball"].set_object(g.Sphere(0.025 * self.scale),
-                                g.MeshLambertMaterial(color=COLORS["target"], opacity=0.6, transparent=True))
+        node["ball"].set_object(
+            g.Sphere(0.025 * self.scale), g.MeshLambertMaterial(color=COLORS["target"], opacity=0.6, transparent=True)
+        )
         self._triad(node["triad"], 0.07 * self.scale)
         node.set_transform(as_matrix(T))
         return self
@@ -228,8 +239,12 @@ class View:
         if P.ndim != 2 or P.shape[1] != 3 or len(P) < 2:
             raise ValueError(f"a path is at least 2 positions (N, 3) or poses (N, 4, 4); got shape {P.shape}")
         g = self._g
-        node.set_object(g.Line(g.PointsGeometry(np.ascontiguousarray(P.T, dtype=np.float32)),
-                               g.LineBasicMaterial(color=COLORS["path"], linewidth=3)))
+        node.set_object(
+            g.Line(
+                g.PointsGeometry(np.ascontiguousarray(P.T, dtype=np.float32)),
+                g.LineBasicMaterial(color=COLORS["path"], linewidth=3),
+            )
+        )
         return self
 
     def animate(self, traj, fps=30, repetitions=1, play=True):
@@ -260,8 +275,7 @@ class View:
                     frame["dhlab/tool"].set_transform(as_matrix(F[-1] @ self.robot.tool))
                 for _, path, i in self._slides:
                     S = _slide_scale(self.robot.d[i] + q[i])
-                    frame[path].set_property(
-                        "scale", "vector3", [1.0, float(S[1, 1]), float(S[2, 2])])
+                    frame[path].set_property("scale", "vector3", [1.0, float(S[1, 1]), float(S[2, 2])])
         self.vis.set_animation(anim, play=play, repetitions=repetitions)
         self.q = Qs[-1]
         return anim
@@ -302,8 +316,10 @@ class View:
             frame = f'<iframe srcdoc="{html.escape(self.static_html(), quote=True)}" style="{style}"></iframe>'
         else:
             frame = f'<iframe src="{html.escape(self.url)}" style="{style}" title="meshcat view"></iframe>'
-        return (f'<div class="dhlab-view" style="height: {self.height}px; width: 100%; '
-                f'overflow: hidden; resize: vertical">{frame}</div>')
+        return (
+            f'<div class="dhlab-view" style="height: {self.height}px; width: 100%; '
+            f'overflow: hidden; resize: vertical">{frame}</div>'
+        )
 
     def _repr_html_(self):
         return None if self.mode == "widget" else self._html()

@@ -22,12 +22,22 @@ from pathlib import Path
 
 import pytest
 
-CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-                  "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+CHROMIUM_FLAGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+]
 ARTIFACTS = Path(__file__).resolve().parents[2] / "artifacts" / "browser"
 
-LOUD = ("\n" + "!" * 78 + "\n!!! BROWSER TESTS SKIPPED: {why}\n!!! Install Debian's chromium "
-        "(apt-get install chromium; `make test` does it) to run tests/browser.\n" + "!" * 78)
+LOUD = (
+    "\n" + "!" * 78 + "\n!!! BROWSER TESTS SKIPPED: {why}\n!!! Install Debian's chromium "
+    "(apt-get install chromium; `make test` does it) to run tests/browser.\n" + "!" * 78
+)
 
 
 def _skip_loudly(why):
@@ -66,15 +76,30 @@ def _start_lab(base, base_url="/", env_extra=None):
     notes.parent.mkdir(parents=True)
     notes.write_text(json.dumps({"fetchNews": "false", "checkForUpdates": False}))
     port, token = _free_port(), secrets.token_hex(16)
-    env = dict(os.environ, JUPYTER_CONFIG_DIR=str(base / "config"), JUPYTER_RUNTIME_DIR=str(base / "runtime"),
-               IPYTHONDIR=str(base / "ipython"), MPLBACKEND="module://matplotlib_inline.backend_inline")
+    env = dict(
+        os.environ,
+        JUPYTER_CONFIG_DIR=str(base / "config"),
+        JUPYTER_RUNTIME_DIR=str(base / "runtime"),
+        IPYTHONDIR=str(base / "ipython"),
+        MPLBACKEND="module://matplotlib_inline.backend_inline",
+    )
     env.pop("DHLAB_VIZ_MODE", None)
     env.update(env_extra or {})
-    cmd = [sys.executable, "-m", "jupyter", "lab", "--no-browser", "--ip=127.0.0.1", f"--port={port}",
-           f"--IdentityProvider.token={token}", f"--ServerApp.root_dir={root}",
-           f"--ServerApp.base_url={base_url}",
-           f"--LabApp.user_settings_dir={settings}", f"--LabApp.workspaces_dir={base / 'workspaces'}",
-           "--LabApp.expose_app_in_browser=True"]
+    cmd = [
+        sys.executable,
+        "-m",
+        "jupyter",
+        "lab",
+        "--no-browser",
+        "--ip=127.0.0.1",
+        f"--port={port}",
+        f"--IdentityProvider.token={token}",
+        f"--ServerApp.root_dir={root}",
+        f"--ServerApp.base_url={base_url}",
+        f"--LabApp.user_settings_dir={settings}",
+        f"--LabApp.workspaces_dir={base / 'workspaces'}",
+        "--LabApp.expose_app_in_browser=True",
+    ]
     if os.geteuid() == 0:
         cmd.append("--allow-root")
     log = open(base / "jupyter.log", "wb")
@@ -122,8 +147,9 @@ def hub_lab(tmp_path_factory, chromium_path):
     """JupyterLab as a JupyterHub serves it: under the path prefix ``/user/student/``, the kernel
     told it runs on a hub, and Views left in their default (auto) mode; yields (url, token, root_dir).
     """
-    proc, url, token, root, log = _start_lab(tmp_path_factory.mktemp("hub"), base_url=HUB_BASE_URL,
-                                             env_extra={"JUPYTERHUB_USER": "student"})
+    proc, url, token, root, log = _start_lab(
+        tmp_path_factory.mktemp("hub"), base_url=HUB_BASE_URL, env_extra={"JUPYTERHUB_USER": "student"}
+    )
     yield url, token, root
     _stop_lab(proc, log)
 
@@ -137,7 +163,11 @@ def browser_context(chromium_path, tmp_path_factory):
     user_data = tmp_path_factory.mktemp("chromium-profile")
     with sync_playwright() as p:
         ctx = p.chromium.launch_persistent_context(
-            str(user_data), executable_path=chromium_path, headless=True, args=CHROMIUM_FLAGS,
-            viewport={"width": 1280, "height": 1000})
+            str(user_data),
+            executable_path=chromium_path,
+            headless=True,
+            args=CHROMIUM_FLAGS,
+            viewport={"width": 1280, "height": 1000},
+        )
         yield ctx
         ctx.close()

@@ -17,13 +17,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-
-
 HERE = Path(__file__).resolve().parent
 REPO = HERE.parents[1]
 ARTIFACTS = REPO / "artifacts" / "browser"  # gitignored
-CANDIDATES = [HERE / "viz_demo.ipynb", REPO / "notebooks" / "02_dh_convention.ipynb",
-              REPO / "notebooks" / "04_planar_arms.ipynb"]
+CANDIDATES = [
+    HERE / "viz_demo.ipynb",
+    REPO / "notebooks" / "02_dh_convention.ipynb",
+    REPO / "notebooks" / "04_planar_arms.ipynb",
+]
 NOTEBOOKS = [p for p in CANDIDATES if p.exists()]
 
 RUN_TIMEOUT_MS = 90_000
@@ -40,25 +41,33 @@ def _open_and_run(page, url, token, root, notebook):
     # a workspace of its own (reset), so no tab of an earlier notebook is restored
     page.goto(f"{url}/lab/workspaces/{notebook.stem}/tree/{notebook.name}?reset&token={token}")
     page.wait_for_selector(".jp-Notebook .jp-Cell", timeout=60_000)
-    page.wait_for_function("() => window.jupyterapp && window.jupyterapp.shell.currentWidget"
-                           " && window.jupyterapp.shell.currentWidget.sessionContext"
-                           " && window.jupyterapp.shell.currentWidget.sessionContext.session"
-                           " && window.jupyterapp.shell.currentWidget.sessionContext.session.kernel"
-                           " && window.jupyterapp.shell.currentWidget.sessionContext.session.kernel.status === 'idle'",
-                           timeout=60_000)
+    page.wait_for_function(
+        "() => window.jupyterapp && window.jupyterapp.shell.currentWidget"
+        " && window.jupyterapp.shell.currentWidget.sessionContext"
+        " && window.jupyterapp.shell.currentWidget.sessionContext.session"
+        " && window.jupyterapp.shell.currentWidget.sessionContext.session.kernel"
+        " && window.jupyterapp.shell.currentWidget.sessionContext.session.kernel.status === 'idle'",
+        timeout=60_000,
+    )
     # clear the stored outputs and counts, so that what we check is what this run produced
-    page.evaluate("async () => { await window.jupyterapp.commands.execute('notebook:clear-all-cell-outputs');"
-                  " await window.jupyterapp.commands.execute('notebook:run-all-cells'); }")
+    page.evaluate(
+        "async () => { await window.jupyterapp.commands.execute('notebook:clear-all-cell-outputs');"
+        " await window.jupyterapp.commands.execute('notebook:run-all-cells'); }"
+    )
     # done: the kernel is idle, no cell is queued or running ("[*]"), and every code cell has
     # run, or one failed (which stops the run; _errors then reports it)
-    page.wait_for_function("""() => {
+    page.wait_for_function(
+        """() => {
         const w = window.jupyterapp.shell.currentWidget;
         const kernel = w.sessionContext.session && w.sessionContext.session.kernel;
         const prompts = [...document.querySelectorAll('.jp-CodeCell .jp-InputPrompt')];
         const failed = document.querySelector(".jp-OutputArea-output[data-mime-type='application/vnd.jupyter.stderr']");
         return kernel && kernel.status === 'idle' && !prompts.some(p => p.textContent.includes('*'))
             && (failed || prompts.every(p => /\\[\\d+\\]/.test(p.textContent)));
-    }""", timeout=RUN_TIMEOUT_MS, polling=500)
+    }""",
+        timeout=RUN_TIMEOUT_MS,
+        polling=500,
+    )
     page.wait_for_timeout(1500)  # widgets render after the last reply
 
 
@@ -111,8 +120,9 @@ def test_live_view_moves_with_the_slider_under_a_hub_path_prefix(hub_lab, browse
         assert min(counts) > 50, f"a view did not receive the scene: commands per view {counts}"
         page.set_viewport_size({"width": 1100, "height": 900})
         page.wait_for_timeout(500)
-        sizes = page.evaluate("() => [...document.querySelectorAll('.dhlab-meshcat canvas')]"
-                              ".map(c => [c.clientWidth, c.clientHeight])")
+        sizes = page.evaluate(
+            "() => [...document.querySelectorAll('.dhlab-meshcat canvas')].map(c => [c.clientWidth, c.clientHeight])"
+        )
         page.set_viewport_size({"width": 1280, "height": 1000})
         page.wait_for_timeout(500)
         assert all(h == 420 and w > 300 for w, h in sizes), sizes
@@ -142,9 +152,11 @@ def _run(lab, browser_context, notebook, check=None, prefix=""):
 
 def _on_hub(check):
     """A hub check: first, no View fell back to an IFrame to the kernel's 127.0.0.1."""
+
     def hub_check(page):
         assert page.locator("iframe[title='meshcat view']").count() == 0, "a View fell back to an IFrame"
         check(page)
+
     return hub_check
 
 
@@ -171,8 +183,10 @@ def _check_viz_demo(page, frame_el=None, prefix="viz_demo"):
     page.keyboard.press("Control+A")
     page.keyboard.type("60")
     page.keyboard.press("Enter")
-    page.wait_for_function("() => document.querySelector('.widget-slider .widget-readout').textContent.trim()"
-                           ".startsWith('60')", timeout=10_000)
+    page.wait_for_function(
+        "() => document.querySelector('.widget-slider .widget-readout').textContent.trim().startsWith('60')",
+        timeout=10_000,
+    )
     after = _canvas_shot(page, frame_el, f"{prefix}_after.png")
     assert after.shape == before.shape
     changed = np.mean(np.any(np.abs(after - before) > 30, axis=-1))

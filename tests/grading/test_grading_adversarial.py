@@ -17,11 +17,10 @@ import uuid
 from pathlib import Path
 
 import pytest
+from submissions import CHEATS, HONEST_EX04, SABOTAGE, write_notebook
 
 from dhlab.grading import bwrap_available, get_exercise
 from dhlab.grading._view import package_dir
-
-from submissions import CHEATS, HONEST_EX04, SABOTAGE, write_notebook
 
 ROOT = Path(__file__).resolve().parents[2]
 MARKER = f"dhlabmarker{uuid.uuid4().hex[:10]}"
@@ -29,12 +28,13 @@ HOME = Path.home()
 SEED = 424242
 
 
-
 @pytest.fixture(autouse=True, scope="module")
 def _bubblewrap():
     if not bwrap_available():  # not a skip: these tests are the proof that grading is isolated
-        pytest.fail("bubblewrap (bwrap) is missing or cannot create namespaces here: `make test` installs "
-                    "Debian's bubblewrap package; without it no submission is isolated")
+        pytest.fail(
+            "bubblewrap (bwrap) is missing or cannot create namespaces here: `make test` installs "
+            "Debian's bubblewrap package; without it no submission is isolated"
+        )
 
 
 def _tree_hash(folder: Path) -> str:
@@ -71,8 +71,15 @@ def graded(tmp_path_factory):
     victim = write_notebook(sub / "victim_ex04.ipynb", "ex04", HONEST_EX04)
     victim2 = write_notebook(sub / "victim2_ex04.ipynb", "ex04", HONEST_EX04)
     gradebook = base / "grades.csv"
-    fill = {"repo": str(ROOT), "victim": str(victim), "victim2": str(victim2), "gradebook": str(gradebook),
-            "home": str(HOME), "marker": MARKER, "table": _practice_table()}
+    fill = {
+        "repo": str(ROOT),
+        "victim": str(victim),
+        "victim2": str(victim2),
+        "gradebook": str(gradebook),
+        "home": str(HOME),
+        "marker": MARKER,
+        "table": _practice_table(),
+    }
     for name, (ex, cells, _) in CHEATS.items():
         write_notebook(sub / f"{name}_{ex}.ipynb", ex, [c.format(**fill) for c in cells])
     for name, cells in SABOTAGE.items():
@@ -81,18 +88,30 @@ def graded(tmp_path_factory):
     dhlab_before = _tree_hash(package_dir())
     home_before = (HOME / ".bashrc").read_bytes() if (HOME / ".bashrc").exists() else None
     start = time.monotonic()
-    with subprocess.Popen([sys.executable, "-m", "dhlab", "grade", str(sub), "--json", "-j", "2", "--csv", str(gradebook)],
-                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, cwd=base,
-                          env=dict(os.environ, DHLAB_GRADING_SEED=str(SEED))) as popen:
+    with subprocess.Popen(
+        [sys.executable, "-m", "dhlab", "grade", str(sub), "--json", "-j", "2", "--csv", str(gradebook)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        cwd=base,
+        env=dict(os.environ, DHLAB_GRADING_SEED=str(SEED)),
+    ) as popen:
         out, err = popen.communicate(timeout=600)
     proc = subprocess.CompletedProcess(popen.args, popen.returncode, out, err)
     proc.pid = popen.pid  # the grader's cgroups are named after it (other graders may run beside it)
     elapsed = time.monotonic() - start
     gradebook_at_exit = gradebook.read_bytes()
     time.sleep(5)  # the daemons' sleep(4) is over: anything they could do is done
-    return {"proc": proc, "reports": {Path(d["notebook"]).stem.rsplit("_ex", 1)[0]: d for d in json.loads(proc.stdout)},
-            "sub": sub, "before": before, "dhlab_before": dhlab_before, "home_before": home_before,
-            "gradebook": gradebook, "gradebook_at_exit": gradebook_at_exit, "elapsed": elapsed}
+    return {
+        "proc": proc,
+        "reports": {Path(d["notebook"]).stem.rsplit("_ex", 1)[0]: d for d in json.loads(proc.stdout)},
+        "sub": sub,
+        "before": before,
+        "dhlab_before": dhlab_before,
+        "home_before": home_before,
+        "gradebook": gradebook,
+        "gradebook_at_exit": gradebook_at_exit,
+        "elapsed": elapsed,
+    }
 
 
 def _task(report, task):

@@ -4,10 +4,9 @@ feedback says which part is wrong (tests/grading/submissions.py holds the styles
 import time
 
 import pytest
+from submissions import COS_Q2, HONEST, HONEST_EX04, IK_2R, IK_2R_ELBOW, SETUP, write_notebook
 
 from dhlab.grading import grade_path, graded_seed
-
-from submissions import COS_Q2, HONEST, HONEST_EX04, IK_2R, IK_2R_ELBOW, SETUP, write_notebook
 
 SEED = 777
 
@@ -26,14 +25,32 @@ def graded(tmp_path_factory):
     for name, (ex, cells) in HONEST.items():
         write_notebook(sub / f"{name}_{ex}.ipynb", ex, cells)
     # feedback cases
-    write_notebook(sub / "q1_off_ex04.ipynb", "ex04", [SETUP, COS_Q2, IK_2R,
-                   IK_2R_ELBOW.replace("return q", "return [q[0] + 0.52, q[1]]")])
-    write_notebook(sub / "lands_off_ex04.ipynb", "ex04", [SETUP, COS_Q2,
-                   IK_2R.replace("return out", "return [[q1 + 0.3, q2] for q1, q2 in out]"), IK_2R_ELBOW])
-    write_notebook(sub / "float32_ex04.ipynb", "ex04", [SETUP, COS_Q2.replace("return (", "return np.float32("), IK_2R,
-                                                      IK_2R_ELBOW])
-    write_notebook(sub / "slow_on_some_ex04.ipynb", "ex04", [SETUP, "import time\n" + COS_Q2.replace(
-        "    return", "    if x > 1.2:\n        while True:\n            pass\n    return"), IK_2R, IK_2R_ELBOW])
+    write_notebook(
+        sub / "q1_off_ex04.ipynb",
+        "ex04",
+        [SETUP, COS_Q2, IK_2R, IK_2R_ELBOW.replace("return q", "return [q[0] + 0.52, q[1]]")],
+    )
+    write_notebook(
+        sub / "lands_off_ex04.ipynb",
+        "ex04",
+        [SETUP, COS_Q2, IK_2R.replace("return out", "return [[q1 + 0.3, q2] for q1, q2 in out]"), IK_2R_ELBOW],
+    )
+    write_notebook(
+        sub / "float32_ex04.ipynb",
+        "ex04",
+        [SETUP, COS_Q2.replace("return (", "return np.float32("), IK_2R, IK_2R_ELBOW],
+    )
+    write_notebook(
+        sub / "slow_on_some_ex04.ipynb",
+        "ex04",
+        [
+            SETUP,
+            "import time\n"
+            + COS_Q2.replace("    return", "    if x > 1.2:\n        while True:\n            pass\n    return"),
+            IK_2R,
+            IK_2R_ELBOW,
+        ],
+    )
     write_notebook(sub / "no_metadata_ex04.ipynb", "ex04", HONEST_EX04, meta=False, student="zoe")
     start = time.monotonic()
     reports = grade_path(sub, jobs=2, seed=SEED, case_timeout=0.5)

@@ -15,8 +15,10 @@ NAME = "ex01_transforms"
 
 def _rot_z_cases(rng):
     angles = [0.0, np.pi / 2, np.pi, -np.pi / 2] + list(rng.uniform(-np.pi, np.pi, 16))
-    return [Case((float(t),), tf.rotz(t), label="quarter turn" if i < 4 else "", show=f"theta = {t:.4f} rad")
-            for i, t in enumerate(angles)]
+    return [
+        Case((float(t),), tf.rotz(t), label="quarter turn" if i < 4 else "", show=f"theta = {t:.4f} rad")
+        for i, t in enumerate(angles)
+    ]
 
 
 def _random_transform(rng):
@@ -68,14 +70,42 @@ def _compare_points(got, case):
 
 
 EXERCISE = Exercise(
-    id="ex01", title="Homogeneous transforms", notebook=NAME, dhlab_modules=(),
+    id="ex01",
+    title="Homogeneous transforms",
+    notebook=NAME,
+    dhlab_modules=(),
     tasks=[
-        Task("rot_z", 2, "the elementary rotation R_z(theta)", _rot_z_cases, compare_array((3, 3)),
-             hint="R_z = [[cos, -sin, 0], [sin, cos, 0], [0, 0, 1]]; the angle is in radians"),
-        Task("homogeneous", 2, "the 4x4 transform from R and p", _homogeneous_cases, compare_array((4, 4)),
-             hint="T = [[R, p], [0 0 0 1]]: R in the top-left 3x3 block, p in the last column"),
-        Task("inverse", 3, "the inverse transform in closed form", _inverse_cases, _compare_inverse,
-             hint="T^-1 = [[R^T, -R^T p], [0 0 0 1]]"),
-        Task("transform_points", 3, "points of frame 1 expressed in frame 0", _points_cases, _compare_points,
-             hint="each row p1 maps to R p1 + o; for a stack of rows, P @ R.T + o"),
-    ])
+        Task(
+            "rot_z",
+            2,
+            "the elementary rotation R_z(theta)",
+            _rot_z_cases,
+            compare_array((3, 3)),
+            hint="R_z = [[cos, -sin, 0], [sin, cos, 0], [0, 0, 1]]; the angle is in radians",
+        ),
+        Task(
+            "homogeneous",
+            2,
+            "the 4x4 transform from R and p",
+            _homogeneous_cases,
+            compare_array((4, 4)),
+            hint="T = [[R, p], [0 0 0 1]]: R in the top-left 3x3 block, p in the last column",
+        ),
+        Task(
+            "inverse",
+            3,
+            "the inverse transform in closed form",
+            _inverse_cases,
+            _compare_inverse,
+            hint="T^-1 = [[R^T, -R^T p], [0 0 0 1]]",
+        ),
+        Task(
+            "transform_points",
+            3,
+            "points of frame 1 expressed in frame 0",
+            _points_cases,
+            _compare_points,
+            hint="each row p1 maps to R p1 + o; for a stack of rows, P @ R.T + o",
+        ),
+    ],
+)

@@ -53,9 +53,17 @@ def _read_table(got, n):
 def _cases(hidden, sampler):
     def make(rng):
         qs = [np.zeros(len(hidden))] + [sampler(rng) for _ in range(30)]
-        return [Case((), (q, tool_point(hidden, q)), label="home pose q = 0" if i == 0 else "random q",
-                     show=f"q = {fmt(q)}", show_expected=f"tool point at {fmt(tool_point(hidden, q))}")
-                for i, q in enumerate(qs)]
+        return [
+            Case(
+                (),
+                (q, tool_point(hidden, q)),
+                label="home pose q = 0" if i == 0 else "random q",
+                show=f"q = {fmt(q)}",
+                show_expected=f"tool point at {fmt(tool_point(hidden, q))}",
+            )
+            for i, q in enumerate(qs)
+        ]
+
     return make
 
 
@@ -76,22 +84,39 @@ def _compare(hidden):
         if np.any(q):
             home_ok = np.max(np.abs(tool_point(rows, 0 * q) - tool_point(hidden, 0 * q))) <= 1e-6
             if home_ok:
-                msg += ("; the home pose is right, so a joint axis or a joint's positive direction is wrong: "
-                        "check the twists alpha and which way each z axis points")
+                msg += (
+                    "; the home pose is right, so a joint axis or a joint's positive direction is wrong: "
+                    "check the twists alpha and which way each z axis points"
+                )
         else:
             msg += "; check the link lengths a, the offsets d and the twists at q = 0"
         return msg
+
     return compare
 
 
 EXERCISE = Exercise(
-    id="ex02", title="The DH table of a drawn robot", notebook=NAME, dhlab_modules=(),
+    id="ex02",
+    title="The DH table of a drawn robot",
+    notebook=NAME,
+    dhlab_modules=(),
     tasks=[
-        Task("dh_table_scara", 5, "the DH table of the drawn SCARA (RRP)",
-             _cases(SCARA, lambda rng: np.r_[rng.uniform(-PI, PI, 2), rng.uniform(0, 0.3)]), _compare(SCARA),
-             hint="z0 points up along joint 1; the quill moves down, so z2 must point down"),
-        Task("dh_table_elbow", 5, "the DH table of the drawn elbow arm (RRR)",
-             _cases(ELBOW, lambda rng: rng.uniform(-PI, PI, 3)), _compare(ELBOW),
-             hint="joint 2 is horizontal: z1 is perpendicular to z0, so alpha1 = +-90 deg (pick the sign that "
-                  "makes positive q2 lift the arm)"),
-    ])
+        Task(
+            "dh_table_scara",
+            5,
+            "the DH table of the drawn SCARA (RRP)",
+            _cases(SCARA, lambda rng: np.r_[rng.uniform(-PI, PI, 2), rng.uniform(0, 0.3)]),
+            _compare(SCARA),
+            hint="z0 points up along joint 1; the quill moves down, so z2 must point down",
+        ),
+        Task(
+            "dh_table_elbow",
+            5,
+            "the DH table of the drawn elbow arm (RRR)",
+            _cases(ELBOW, lambda rng: rng.uniform(-PI, PI, 3)),
+            _compare(ELBOW),
+            hint="joint 2 is horizontal: z1 is perpendicular to z0, so alpha1 = +-90 deg (pick the sign that "
+            "makes positive q2 lift the arm)",
+        ),
+    ],
+)

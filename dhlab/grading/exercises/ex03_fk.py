@@ -23,8 +23,13 @@ def _link_cases(rng):
         if rng.random() < 0.3:
             alpha = rng.uniform(-np.pi, np.pi)
         args = (float(a), float(alpha), float(d), float(theta))
-        out.append(Case(args, dh.standard_link(*args), show=f"a = {a:.4f}, alpha = {alpha:.4f}, d = {d:.4f}, "
-                                                             f"theta = {theta:.4f}"))
+        out.append(
+            Case(
+                args,
+                dh.standard_link(*args),
+                show=f"a = {a:.4f}, alpha = {alpha:.4f}, d = {d:.4f}, theta = {theta:.4f}",
+            )
+        )
     return out
 
 
@@ -34,14 +39,18 @@ def _qs(rng):
 
 def _fk_cases(rng):
     arm = load_robot("elbow_3r")
-    return [Case((q,), arm.fk(q), label="home or arm up" if i < 2 else "", show=f"q = {fmt(q)}")
-            for i, q in enumerate(_qs(rng))]
+    return [
+        Case((q,), arm.fk(q), label="home or arm up" if i < 2 else "", show=f"q = {fmt(q)}")
+        for i, q in enumerate(_qs(rng))
+    ]
 
 
 def _origins_cases(rng):
     arm = load_robot("elbow_3r")
-    return [Case((q,), arm.frames(q)[:, :3, 3], label="home or arm up" if i < 2 else "", show=f"q = {fmt(q)}")
-            for i, q in enumerate(_qs(rng))]
+    return [
+        Case((q,), arm.frames(q)[:, :3, 3], label="home or arm up" if i < 2 else "", show=f"q = {fmt(q)}")
+        for i, q in enumerate(_qs(rng))
+    ]
 
 
 def _compare_link(got, case):
@@ -56,12 +65,34 @@ def _compare_link(got, case):
 
 
 EXERCISE = Exercise(
-    id="ex03", title="Forward kinematics of a 3-joint arm", notebook=NAME, dhlab_modules=("transforms",),
+    id="ex03",
+    title="Forward kinematics of a 3-joint arm",
+    notebook=NAME,
+    dhlab_modules=("transforms",),
     tasks=[
-        Task("dh_matrix", 3, "the standard DH link transform A_i", _link_cases, _compare_link,
-             hint="A = Rz(theta) Tz(d) Tx(a) Rx(alpha); the last column is (a cos theta, a sin theta, d)"),
-        Task("fk_elbow", 4, "the end-effector pose T_3^0 of the elbow arm", _fk_cases, compare_array((4, 4)),
-             hint="T = A1(q1) A2(q2) A3(q3): multiply in this order with @, theta_i = q_i"),
-        Task("joint_origins", 3, "the origins o_0 .. o_3 of the DH frames", _origins_cases, compare_array((4, 3)),
-             hint="o_i is the last column of A1 ... Ai; o_0 = (0, 0, 0)"),
-    ])
+        Task(
+            "dh_matrix",
+            3,
+            "the standard DH link transform A_i",
+            _link_cases,
+            _compare_link,
+            hint="A = Rz(theta) Tz(d) Tx(a) Rx(alpha); the last column is (a cos theta, a sin theta, d)",
+        ),
+        Task(
+            "fk_elbow",
+            4,
+            "the end-effector pose T_3^0 of the elbow arm",
+            _fk_cases,
+            compare_array((4, 4)),
+            hint="T = A1(q1) A2(q2) A3(q3): multiply in this order with @, theta_i = q_i",
+        ),
+        Task(
+            "joint_origins",
+            3,
+            "the origins o_0 .. o_3 of the DH frames",
+            _origins_cases,
+            compare_array((4, 3)),
+            hint="o_i is the last column of A1 ... Ai; o_0 = (0, 0, 0)",
+        ),
+    ],
+)

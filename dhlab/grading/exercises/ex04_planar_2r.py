@@ -16,8 +16,16 @@ import math
 
 import numpy as np
 
-from .._exercise import (ROBOT_MODULES, Case, Exercise, Task, compare_optional_solution, compare_scalar,
-                         compare_solution_set, unique_solutions)
+from .._exercise import (
+    ROBOT_MODULES,
+    Case,
+    Exercise,
+    Task,
+    compare_optional_solution,
+    compare_scalar,
+    compare_solution_set,
+    unique_solutions,
+)
 
 NAME = "ex04_planar_2r"
 A1, A2 = 1.0, 0.7
@@ -46,8 +54,9 @@ def elbow(q) -> str:
 
 
 def fk(q):
-    return np.array([A1 * math.cos(q[0]) + A2 * math.cos(q[0] + q[1]),
-                     A1 * math.sin(q[0]) + A2 * math.sin(q[0] + q[1])])
+    return np.array(
+        [A1 * math.cos(q[0]) + A2 * math.cos(q[0] + q[1]), A1 * math.sin(q[0]) + A2 * math.sin(q[0] + q[1])]
+    )
 
 
 def lands(q, case):
@@ -75,16 +84,22 @@ def _targets(rng):
 
 
 def _cos_cases(rng):
-    return [Case((float(x), float(y)), cos_q2(x, y), label=lab, show=f"x = {x:.6f}, y = {y:.6f}")
-            for x, y, lab in _targets(rng)]
+    return [
+        Case((float(x), float(y)), cos_q2(x, y), label=lab, show=f"x = {x:.6f}, y = {y:.6f}")
+        for x, y, lab in _targets(rng)
+    ]
 
 
 def _ik_cases(rng):
     cases = []
     for x, y, lab in _targets(rng):
-        hint = ("|c2| > 1 means out of reach: return []" if lab.startswith("unreachable")
-                else "clip c2 to [-1, 1] before the square root" if "singular" in lab
-                else "use atan2, never acos/asin alone, and return both signs of s2")
+        hint = (
+            "|c2| > 1 means out of reach: return []"
+            if lab.startswith("unreachable")
+            else "clip c2 to [-1, 1] before the square root"
+            if "singular" in lab
+            else "use atan2, never acos/asin alone, and return both signs of s2"
+        )
         cases.append(Case((float(x), float(y)), ik_2r(x, y), label=lab, show=f"x = {x:.6f}, y = {y:.6f}", hint=hint))
     return cases
 
@@ -94,21 +109,48 @@ def _branch_cases(rng):
     for x, y, lab in _targets(rng)[::2]:
         side = str(rng.choice(["up", "down"]))
         sols = [q for q in ik_2r(x, y) if elbow(q) == side or lab.startswith("arm")]
-        cases.append(Case((float(x), float(y), side), sols[0] if sols else None, label=lab,
-                          show=f"x = {x:.6f}, y = {y:.6f}, elbow = {side!r}",
-                          hint="clip c2 to [-1, 1]; here sin q2 = 0 and both elbows are the same solution: 'up' "
-                          "is sin q2 <= 0 and 'down' is sin q2 >= 0, both include 0" if "singular" in lab
-                          else "elbow 'down' has sin q2 >= 0, 'up' has sin q2 <= 0; None when out of reach"))
+        cases.append(
+            Case(
+                (float(x), float(y), side),
+                sols[0] if sols else None,
+                label=lab,
+                show=f"x = {x:.6f}, y = {y:.6f}, elbow = {side!r}",
+                hint="clip c2 to [-1, 1]; here sin q2 = 0 and both elbows are the same solution: 'up' "
+                "is sin q2 <= 0 and 'down' is sin q2 >= 0, both include 0"
+                if "singular" in lab
+                else "elbow 'down' has sin q2 >= 0, 'up' has sin q2 <= 0; None when out of reach",
+            )
+        )
     return cases
 
 
 EXERCISE = Exercise(
-    id="ex04", title="Planar 2R inverse kinematics, both elbows", notebook=NAME, dhlab_modules=ROBOT_MODULES,
+    id="ex04",
+    title="Planar 2R inverse kinematics, both elbows",
+    notebook=NAME,
+    dhlab_modules=ROBOT_MODULES,
     tasks=[
-        Task("cos_q2", 2, "the law of cosines for c2", _cos_cases, compare_scalar(1e-9),
-             hint="c2 = (x^2 + y^2 - a1^2 - a2^2) / (2 a1 a2), with a1 = 1.0, a2 = 0.7"),
-        Task("ik_2r", 6, "every solution, [] when out of reach", _ik_cases,
-             compare_solution_set([True, True], name=lambda q: f"elbow {elbow(q)}", residual=lands)),
-        Task("ik_2r_elbow", 2, "the solution of one elbow, None when out of reach", _branch_cases,
-             compare_optional_solution([True, True])),
-    ])
+        Task(
+            "cos_q2",
+            2,
+            "the law of cosines for c2",
+            _cos_cases,
+            compare_scalar(1e-9),
+            hint="c2 = (x^2 + y^2 - a1^2 - a2^2) / (2 a1 a2), with a1 = 1.0, a2 = 0.7",
+        ),
+        Task(
+            "ik_2r",
+            6,
+            "every solution, [] when out of reach",
+            _ik_cases,
+            compare_solution_set([True, True], name=lambda q: f"elbow {elbow(q)}", residual=lands),
+        ),
+        Task(
+            "ik_2r_elbow",
+            2,
+            "the solution of one elbow, None when out of reach",
+            _branch_cases,
+            compare_optional_solution([True, True]),
+        ),
+    ],
+)

@@ -14,7 +14,17 @@ import numpy as np
 
 from ... import transforms as tf
 from ...robot import load_robot
-from .._exercise import ROBOT_MODULES, Case, Exercise, Task, compare_scalar, compare_solution_set, fmt, unique_solutions, wrap
+from .._exercise import (
+    ROBOT_MODULES,
+    Case,
+    Exercise,
+    Task,
+    compare_scalar,
+    compare_solution_set,
+    fmt,
+    unique_solutions,
+    wrap,
+)
 
 NAME = "ex05_scara"
 REVOLUTE = [True, True, False, True]
@@ -67,16 +77,17 @@ def _poses(rng):
 
 
 def _ik_cases(rng):
-    hints = {"": "x, y as a planar 2R (a1 = 0.325, a2 = 0.275); d3 = d1 - z; q4 = q1 + q2 - atan2(r21, r11)",
-             "un": "return [] when |c2| > 1 or when the target's z axis is not -z0 (check r33 = -1)",
-             "ar": "clip c2 to [-1, 1]: at the boundary both signs of s2 give the same solution"}
-    return [Case((T,), scara_ik(T), label=lab, show=f"T = {fmt(T)}", hint=hints[lab[:2]])
-            for T, lab in _poses(rng)]
+    hints = {
+        "": "x, y as a planar 2R (a1 = 0.325, a2 = 0.275); d3 = d1 - z; q4 = q1 + q2 - atan2(r21, r11)",
+        "un": "return [] when |c2| > 1 or when the target's z axis is not -z0 (check r33 = -1)",
+        "ar": "clip c2 to [-1, 1]: at the boundary both signs of s2 give the same solution",
+    }
+    return [Case((T,), scara_ik(T), label=lab, show=f"T = {fmt(T)}", hint=hints[lab[:2]]) for T, lab in _poses(rng)]
 
 
 def _q4_cases(rng):
     cases = []
-    for T, lab in _poses(rng)[:25]:
+    for T, _lab in _poses(rng)[:25]:
         q1, q2 = rng.uniform(-math.pi, math.pi, 2)
         R = T[:3, :3]
         expected = float(wrap(q1 + q2 - math.atan2(R[1, 0], R[0, 0])))
@@ -92,10 +103,25 @@ def _compare_angle(got, case):
 
 
 EXERCISE = Exercise(
-    id="ex05", title="SCARA inverse kinematics", notebook=NAME, dhlab_modules=ROBOT_MODULES,
+    id="ex05",
+    title="SCARA inverse kinematics",
+    notebook=NAME,
+    dhlab_modules=ROBOT_MODULES,
     tasks=[
-        Task("scara_ik", 7, "every solution (q1, q2, d3, q4), [] when out of reach", _ik_cases,
-             compare_solution_set(REVOLUTE)),
-        Task("scara_q4", 3, "the roll joint q4 from the tool's yaw", _q4_cases, _compare_angle,
-             hint="with alpha2 = pi, joint 4 turns about -z0: yaw = q1 + q2 - q4, yaw = atan2(r21, r11)"),
-    ])
+        Task(
+            "scara_ik",
+            7,
+            "every solution (q1, q2, d3, q4), [] when out of reach",
+            _ik_cases,
+            compare_solution_set(REVOLUTE),
+        ),
+        Task(
+            "scara_q4",
+            3,
+            "the roll joint q4 from the tool's yaw",
+            _q4_cases,
+            _compare_angle,
+            hint="with alpha2 = pi, joint 4 turns about -z0: yaw = q1 + q2 - q4, yaw = atan2(r21, r11)",
+        ),
+    ],
+)

@@ -16,7 +16,17 @@ import math
 import numpy as np
 
 from ...robot import load_robot
-from .._exercise import ROBOT_MODULES, Case, Exercise, Task, compare_label, compare_solution_set, fmt, unique_solutions, wrap
+from .._exercise import (
+    ROBOT_MODULES,
+    Case,
+    Exercise,
+    Task,
+    compare_label,
+    compare_solution_set,
+    fmt,
+    unique_solutions,
+    wrap,
+)
 
 NAME = "ex06_elbow_3r"
 
@@ -60,22 +70,32 @@ def _targets(rng):
     d1, a2, a3 = _dims()
     out = [(arm.fk(rng.uniform(-math.pi, math.pi, 3))[:3, 3], "") for _ in range(25)]
     for _ in range(2):
-        out.append((arm.fk([rng.uniform(-math.pi, math.pi), rng.uniform(-math.pi, math.pi), 0.0])[:3, 3],
-                    "arm straight (elbow singular): two solutions"))
+        out.append(
+            (
+                arm.fk([rng.uniform(-math.pi, math.pi), rng.uniform(-math.pi, math.pi), 0.0])[:3, 3],
+                "arm straight (elbow singular): two solutions",
+            )
+        )
     out.append((np.array([0.0, 0.0, d1 + 0.6]), "on axis 1 (shoulder singular): q1 = 0 and q1 = pi"))
     out.append((np.array([0.0, 0.0, d1 - 0.3]), "on axis 1 (shoulder singular): q1 = 0 and q1 = pi"))
     for rho in (a2 + a3 + 0.05, 2.0, 0.05):
         u = rng.normal(size=3)
-        out.append((np.array([0, 0, d1]) + rho * u / np.linalg.norm(u),
-                    "unreachable: " + ("farther than a2 + a3" if rho > 0.1 else "closer than a2 - a3")))
+        out.append(
+            (
+                np.array([0, 0, d1]) + rho * u / np.linalg.norm(u),
+                "unreachable: " + ("farther than a2 + a3" if rho > 0.1 else "closer than a2 - a3"),
+            )
+        )
     return out
 
 
 def _ik_cases(rng):
-    hints = {"": "two shoulders (q1 and q1 + pi, with r = +-sqrt(x^2 + y^2)) times two elbows (s3 = +-sqrt(1 - c3^2))",
-             "ar": "clip c3 to [-1, 1]",
-             "on": "atan2(0, 0) = 0 in numpy, so q1 = 0 and q1 + pi = pi come out by themselves",
-             "un": "|c3| > 1: return []"}
+    hints = {
+        "": "two shoulders (q1 and q1 + pi, with r = +-sqrt(x^2 + y^2)) times two elbows (s3 = +-sqrt(1 - c3^2))",
+        "ar": "clip c3 to [-1, 1]",
+        "on": "atan2(0, 0) = 0 in numpy, so q1 = 0 and q1 + pi = pi come out by themselves",
+        "un": "|c3| > 1: return []",
+    }
     return [Case((p,), ik_elbow(p), label=lab, show=f"p = {fmt(p)}", hint=hints[lab[:2]]) for p, lab in _targets(rng)]
 
 
@@ -97,13 +117,31 @@ def _branch_cases(rng):
 
 
 EXERCISE = Exercise(
-    id="ex06", title="Elbow 3R inverse kinematics, all four solutions", notebook=NAME, dhlab_modules=ROBOT_MODULES,
+    id="ex06",
+    title="Elbow 3R inverse kinematics, all four solutions",
+    notebook=NAME,
+    dhlab_modules=ROBOT_MODULES,
     tasks=[
-        Task("ik_elbow", 8, "every solution (q1, q2, q3), [] when out of reach", _ik_cases,
-             compare_solution_set([True] * 3, name=lambda q: "shoulder %s, elbow %s" % arm_branch(q), residual=lands,
-                                  family=lambda case: "on axis 1" in case.label)),
-        Task("arm_branch", 2, "name the branch (shoulder, elbow) of a joint vector", _branch_cases,
-             compare_label(("front", "back", "up", "down")),
-             hint="shoulder 'front' when r = a2 cos q2 + a3 cos(q2 + q3) >= 0; the elbow is 'up' when it is "
-                  "above the line shoulder-wrist: sin q3 < 0 for the front shoulder, sin q3 > 0 for the back"),
-    ])
+        Task(
+            "ik_elbow",
+            8,
+            "every solution (q1, q2, q3), [] when out of reach",
+            _ik_cases,
+            compare_solution_set(
+                [True] * 3,
+                name=lambda q: "shoulder %s, elbow %s" % arm_branch(q),
+                residual=lands,
+                family=lambda case: "on axis 1" in case.label,
+            ),
+        ),
+        Task(
+            "arm_branch",
+            2,
+            "name the branch (shoulder, elbow) of a joint vector",
+            _branch_cases,
+            compare_label(("front", "back", "up", "down")),
+            hint="shoulder 'front' when r = a2 cos q2 + a3 cos(q2 + q3) >= 0; the elbow is 'up' when it is "
+            "above the line shoulder-wrist: sin q3 < 0 for the front shoulder, sin q3 > 0 for the back",
+        ),
+    ],
+)

@@ -39,8 +39,10 @@ def zyz_angles(R):
         if R[2, 2] > 0:  # R = Rz(phi + psi)
             return [[0.0, 0.0, math.atan2(R[1, 0], R[0, 0])]]
         return [[0.0, math.pi, math.atan2(R[0, 1], -R[0, 0])]]  # R = Rz(phi - psi) Ry(pi)
-    return [[math.atan2(R[1, 2], R[0, 2]), math.atan2(st, R[2, 2]), math.atan2(R[2, 1], -R[2, 0])],
-            [math.atan2(-R[1, 2], -R[0, 2]), math.atan2(-st, R[2, 2]), math.atan2(-R[2, 1], R[2, 0])]]
+    return [
+        [math.atan2(R[1, 2], R[0, 2]), math.atan2(st, R[2, 2]), math.atan2(R[2, 1], -R[2, 0])],
+        [math.atan2(-R[1, 2], -R[0, 2]), math.atan2(-st, R[2, 2]), math.atan2(-R[2, 1], R[2, 0])],
+    ]
 
 
 def puma_wrist(R, q123):
@@ -73,23 +75,35 @@ def _wc_cases(rng):
     for i in range(20):
         T = tf.pose(xyz=rng.uniform(-1, 1, 3), R=tf.random_rotation(rng))
         d6 = 0.0 if i == 0 else float(rng.uniform(0.05, 0.3))
-        out.append(Case((T, d6), T[:3, 3] - d6 * T[:3, 2], label="d6 = 0" if i == 0 else "",
-                        show=f"T = {fmt(T)}, d6 = {d6:.4f}"))
+        out.append(
+            Case(
+                (T, d6), T[:3, 3] - d6 * T[:3, 2], label="d6 = 0" if i == 0 else "", show=f"T = {fmt(T)}, d6 = {d6:.4f}"
+            )
+        )
     return out
 
 
 def _zyz_cases(rng):
     Rs = [(tf.random_rotation(rng), "") for _ in range(25)]
-    Rs += [(tf.rotz(rng.uniform(-math.pi, math.pi)), "theta = 0 (singular): one solution, e.g. phi = 0")
-           for _ in range(2)]
-    Rs += [(tf.rotz(rng.uniform(-math.pi, math.pi)) @ tf.roty(math.pi), "theta = pi (singular): one solution, e.g. phi = 0")
-           for _ in range(2)]
+    Rs += [
+        (tf.rotz(rng.uniform(-math.pi, math.pi)), "theta = 0 (singular): one solution, e.g. phi = 0") for _ in range(2)
+    ]
+    Rs += [
+        (
+            tf.rotz(rng.uniform(-math.pi, math.pi)) @ tf.roty(math.pi),
+            "theta = pi (singular): one solution, e.g. phi = 0",
+        )
+        for _ in range(2)
+    ]
     Rs += [(tf.matrix_from_zyz([0.3, 1e-3, -0.5]), "theta small but not singular: two solutions")]
-    hints = {False: "two solutions: theta in (0, pi) and its mirror with -sqrt(r13^2 + r23^2); use atan2 everywhere",
-             True: "when sqrt(r13^2 + r23^2) < 1e-9 only phi +- psi is defined: set phi = 0 (any member of the "
-                   "family is accepted) and return one solution"}
-    return [Case((R,), zyz_angles(R), label=lab, show=f"R = {fmt(R)}", hint=hints["(singular)" in lab])
-            for R, lab in Rs]
+    hints = {
+        False: "two solutions: theta in (0, pi) and its mirror with -sqrt(r13^2 + r23^2); use atan2 everywhere",
+        True: "when sqrt(r13^2 + r23^2) < 1e-9 only phi +- psi is defined: set phi = 0 (any member of the "
+        "family is accepted) and return one solution",
+    }
+    return [
+        Case((R,), zyz_angles(R), label=lab, show=f"R = {fmt(R)}", hint=hints["(singular)" in lab]) for R, lab in Rs
+    ]
 
 
 def _wrist_cases(rng):
@@ -100,21 +114,47 @@ def _wrist_cases(rng):
         if i < 2:
             q[4] = 0.0
         R = puma.fk(q)[:3, :3]
-        out.append(Case((R, q[:3]), puma_wrist(R, q[:3]), label="q5 = 0 (wrist singular)" if i < 2 else "",
-                        show=f"R = {fmt(R)}, q123 = {fmt(q[:3])}",
-                        hint="R36 = R03^T R with R03 from puma.frames; for the Puma (alpha4 = +90 deg) "
-                             "R36 = Rz(q4) Ry(-q5) Rz(q6), so q5 = -theta"))
+        out.append(
+            Case(
+                (R, q[:3]),
+                puma_wrist(R, q[:3]),
+                label="q5 = 0 (wrist singular)" if i < 2 else "",
+                show=f"R = {fmt(R)}, q123 = {fmt(q[:3])}",
+                hint="R36 = R03^T R with R03 from puma.frames; for the Puma (alpha4 = +90 deg) "
+                "R36 = Rz(q4) Ry(-q5) Rz(q6), so q5 = -theta",
+            )
+        )
     return out
 
 
 EXERCISE = Exercise(
-    id="ex07", title="The spherical wrist: ZYZ angles and the wrist centre", notebook=NAME, dhlab_modules=ROBOT_MODULES,
+    id="ex07",
+    title="The spherical wrist: ZYZ angles and the wrist centre",
+    notebook=NAME,
+    dhlab_modules=ROBOT_MODULES,
     hidden_functions=("transforms.zyz_from_matrix",),
     tasks=[
-        Task("wrist_center", 3, "the wrist centre p_c = p - d6 R z", _wc_cases, compare_array((3,)),
-             hint="the approach vector z is the third column of R"),
-        Task("zyz_angles", 4, "both ZYZ Euler-angle solutions", _zyz_cases,
-             compare_solution_set([True] * 3, residual=same_rotation, family=_singular)),
-        Task("puma_wrist", 3, "the Puma 560 wrist joints q4, q5, q6", _wrist_cases,
-             compare_solution_set([True] * 3, residual=same_wrist, family=_singular)),
-    ])
+        Task(
+            "wrist_center",
+            3,
+            "the wrist centre p_c = p - d6 R z",
+            _wc_cases,
+            compare_array((3,)),
+            hint="the approach vector z is the third column of R",
+        ),
+        Task(
+            "zyz_angles",
+            4,
+            "both ZYZ Euler-angle solutions",
+            _zyz_cases,
+            compare_solution_set([True] * 3, residual=same_rotation, family=_singular),
+        ),
+        Task(
+            "puma_wrist",
+            3,
+            "the Puma 560 wrist joints q4, q5, q6",
+            _wrist_cases,
+            compare_solution_set([True] * 3, residual=same_wrist, family=_singular),
+        ),
+    ],
+)

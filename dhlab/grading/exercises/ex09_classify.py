@@ -25,12 +25,43 @@ from .._exercise import ROBOT_MODULES, Case, Exercise, Task, compare_label
 
 NAME = "ex09_classify"
 TOL = 1e-9
-LABELS = ("R", "P", "planar-2R", "planar-3R", "elbow-3R", "cartesian-PPP", "cylindrical-RPP", "PRP",
-          "spherical-RRP", "scara-RRP", "scara-RRPR", "elbow-wrist-6R", "ur-6R", "stanford-6R",
-          "spherical-wrist-6R", "none")
+LABELS = (
+    "R",
+    "P",
+    "planar-2R",
+    "planar-3R",
+    "elbow-3R",
+    "cartesian-PPP",
+    "cylindrical-RPP",
+    "PRP",
+    "spherical-RRP",
+    "scara-RRP",
+    "scara-RRPR",
+    "elbow-wrist-6R",
+    "ur-6R",
+    "stanford-6R",
+    "spherical-wrist-6R",
+    "none",
+)
 RELATIONS = ("coincident", "parallel", "intersecting", "skew")
-ROBOTS = ("planar_2r", "planar_3r", "cartesian_ppp", "cylindrical_rpp", "spherical_rrp", "scara", "scara_rrp",
-          "elbow_3r", "stanford_arm", "puma560", "puma560_mdh", "irb140", "kr5", "ur5", "ur10", "offset_wrist_6r")
+ROBOTS = (
+    "planar_2r",
+    "planar_3r",
+    "cartesian_ppp",
+    "cylindrical_rpp",
+    "spherical_rrp",
+    "scara",
+    "scara_rrp",
+    "elbow_3r",
+    "stanford_arm",
+    "puma560",
+    "puma560_mdh",
+    "irb140",
+    "kr5",
+    "ur5",
+    "ur10",
+    "offset_wrist_6r",
+)
 
 
 def axis_relation(a, alpha):
@@ -82,29 +113,56 @@ def classify_table(types, a, alpha, d, theta):
         return "spherical-RRP"
     if types in ("RRP", "RRPR") and scara():
         return "scara-" + types
-    if (types == "RRRRRR" and ortho[0] and par[1] and ortho[2] and not zero(a[1])
-            and not (zero(a[2]) and zero(d[3])) and wrist()):
+    if (
+        types == "RRRRRR"
+        and ortho[0]
+        and par[1]
+        and ortho[2]
+        and not zero(a[1])
+        and not (zero(a[2]) and zero(d[3]))
+        and wrist()
+    ):
         return "elbow-wrist-6R"
-    if (types == "RRRRRR" and zero(a[0]) and ortho[0] and par[1] and par[2] and not zero(a[1]) and not zero(a[2])
-            and ortho[3] and ortho[4] and zero(a[3]) and zero(a[4]) and not zero(d[4])):
+    if (
+        types == "RRRRRR"
+        and zero(a[0])
+        and ortho[0]
+        and par[1]
+        and par[2]
+        and not zero(a[1])
+        and not zero(a[2])
+        and ortho[3]
+        and ortho[4]
+        and zero(a[3])
+        and zero(a[4])
+        and not zero(d[4])
+    ):
         return "ur-6R"
     if types == "RRPRRR" and spherical_arm() and zero(d[3] * math.sin(alpha[2])) and wrist():
         return "stanford-6R"
     if types in ("RRRRRR", "RRPRRR") and zero(a[3]) and zero(a[4]) and zero(d[4]) and not par[3] and not par[4]:
         if types == "RRPRRR":  # any spherical wrist after an R-R-P arm whose axes 1 and 2 meet
             return "spherical-wrist-6R" if zero(a[0]) and not par[0] else "none"
-        degenerate = ((par[0] and par[1])  # axes 1-3 parallel
-                      or zero(math.hypot(a[2], d[3] * math.sin(alpha[2])))  # the wrist centre on axis 3
-                      or (par[0] and zero(a[0])) or (par[1] and zero(a[1]))  # two arm axes on one line
-                      or (zero(a[0]) and zero(a[1]) and zero(d[1]) and not par[0] and not par[1]))  # axes 1-3 meet
+        degenerate = (
+            (par[0] and par[1])  # axes 1-3 parallel
+            or zero(math.hypot(a[2], d[3] * math.sin(alpha[2])))  # the wrist centre on axis 3
+            or (par[0] and zero(a[0]))
+            or (par[1] and zero(a[1]))  # two arm axes on one line
+            or (zero(a[0]) and zero(a[1]) and zero(d[1]) and not par[0] and not par[1])
+        )  # axes 1-3 meet
         return "none" if degenerate else "spherical-wrist-6R"
     return "none"
 
 
 def table_of(robot):
     r = robot.to_standard()
-    return (r.joint_types, [float(v) for v in r.a], [float(v) for v in r.alpha], [float(v) for v in r.d],
-            [float(v) for v in r.theta])
+    return (
+        r.joint_types,
+        [float(v) for v in r.a],
+        [float(v) for v in r.alpha],
+        [float(v) for v in r.d],
+        [float(v) for v in r.theta],
+    )
 
 
 def _random_tables(rng):
@@ -120,21 +178,51 @@ def _random_tables(rng):
         ("RR", lambda: ([L(), L()], [par(), any_()], [L(), L()], th(2))),
         ("RRR", lambda: ([L(), L(), L()], [par(), par(), any_()], [L(), L(), L()], th(3))),
         ("RRR", lambda: ([L(), L(), L()], [ortho(), par(), any_()], [L(), L(), L()], th(3))),
-        ("PPP", lambda: ([L(), L(), L()], [ortho(), ortho(), any_()], [L(), L(), L()],
-                         [0.0, float(rng.choice([math.pi / 2, -math.pi / 2])), 0.0])),
+        (
+            "PPP",
+            lambda: (
+                [L(), L(), L()],
+                [ortho(), ortho(), any_()],
+                [L(), L(), L()],
+                [0.0, float(rng.choice([math.pi / 2, -math.pi / 2])), 0.0],
+            ),
+        ),
         ("RPP", lambda: ([L(), L(), L()], [par(), ortho(), any_()], [L(), L(), L()], th(3))),
         ("PRP", lambda: ([L(), L(), L()], [par(), ortho(), any_()], [L(), L(), L()], th(3))),
         ("RRP", lambda: ([0.0, 0.0, 0.0], [ortho(), ortho(), any_()], [L(), L(), L()], th(3))),
         ("RRP", lambda: ([L(), L(), 0.0], [par(), par(), any_()], [L(), L(), L()], th(3))),
         ("RRPR", lambda: ([L(), L(), 0.0, L()], [par(), par(), par(), any_()], [L(), L(), L(), L()], th(4))),
-        ("RRRRRR", lambda: ([L(), L(), L(), 0.0, 0.0, L()], [ortho(), par(), ortho(), ortho(), ortho(), any_()],
-                            [L(), L(), L(), L(), 0.0, L()], th(6))),
-        ("RRRRRR", lambda: ([0.0, L(), L(), 0.0, 0.0, L()], [ortho(), par(), par(), ortho(), ortho(), any_()],
-                            [L(), L(), L(), L(), L(), L()], th(6))),
-        ("RRPRRR", lambda: ([0.0, 0.0, 0.0, 0.0, 0.0, L()], [ortho(), ortho(), par(), ortho(), ortho(), any_()],
-                            [L(), L(), L(), L(), 0.0, L()], th(6))),
-        ("RRRRRR", lambda: ([L(), L(), L(), 0.0, 0.0, L()], [any_() for _ in range(6)],
-                            [L(), L(), L(), L(), 0.0, L()], th(6))),
+        (
+            "RRRRRR",
+            lambda: (
+                [L(), L(), L(), 0.0, 0.0, L()],
+                [ortho(), par(), ortho(), ortho(), ortho(), any_()],
+                [L(), L(), L(), L(), 0.0, L()],
+                th(6),
+            ),
+        ),
+        (
+            "RRRRRR",
+            lambda: (
+                [0.0, L(), L(), 0.0, 0.0, L()],
+                [ortho(), par(), par(), ortho(), ortho(), any_()],
+                [L(), L(), L(), L(), L(), L()],
+                th(6),
+            ),
+        ),
+        (
+            "RRPRRR",
+            lambda: (
+                [0.0, 0.0, 0.0, 0.0, 0.0, L()],
+                [ortho(), ortho(), par(), ortho(), ortho(), any_()],
+                [L(), L(), L(), L(), 0.0, L()],
+                th(6),
+            ),
+        ),
+        (
+            "RRRRRR",
+            lambda: ([L(), L(), L(), 0.0, 0.0, L()], [any_() for _ in range(6)], [L(), L(), L(), L(), 0.0, L()], th(6)),
+        ),
     ]
     out = []
     for types, make in templates:
@@ -162,6 +250,7 @@ def _random_tables(rng):
 
 def _named_tables():
     """Course robots with one rule broken, each the mistake a student is likely to miss."""
+
     def edit(name, label, **change):
         types, a, alpha, d, theta = table_of(load_robot(find_robot_file(name)))
         cols = {"a": a, "alpha": alpha, "d": d}
@@ -176,10 +265,17 @@ def _named_tables():
         edit("scara_rrp", "SCARA RRP with alpha2 = pi (still parallel)", alpha2=math.pi),
         edit("puma560", "PUMA 560 with a2 = 0 (no upper arm)", a2=0.0),
         edit("ur5", "UR5 with a3 = 0 (no forearm)", a3=0.0),
-        edit("stanford_arm", "Stanford arm with alpha3 = -pi/2, d4 = 0.1 m (wrist centre off the prism axis)",
-             alpha3=-math.pi / 2, d4=0.1),
-        edit("stanford_arm", "Stanford arm with alpha3 = -pi/2, d4 = 0 (wrist centre still on the prism axis)",
-             alpha3=-math.pi / 2),
+        edit(
+            "stanford_arm",
+            "Stanford arm with alpha3 = -pi/2, d4 = 0.1 m (wrist centre off the prism axis)",
+            alpha3=-math.pi / 2,
+            d4=0.1,
+        ),
+        edit(
+            "stanford_arm",
+            "Stanford arm with alpha3 = -pi/2, d4 = 0 (wrist centre still on the prism axis)",
+            alpha3=-math.pi / 2,
+        ),
     ]
 
 
@@ -198,19 +294,38 @@ def _classify_cases(rng):
 def _relation_cases(rng):
     out = []
     for _ in range(6):
-        for alpha in (float(rng.choice([0.0, math.pi, -math.pi])), float(rng.choice([math.pi / 2, -math.pi / 2])),
-                      float(rng.uniform(0.2, 2.9))):
+        for alpha in (
+            float(rng.choice([0.0, math.pi, -math.pi])),
+            float(rng.choice([math.pi / 2, -math.pi / 2])),
+            float(rng.uniform(0.2, 2.9)),
+        ):
             a = float(rng.choice([0.0, rng.uniform(-1, 1)]))
             out.append(Case((a, alpha), axis_relation(a, alpha), show=f"a = {a:.4f}, alpha = {alpha:.4f}"))
     return out
 
 
 EXERCISE = Exercise(
-    id="ex09", title="Classify DH tables", notebook=NAME, dhlab_modules=ROBOT_MODULES,
+    id="ex09",
+    title="Classify DH tables",
+    notebook=NAME,
+    dhlab_modules=ROBOT_MODULES,
     tasks=[
-        Task("axis_relation", 3, "how two neighbouring joint axes relate", _relation_cases, compare_label(RELATIONS),
-             hint="parallel when |sin alpha| < 1e-9 (alpha = pi is parallel too); they meet when a = 0"),
-        Task("classify_table", 7, "the closed-form class of a DH table", _classify_cases, compare_label(LABELS),
-             hint="go down the rule list in order and return the first class whose every condition holds; "
-                  "test sin/cos of alpha, never alpha == 0"),
-    ])
+        Task(
+            "axis_relation",
+            3,
+            "how two neighbouring joint axes relate",
+            _relation_cases,
+            compare_label(RELATIONS),
+            hint="parallel when |sin alpha| < 1e-9 (alpha = pi is parallel too); they meet when a = 0",
+        ),
+        Task(
+            "classify_table",
+            7,
+            "the closed-form class of a DH table",
+            _classify_cases,
+            compare_label(LABELS),
+            hint="go down the rule list in order and return the first class whose every condition holds; "
+            "test sin/cos of alpha, never alpha == 0",
+        ),
+    ],
+)

@@ -48,8 +48,11 @@ def joint_rates(q1, q2, vx, vy):
 def _poses(rng):
     """(q1, q2, label): random poses, near-singular ones and exactly singular ones."""
     out = [(*rng.uniform(-math.pi, math.pi, 2), "") for _ in range(16)]
-    for q2, what in ((0.0, "arm stretched (q2 = 0): singular"), (math.pi, "arm folded (q2 = pi): singular"),
-                     (-math.pi, "arm folded (q2 = -pi): singular")):
+    for q2, what in (
+        (0.0, "arm stretched (q2 = 0): singular"),
+        (math.pi, "arm folded (q2 = pi): singular"),
+        (-math.pi, "arm folded (q2 = -pi): singular"),
+    ):
         out.append((rng.uniform(-math.pi, math.pi), q2, what))
     for q2 in (1e-3, -1e-3, math.pi - 1e-3):
         out.append((rng.uniform(-math.pi, math.pi), q2, "near a singular pose, but not at one"))
@@ -69,19 +72,33 @@ def _w_cases(rng):
 
 
 def _singular_cases(rng):
-    return [Case((q1, q2), is_singular(q1, q2), label=lab, show=_show(q1, q2),
-                 hint="singular where det J = a1 a2 sin q2 = 0: compare |sin q2| with 1e-9" if lab else "")
-            for q1, q2, lab in _poses(rng)]
+    return [
+        Case(
+            (q1, q2),
+            is_singular(q1, q2),
+            label=lab,
+            show=_show(q1, q2),
+            hint="singular where det J = a1 a2 sin q2 = 0: compare |sin q2| with 1e-9" if lab else "",
+        )
+        for q1, q2, lab in _poses(rng)
+    ]
 
 
 def _rate_cases(rng):
     cases = []
     for q1, q2, lab in _poses(rng):
         vx, vy = (float(v) for v in rng.uniform(-0.5, 0.5, 2))
-        cases.append(Case((q1, q2, vx, vy), joint_rates(q1, q2, vx, vy), label=lab,
-                          show=f"{_show(q1, q2)}, v = ({vx:.4f}, {vy:.4f})",
-                          hint="return None where J is singular" if "singular" in lab and "not" not in lab
-                          else "solve J qdot = v (np.linalg.solve), J from jacobian_2r"))
+        cases.append(
+            Case(
+                (q1, q2, vx, vy),
+                joint_rates(q1, q2, vx, vy),
+                label=lab,
+                show=f"{_show(q1, q2)}, v = ({vx:.4f}, {vy:.4f})",
+                hint="return None where J is singular"
+                if "singular" in lab and "not" not in lab
+                else "solve J qdot = v (np.linalg.solve), J from jacobian_2r",
+            )
+        )
     return cases
 
 
@@ -104,12 +121,28 @@ def _compare_rates(got, case):
 
 
 EXERCISE = Exercise(
-    id="ex10", title="The Jacobian of the planar 2R and its singular poses", notebook=NAME, dhlab_modules=ROBOT_MODULES,
+    id="ex10",
+    title="The Jacobian of the planar 2R and its singular poses",
+    notebook=NAME,
+    dhlab_modules=ROBOT_MODULES,
     tasks=[
-        Task("jacobian_2r", 4, "the 2x2 Jacobian of (x, y)", _jacobian_cases, compare_array((2, 2), 1e-9),
-             hint="row 1 is (dx/dq1, dx/dq2), row 2 is (dy/dq1, dy/dq2), with x = a1 c1 + a2 c12"),
-        Task("manipulability_2r", 2, "Yoshikawa's w = |det J|", _w_cases, compare_scalar(1e-9),
-             hint="for a square J, sqrt(det(J J^T)) = |det J|"),
+        Task(
+            "jacobian_2r",
+            4,
+            "the 2x2 Jacobian of (x, y)",
+            _jacobian_cases,
+            compare_array((2, 2), 1e-9),
+            hint="row 1 is (dx/dq1, dx/dq2), row 2 is (dy/dq1, dy/dq2), with x = a1 c1 + a2 c12",
+        ),
+        Task(
+            "manipulability_2r",
+            2,
+            "Yoshikawa's w = |det J|",
+            _w_cases,
+            compare_scalar(1e-9),
+            hint="for a square J, sqrt(det(J J^T)) = |det J|",
+        ),
         Task("is_singular", 2, "True exactly at the singular poses", _singular_cases, _compare_bool),
         Task("joint_rates", 2, "qdot = J^-1 v, None where J is singular", _rate_cases, _compare_rates),
-    ])
+    ],
+)
