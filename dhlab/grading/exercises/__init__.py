@@ -21,36 +21,25 @@ Comparisons (``compare_array``, ``compare_scalar``, ``compare_solution_set`` wit
 :mod:`dhlab.grading._exercise`; they receive plain data (floats, lists, tuples, float64 arrays).
 """
 
-from . import (
-    ex01_transforms,
-    ex02_dh_table,
-    ex03_fk,
-    ex04_planar_2r,
-    ex05_scara,
-    ex06_elbow_3r,
-    ex07_spherical_wrist,
-    ex08_quintic,
-    ex09_classify,
-    ex10_jacobian_2r,
-)
+import importlib
 
 __all__ = ["EXERCISES", "get_exercise"]
 
-EXERCISES = {
-    m.EXERCISE.id: m.EXERCISE
-    for m in (
-        ex01_transforms,
-        ex02_dh_table,
-        ex03_fk,
-        ex04_planar_2r,
-        ex05_scara,
-        ex06_elbow_3r,
-        ex07_spherical_wrist,
-        ex08_quintic,
-        ex09_classify,
-        ex10_jacobian_2r,
-    )
-}
+# One module per exercise; adding an exercise means adding its module name here.
+MODULES = (
+    "ex01_transforms",
+    "ex02_dh_table",
+    "ex03_fk",
+    "ex04_planar_2r",
+    "ex05_scara",
+    "ex06_elbow_3r",
+    "ex07_spherical_wrist",
+    "ex08_quintic",
+    "ex09_classify",
+    "ex10_jacobian_2r",
+)
+
+EXERCISES = {m.EXERCISE.id: m.EXERCISE for m in (importlib.import_module(f"{__name__}.{n}") for n in MODULES)}
 
 
 def get_exercise(exercise_id: str):
