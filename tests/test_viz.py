@@ -15,25 +15,10 @@ import numpy as np
 import pytest
 
 import dhlab
+from dhlab.robot_file import robot_names
 from dhlab.viz import _display, _geometry, _meshcat_server
 
-ROBOTS = [
-    "planar_2r",
-    "planar_3r",
-    "cartesian_ppp",
-    "cylindrical_rpp",
-    "spherical_rrp",
-    "scara",
-    "scara_rrp",
-    "elbow_3r",
-    "stanford_arm",
-    "puma560",
-    "puma560_mdh",
-    "irb140",
-    "kr5",
-    "ur5",
-    "ur10",
-]
+ROBOTS = robot_names()  # every shipped robot file
 REPO = Path(__file__).resolve().parents[1]
 
 
