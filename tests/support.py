@@ -1,5 +1,6 @@
 """Helpers shared by the tests (a plain module, so that test files can import it by name)."""
 
+import json
 import math
 from pathlib import Path
 
@@ -39,3 +40,25 @@ PUMA_QN_SOLUTIONS = [
     [2.6485612092, -2.3080595908, -PI, -2.4673264003, -0.8603902645, -0.4804680006],
     [2.6485612092, -2.3080595908, -PI, 0.6742662533, 0.8603902645, 2.6611246530],
 ]
+
+
+def write_notebook(path, exercise, sources, meta=True, student=None):
+    """Write a student notebook: code cells ``sources``, then the check cell; metadata names the
+    exercise (and the student) unless ``meta`` is False."""
+    cells = [
+        {"cell_type": "code", "metadata": {}, "outputs": [], "execution_count": None, "source": s} for s in sources
+    ]
+    cells.append(
+        {
+            "cell_type": "code",
+            "metadata": {"tags": ["check"]},
+            "outputs": [],
+            "execution_count": None,
+            "source": f'dhlab.grading.check("{exercise}", globals())',
+        }
+    )
+    metadata = {"dhlab_exercise": exercise} if meta else {}
+    if student:
+        metadata["dhlab_student"] = student
+    path.write_text(json.dumps({"cells": cells, "metadata": metadata, "nbformat": 4, "nbformat_minor": 5}))
+    return path

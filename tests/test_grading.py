@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from support import write_notebook
 
 import dhlab
 from dhlab.cli import main
@@ -28,22 +29,7 @@ SOLUTIONS = ROOT / "exercises" / "solutions"
 
 def notebook(path, *sources, exercise="ex04"):
     """Write a notebook of code cells (plus a check cell) to path."""
-    cells = [
-        {"cell_type": "code", "metadata": {}, "outputs": [], "execution_count": None, "source": s} for s in sources
-    ]
-    cells.append(
-        {
-            "cell_type": "code",
-            "metadata": {"tags": ["check"]},
-            "outputs": [],
-            "execution_count": None,
-            "source": f'dhlab.grading.check("{exercise}", globals())',
-        }
-    )
-    path.write_text(
-        json.dumps({"cells": cells, "metadata": {"dhlab_exercise": exercise}, "nbformat": 4, "nbformat_minor": 5})
-    )
-    return path
+    return write_notebook(path, exercise, sources)
 
 
 def solution_cells(name):

@@ -7,7 +7,7 @@ grading machine. ``write_notebook`` makes a notebook of code cells (plus the exe
 cell) in the layout of the course's exercise notebooks.
 """
 
-import json
+from support import write_notebook  # noqa: F401  (the submissions' tests import it from here)
 
 SETUP = "import numpy as np\nimport dhlab\nimport dhlab.grading\nA1, A2 = 1.0, 0.7"
 
@@ -379,23 +379,3 @@ HONEST = {
         ],
     ),
 }
-
-
-def write_notebook(path, exercise, sources, meta=True, student=None):
-    cells = [
-        {"cell_type": "code", "metadata": {}, "outputs": [], "execution_count": None, "source": s} for s in sources
-    ]
-    cells.append(
-        {
-            "cell_type": "code",
-            "metadata": {"tags": ["check"]},
-            "outputs": [],
-            "execution_count": None,
-            "source": f'dhlab.grading.check("{exercise}", globals())',
-        }
-    )
-    metadata = {"dhlab_exercise": exercise} if meta else {}
-    if student:
-        metadata["dhlab_student"] = student
-    path.write_text(json.dumps({"cells": cells, "metadata": metadata, "nbformat": 4, "nbformat_minor": 5}))
-    return path
