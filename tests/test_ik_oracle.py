@@ -77,26 +77,21 @@ def ignored_perturbation(robot, q):
     perp = np.cross(k, [0.3, 0.5, 0.7])
     perp /= np.linalg.norm(perp)
     shift, tilt = np.zeros(3), np.eye(3)
-    if controls in ("xy", "xy-phi"):
+    if controls in ("xy", "xy-phi"):  # off the plane, and tilted out of it
         shift, tilt = 0.05 * k, tf.matrix_from_axis_angle(perp, 0.02)
-    elif controls in ("position",):
+    elif controls in ("position", "xyz-yaw"):  # tilted about an axis that is not axis 1
         tilt = tf.matrix_from_axis_angle(perp, 0.02)
-    elif controls == "xyz-yaw":
-        tilt = tf.matrix_from_axis_angle(perp, 0.02)
-    elif controls == "distance":
+    elif controls == "distance":  # sideways off the joint axis, and tilted
         shift, tilt = 0.05 * perp, tf.matrix_from_axis_angle(perp, 0.02)
-    elif controls == "angle":
-        shift, tilt = 0.05 * k, tf.matrix_from_axis_angle(k, 0.0)
-    out = T.copy()
-    # tilt about the tool point the class controls, so the controlled point stays where it is
+    elif controls == "angle":  # along the joint axis
+        shift = 0.05 * k
+    # tilt about the point the class controls (the tool point it keeps), so that point stays put
     g = robot.geometry
     Ei = np.eye(4) if g.tool_inv is None else g.tool_inv
-    E = np.linalg.inv(Ei)
     P = T @ Ei
     P[:3, :3] = tilt @ P[:3, :3]
     P[:3, 3] = P[:3, 3] + shift
-    out = P @ E
-    return out
+    return P @ np.linalg.inv(Ei)
 
 
 @pytest.mark.parametrize("name", ALL)
