@@ -87,17 +87,39 @@ def _rotation(Tc, Tt):
 
 
 def pose_residual(Tc, Tt):
-    """Position (m) and orientation (rad) error of the reached pose Tc against Tt."""
+    """Position (m) and orientation (rad) error of the reached pose Tc against Tt.
+
+    The running example of this module: the target ``Tt`` and a reached pose ``Tc`` 0.1 m off in
+    y and in z, rolled 0.2 rad about x and turned 0.2 rad further about z (both shape (4, 4)).
+
+    >>> from dhlab.transforms import pose
+    >>> Tt = pose([1.0, 0.0, 0.5], rpy=[0.0, 0.0, 0.3])
+    >>> Tc = pose([1.0, 0.1, 0.4], rpy=[0.2, 0.0, 0.5])
+    >>> {k: round(v, 3) for k, v in pose_residual(Tc, Tt).items()}
+    {'position': 0.141, 'orientation': 0.283}
+    """
     return {"position": _position(Tc, Tt), "orientation": _rotation(Tc, Tt)}
 
 
 def position_residual(Tc, Tt):
-    """Error of the frame origin; the orientation is ignored."""
+    """Error of the frame origin; the orientation is ignored.
+
+    >>> from dhlab.transforms import pose
+    >>> Tt, Tc = pose([1.0, 0.0, 0.5], rpy=[0.0, 0.0, 0.3]), pose([1.0, 0.1, 0.4], rpy=[0.2, 0.0, 0.5])
+    >>> {k: round(v, 3) for k, v in position_residual(Tc, Tt).items()}
+    {'position': 0.141, 'orientation': 0.0, 'ignored_orientation': 0.283}
+    """
     return {"position": _position(Tc, Tt), "orientation": 0.0, "ignored_orientation": _rotation(Tc, Tt)}
 
 
 def xy_residual(Tc, Tt):
-    """Error of x, y in the base plane; z and the orientation are ignored."""
+    """Error of x, y in the base plane; z and the orientation are ignored.
+
+    >>> from dhlab.transforms import pose
+    >>> Tt, Tc = pose([1.0, 0.0, 0.5], rpy=[0.0, 0.0, 0.3]), pose([1.0, 0.1, 0.4], rpy=[0.2, 0.0, 0.5])
+    >>> {k: round(v, 3) for k, v in xy_residual(Tc, Tt).items()}
+    {'position': 0.1, 'orientation': 0.0, 'ignored_position': 0.1, 'ignored_orientation': 0.283}
+    """
     dp = Tc[:3, 3] - Tt[:3, 3]
     return {
         "position": float(math.hypot(dp[0], dp[1])),
@@ -108,7 +130,15 @@ def xy_residual(Tc, Tt):
 
 
 def xy_phi_residual(Tc, Tt):
-    """Error of x, y and of the angle about z_0; z and the tilt are ignored."""
+    """Error of x, y and of the angle about z_0; z and the tilt are ignored.
+
+    The angle error is that of the best-fit rotations about z_0 (the 0.2 rad of the running example).
+
+    >>> from dhlab.transforms import pose
+    >>> Tt, Tc = pose([1.0, 0.0, 0.5], rpy=[0.0, 0.0, 0.3]), pose([1.0, 0.1, 0.4], rpy=[0.2, 0.0, 0.5])
+    >>> {k: round(v, 3) for k, v in xy_phi_residual(Tc, Tt).items()}
+    {'position': 0.1, 'orientation': 0.2, 'ignored_position': 0.1, 'ignored_orientation': 0.283}
+    """
     dp = Tc[:3, 3] - Tt[:3, 3]
     return {
         "position": float(math.hypot(dp[0], dp[1])),
@@ -119,7 +149,13 @@ def xy_phi_residual(Tc, Tt):
 
 
 def xyz_yaw_residual(Tc, Tt):
-    """Error of the position and of the angle about z_0; the tilt is ignored."""
+    """Error of the position and of the angle about z_0; the tilt is ignored.
+
+    >>> from dhlab.transforms import pose
+    >>> Tt, Tc = pose([1.0, 0.0, 0.5], rpy=[0.0, 0.0, 0.3]), pose([1.0, 0.1, 0.4], rpy=[0.2, 0.0, 0.5])
+    >>> {k: round(v, 3) for k, v in xyz_yaw_residual(Tc, Tt).items()}
+    {'position': 0.141, 'orientation': 0.2, 'ignored_orientation': 0.283}
+    """
     return {
         "position": _position(Tc, Tt),
         "orientation": _yaw_error(Tc[:3, :3], Tt[:3, :3]),
@@ -128,7 +164,13 @@ def xyz_yaw_residual(Tc, Tt):
 
 
 def distance_residual(Tc, Tt):
-    """Error of the extension along z_0 (a single P joint); the rest is ignored."""
+    """Error of the extension along z_0 (a single P joint); the rest is ignored.
+
+    >>> from dhlab.transforms import pose
+    >>> Tt, Tc = pose([1.0, 0.0, 0.5], rpy=[0.0, 0.0, 0.3]), pose([1.0, 0.1, 0.4], rpy=[0.2, 0.0, 0.5])
+    >>> {k: round(v, 3) for k, v in distance_residual(Tc, Tt).items()}
+    {'position': 0.1, 'orientation': 0.0, 'ignored_position': 0.1, 'ignored_orientation': 0.283}
+    """
     dp = Tc[:3, 3] - Tt[:3, 3]
     return {
         "position": abs(float(dp[2])),
@@ -140,7 +182,15 @@ def distance_residual(Tc, Tt):
 
 def angle_residual(Tc, Tt):
     """Error of the angle about z_0 (a single R joint): of the origin's azimuth, or (origin on
-    the axis) of the best-fit rotation about z_0; the rest is ignored."""
+    the axis) of the best-fit rotation about z_0; the rest is ignored.
+
+    The azimuth of (1, 0.1) against (1, 0) is atan(0.1) = 0.0997 rad.
+
+    >>> from dhlab.transforms import pose
+    >>> Tt, Tc = pose([1.0, 0.0, 0.5], rpy=[0.0, 0.0, 0.3]), pose([1.0, 0.1, 0.4], rpy=[0.2, 0.0, 0.5])
+    >>> {k: round(v, 4) for k, v in angle_residual(Tc, Tt).items()}
+    {'position': 0.0, 'orientation': 0.0997, 'ignored_position': 0.1414, 'ignored_orientation': 0.2826}
+    """
     rc, rt = math.hypot(Tc[0, 3], Tc[1, 3]), math.hypot(Tt[0, 3], Tt[1, 3])
     if rc > _ON_AXIS and rt > _ON_AXIS:
         cross = Tc[0, 3] * Tt[1, 3] - Tc[1, 3] * Tt[0, 3]
@@ -186,7 +236,15 @@ def _in_vertical_plane(u, v, p):
 def xyz_pitch_residual(Tc, Tt):
     """Error of the position and of the approach pitch: the angle between the solution's x axis
     and the target's x axis projected onto the vertical plane that holds the solution's; the
-    rest of the rotation (the yaw out of the plane, the roll about x) is ignored."""
+    rest of the rotation (the yaw out of the plane, the roll about x) is ignored.
+
+    The running example's roll about x is ignored, so the orientation error is 0:
+
+    >>> from dhlab.transforms import pose
+    >>> Tt, Tc = pose([1.0, 0.0, 0.5], rpy=[0.0, 0.0, 0.3]), pose([1.0, 0.1, 0.4], rpy=[0.2, 0.0, 0.5])
+    >>> {k: round(v, 3) for k, v in xyz_pitch_residual(Tc, Tt).items()}
+    {'position': 0.141, 'orientation': 0.0, 'ignored_orientation': 0.283}
+    """
     return {
         "position": _position(Tc, Tt),
         "orientation": _in_vertical_plane(Tc[:3, 0], Tt[:3, 0], Tc[:3, 3]),
@@ -197,7 +255,13 @@ def xyz_pitch_residual(Tc, Tt):
 def xyz_pitch_roll_residual(Tc, Tt):
     """Error of the position, of the roll axis z (projected as in :func:`xyz_pitch_residual`) and
     of the roll, the twist of :math:`R_t R_c^T` about the solution's z axis; the yaw of the
-    roll axis out of the vertical plane is ignored."""
+    roll axis out of the vertical plane is ignored.
+
+    >>> from dhlab.transforms import pose
+    >>> Tt, Tc = pose([1.0, 0.0, 0.5], rpy=[0.0, 0.0, 0.3]), pose([1.0, 0.1, 0.4], rpy=[0.2, 0.0, 0.5])
+    >>> {k: round(v, 3) for k, v in xyz_pitch_roll_residual(Tc, Tt).items()}
+    {'position': 0.141, 'orientation': 0.2, 'ignored_orientation': 0.283}
+    """
     z = Tc[:3, 2]
     return {
         "position": _position(Tc, Tt),
@@ -207,7 +271,13 @@ def xyz_pitch_roll_residual(Tc, Tt):
 
 
 def xyz_spin_residual(Tc, Tt):
-    """Error of the position and of the rotation about the solution's z axis; the tilt is ignored."""
+    """Error of the position and of the rotation about the solution's z axis; the tilt is ignored.
+
+    >>> from dhlab.transforms import pose
+    >>> Tt, Tc = pose([1.0, 0.0, 0.5], rpy=[0.0, 0.0, 0.3]), pose([1.0, 0.1, 0.4], rpy=[0.2, 0.0, 0.5])
+    >>> {k: round(v, 3) for k, v in xyz_spin_residual(Tc, Tt).items()}
+    {'position': 0.141, 'orientation': 0.2, 'ignored_orientation': 0.283}
+    """
     return {
         "position": _position(Tc, Tt),
         "orientation": _twist(Tc[:3, :3], Tt[:3, :3], Tc[:3, 2]),
@@ -216,7 +286,13 @@ def xyz_spin_residual(Tc, Tt):
 
 
 def pointing_residual(Tc, Tt):
-    """Error of the direction of the x axis; the position and the roll about x are ignored."""
+    """Error of the direction of the x axis; the position and the roll about x are ignored.
+
+    >>> from dhlab.transforms import pose
+    >>> Tt, Tc = pose([1.0, 0.0, 0.5], rpy=[0.0, 0.0, 0.3]), pose([1.0, 0.1, 0.4], rpy=[0.2, 0.0, 0.5])
+    >>> {k: round(v, 3) for k, v in pointing_residual(Tc, Tt).items()}
+    {'position': 0.0, 'orientation': 0.2, 'ignored_position': 0.141, 'ignored_orientation': 0.283}
+    """
     return {
         "position": 0.0,
         "orientation": _angle(Tc[:3, 0], Tt[:3, 0]),
@@ -226,7 +302,13 @@ def pointing_residual(Tc, Tt):
 
 
 def orientation_residual(Tc, Tt):
-    """Error of the rotation; the position is ignored."""
+    """Error of the rotation; the position is ignored.
+
+    >>> from dhlab.transforms import pose
+    >>> Tt, Tc = pose([1.0, 0.0, 0.5], rpy=[0.0, 0.0, 0.3]), pose([1.0, 0.1, 0.4], rpy=[0.2, 0.0, 0.5])
+    >>> {k: round(v, 3) for k, v in orientation_residual(Tc, Tt).items()}
+    {'position': 0.0, 'orientation': 0.283, 'ignored_position': 0.141}
+    """
     return {"position": 0.0, "orientation": _rotation(Tc, Tt), "ignored_position": _position(Tc, Tt)}
 
 
@@ -235,6 +317,18 @@ def residual(geometry, robot, q, target):
 
     The geometry's class measures the part it controls (its ``residual``), in the chain frame
     for a reduced class.
+
+    A planar 2R arm controls x and y; a target 0.5 m above its plane is reached up to that height,
+    which is reported as ignored:
+
+    >>> import dhlab
+    >>> arm = dhlab.load_robot("planar_2r")
+    >>> q = [0.3, 0.4]
+    >>> target = arm.fk(q)
+    >>> target[2, 3] += 0.5
+    >>> r = residual(arm.geometry, arm, q, target)
+    >>> round(r["position"], 12), round(r["ignored_position"], 12)
+    (0.0, 0.5)
     """
     Tc, Tt = robot.fk(q), target
     if geometry.controls != "pose":  # compare the chain's last frames, where the reduced target lives
