@@ -40,6 +40,13 @@ class Chain:
 
     For a revolute joint ``theta[i]`` is the offset and ``d[i]`` a constant; for a
     prismatic joint ``d[i]`` is the offset and ``theta[i]`` a constant.
+
+    The running example of this module is the Puma 560 (Corke's table, no base or tool):
+
+    >>> import dhlab
+    >>> puma = chain_from_robot(dhlab.load_robot("puma560"))
+    >>> puma.types, puma.a[1], puma.d[3], puma.scale
+    ('RRRRRR', 0.4318, 0.4318, 1.70578)
     """
 
     a: tuple
@@ -51,40 +58,107 @@ class Chain:
 
     @property
     def n(self):
+        """The number of joints.
+
+        >>> import dhlab
+        >>> chain_from_robot(dhlab.load_robot("puma560")).n
+        6
+        """
         return len(self.types)
 
     @property
     def tol_length(self):
+        """The length (m) below which a DH length counts as zero: ``LENGTH_TOL`` x the arm's scale.
+
+        >>> import dhlab
+        >>> chain_from_robot(dhlab.load_robot("puma560")).tol_length
+        1.70578e-12
+        """
         return LENGTH_TOL * self.scale
 
     # --- link twist (1-based index i: link i between axes i and i+1) ---
     def sin_alpha(self, i):
+        """:math:`\\sin\\alpha_i` of link i (1-based).
+
+        >>> import dhlab
+        >>> puma = chain_from_robot(dhlab.load_robot("puma560"))
+        >>> puma.sin_alpha(1), puma.sin_alpha(2)
+        (1.0, 0.0)
+        """
         return math.sin(self.alpha[i - 1])
 
     def cos_alpha(self, i):
+        """:math:`\\cos\\alpha_i` of link i (1-based).
+
+        >>> import dhlab
+        >>> puma = chain_from_robot(dhlab.load_robot("puma560"))
+        >>> round(puma.cos_alpha(1), 12), puma.cos_alpha(2)
+        (0.0, 1.0)
+        """
         return math.cos(self.alpha[i - 1])
 
     def zero_length(self, value):
+        """True when ``|value|`` is below :attr:`tol_length` (a length that counts as zero).
+
+        >>> import dhlab
+        >>> puma = chain_from_robot(dhlab.load_robot("puma560"))
+        >>> puma.zero_length(1e-13), puma.zero_length(puma.a[2])
+        (True, False)
+        """
         return abs(value) < self.tol_length
 
     def PAR(self, i):
-        """Axes i and i+1 are parallel: :math:`|\\sin\\alpha_i| < tol`."""
+        """Axes i and i+1 are parallel: :math:`|\\sin\\alpha_i| < tol`.
+
+        >>> import dhlab
+        >>> puma = chain_from_robot(dhlab.load_robot("puma560"))
+        >>> puma.PAR(2), puma.PAR(1)
+        (True, False)
+        """
         return abs(self.sin_alpha(i)) < ANGLE_TOL
 
     def ORTHO(self, i):
-        """Axes i and i+1 are perpendicular: :math:`|\\cos\\alpha_i| < tol`."""
+        """Axes i and i+1 are perpendicular: :math:`|\\cos\\alpha_i| < tol`.
+
+        >>> import dhlab
+        >>> puma = chain_from_robot(dhlab.load_robot("puma560"))
+        >>> puma.ORTHO(1), puma.ORTHO(2)
+        (True, False)
+        """
         return abs(self.cos_alpha(i)) < ANGLE_TOL
 
     def INT(self, i):
-        """Axes i and i+1 intersect: :math:`a_i = 0` and not parallel."""
+        """Axes i and i+1 intersect: :math:`a_i = 0` and not parallel.
+
+        The Puma's shoulder axes 1 and 2 meet, and so do its wrist axes 4 and 5:
+
+        >>> import dhlab
+        >>> puma = chain_from_robot(dhlab.load_robot("puma560"))
+        >>> puma.INT(1), puma.INT(4), puma.INT(2)
+        (True, True, False)
+        """
         return self.zero_length(self.a[i - 1]) and not self.PAR(i)
 
     def SPH(self, i):
-        """Revolute axes i, i+1, i+2 meet in one point: INT(i), INT(i+1) and :math:`d_{i+1} = 0`."""
+        """Revolute axes i, i+1, i+2 meet in one point: INT(i), INT(i+1) and :math:`d_{i+1} = 0`.
+
+        >>> import dhlab
+        >>> puma = chain_from_robot(dhlab.load_robot("puma560"))
+        >>> puma.SPH(4), puma.SPH(1)
+        (True, False)
+        """
         return self.types[i - 1 : i + 2] == "RRR" and self.INT(i) and self.INT(i + 1) and self.zero_length(self.d[i])
 
     def PAR3(self, i):
-        """Axes i, i+1 and i+2 are parallel."""
+        """Axes i, i+1 and i+2 are parallel.
+
+        >>> import dhlab
+        >>> puma = chain_from_robot(dhlab.load_robot("puma560"))
+        >>> puma.PAR3(2), puma.PAR3(1)
+        (False, False)
+        >>> chain_from_robot(dhlab.load_robot("planar_3r")).PAR3(1)
+        True
+        """
         return self.PAR(i) and self.PAR(i + 1)
 
 
@@ -98,6 +172,13 @@ def normalise(robot):
     :math:`\alpha_n = t_\alpha`. This is the last row of :meth:`Robot.to_standard` read backwards, and
     it lets a Craig-style planar arm, whose last link length lives in the tool, be recognised.
     This is the first of :func:`normalisations`.
+
+    The Stanford arm's tool, a translation of 0.263 m along z_6, is absorbed into d_6:
+
+    >>> import numpy as np, dhlab
+    >>> chain, base, tool = normalise(dhlab.load_robot("stanford_arm"))
+    >>> chain.d[5], np.array_equal(tool, np.eye(4))
+    (0.263, True)
     """
     return next(normalisations(robot))
 
@@ -114,6 +195,13 @@ def normalisations(robot):
     3. when 1 did not and the last link is bare: its length taken from the tool's x offset,
        :math:`a_n = t_x` and :math:`E' = T_x(-t_x) E` (a Craig table with a general tool keeps
        its last link length there, so without this it has none).
+
+    The Stanford arm is read two ways: tool absorbed (:func:`normalise`), then the table as written
+    with the tool kept:
+
+    >>> import numpy as np, dhlab
+    >>> [(chain.d[5], np.array_equal(tool, np.eye(4))) for chain, base, tool in normalisations(dhlab.load_robot("stanford_arm"))]
+    [(0.263, True), (0.0, False)]
     """
     import numpy as np
 
@@ -146,12 +234,24 @@ def normalisations(robot):
 
 
 def chain_from_robot(robot) -> Chain:
-    """The normalised :class:`Chain` of a robot (see :func:`normalise`)."""
+    """The normalised :class:`Chain` of a robot (see :func:`normalise`).
+
+    The Puma's modified (Craig) table comes out as its standard one:
+
+    >>> import dhlab
+    >>> chain = chain_from_robot(dhlab.load_robot("puma560_mdh"))
+    >>> chain.types, [round(x, 4) for x in chain.a]
+    ('RRRRRR', [0.0, 0.4318, -0.0203, 0.0, 0.0, 0.0])
+    """
     return normalise(robot)[0]
 
 
 def fmt(x, unit=""):
-    """Short number formatting for reasons shown to students: ``fmt(-0.0) == '0'``."""
+    """Short number formatting for reasons shown to students: ``fmt(-0.0) == '0'``.
+
+    >>> fmt(-0.0), fmt(0.43180000001, "m"), fmt(1 / 3, "rad")
+    ('0', '0.4318 m', '0.333333 rad')
+    """
     if abs(x) < 5e-13:
         x = 0.0
     s = f"{x:.6g}"
@@ -159,5 +259,10 @@ def fmt(x, unit=""):
 
 
 def deg(x):
-    """Angle in degrees, formatted for reasons, e.g. ``'90°'``."""
+    """Angle in degrees, formatted for reasons, e.g. ``'90°'``.
+
+    >>> import math
+    >>> deg(math.pi / 2), deg(-0.0)
+    ('90°', '0°')
+    """
     return fmt(math.degrees(x)) + "°"
