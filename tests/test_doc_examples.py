@@ -62,6 +62,8 @@ def test_the_survey_sees_a_missing_example_and_skips_private_names(tmp_path):
         "def _private():\n    pass\n\n"
         'class K:\n    """K.\n\n    >>> K()\n    """\n    def method(self):\n        pass\n'
         "    def _hidden(self):\n        pass\n"
+        "    @property\n    def p(self):\n        pass\n"
+        "    @p.setter\n    def p(self, value):\n        pass\n"
     )
     defs = {name: (doc, ex) for name, doc, ex in doc_examples.public_definitions_flags(src)}
     assert defs == {
@@ -70,6 +72,7 @@ def test_the_survey_sees_a_missing_example_and_skips_private_names(tmp_path):
         "nodoc": (False, False),
         "K": (True, True),
         "K.method": (False, False),
+        "K.p": (False, False),
     }
     assert doc_examples.is_public_module(Path("dhlab/viz/meshcat_view.py"))
     assert not doc_examples.is_public_module(Path("dhlab/viz/_geometry.py"))

@@ -4,7 +4,8 @@ The style guide asks for a numpydoc docstring with a short example that runs as 
 (``>>>``) on every public function. "Public" here: a name without a leading underscore, in a
 module whose own name has none (``dhlab/viz/_geometry.py`` is private), and a method of a
 public class (dunder methods and ``__init__`` excepted: the class docstring covers them).
-Properties count as methods.
+Properties count as methods (a setter or deleter shares its getter's docstring and is not
+counted again).
 
 Usage::
 
@@ -24,6 +25,13 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 
 
+def _is_accessor(node):
+    """True for a property's setter or deleter (``@x.setter``): it shares the getter's docstring."""
+    return any(
+        isinstance(d, ast.Attribute) and d.attr in ("setter", "deleter") for d in getattr(node, "decorator_list", ())
+    )
+
+
 def public_definitions(path):
     """``(qualified name, docstring or None)`` of each public definition in a Python file."""
     tree = ast.parse(Path(path).read_text(encoding="utf-8"))
@@ -32,7 +40,7 @@ def public_definitions(path):
     def visit(body, prefix):
         for node in body:
             if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
-                if node.name.startswith("_"):
+                if node.name.startswith("_") or _is_accessor(node):
                     continue
                 name = prefix + node.name
                 out.append((name, ast.get_docstring(node)))

@@ -13,7 +13,18 @@ IGNORED_TOL = 1e-9
 
 
 class NoClosedForm(ValueError):
-    """The robot's DH table matches no closed-form class. ``.reasons`` lists the failed rules."""
+    """The robot's DH table matches no closed-form class. ``.reasons`` lists the failed rules.
+
+    A 3R arm with twists of 17° and 57° matches no class:
+
+    >>> import dhlab
+    >>> arm = dhlab.Robot.from_dh([1, 0.5, 1], [0.3, 1, 0], [0, 0.2, 0], [0, 0, 0])
+    >>> try:
+    ...     arm.ik(arm.fk([0.1, 0.2, 0.3]))
+    ... except NoClosedForm as e:
+    ...     print(len(e.reasons), e.reasons[0][:31])
+    3 not planar-3R: axes 1 and 2 are
+    """
 
     def __init__(self, message, reasons=()):
         super().__init__(message)
@@ -35,6 +46,15 @@ class IKSolution:
         ``{"position": metres, "orientation": radians}``: the FK residual of the part of the
         target the geometry controls, plus ``"ignored_position"``/``"ignored_orientation"`` for
         the part it does not (reduced-DOF robots). Computed when first asked for.
+
+    The running example of this module: the Puma 560 at its ``qn`` pose, 8 solutions.
+
+    >>> import numpy as np, dhlab
+    >>> puma = dhlab.load_robot("puma560")
+    >>> T = puma.fk(puma.configurations["qn"])
+    >>> s = puma.ik(T, limits=False)[0]
+    >>> s.branch, s.singular, np.allclose(puma.fk(s.q), T, atol=1e-9)
+    ({'shoulder': 'right', 'elbow': 'up', 'wrist': 'noflip'}, None, True)
     """
 
     __slots__ = ("_q", "_array", "_branch", "_branch_copy", "singular", "_owner", "_error")
@@ -50,12 +70,33 @@ class IKSolution:
 
     @property
     def q(self):
+        """The joint variables, shape (n,) (radians, metres).
+
+        >>> import numpy as np, dhlab
+        >>> puma = dhlab.load_robot("puma560")
+        >>> T = puma.fk(puma.configurations["qn"])
+        >>> s = puma.ik(T, limits=False)[0]
+        >>> s.q.shape, np.allclose(puma.fk(s.q), T, atol=1e-9)
+        ((6,), True)
+        """
         if self._array is None:
             self._array = np.array(self._q, dtype=float)
         return self._array
 
     @property
     def branch(self):
+        """The branch labels, a dict (a copy: changing it leaves the solution alone; assigning a
+        new dict replaces them).
+
+        >>> import dhlab
+        >>> puma = dhlab.load_robot("puma560")
+        >>> sols = puma.ik(puma.fk(puma.configurations["qn"]), limits=False)
+        >>> sorted({s.branch["elbow"] for s in sols})
+        ['down', 'up']
+        >>> sols[0].branch = {"shoulder": "right", "elbow": "up", "wrist": "flip"}
+        >>> sols[0].branch["wrist"]
+        'flip'
+        """
         if self._branch_copy is None:
             self._branch_copy = dict(self._branch)
         return self._branch_copy
@@ -66,6 +107,14 @@ class IKSolution:
 
     @property
     def error(self):
+        """The FK residual of the part of the target the geometry controls (see the class docstring).
+
+        >>> import dhlab
+        >>> puma = dhlab.load_robot("puma560")
+        >>> s = puma.ik(puma.fk(puma.configurations["qn"]), limits=False)[0]
+        >>> sorted(s.error), s.error["position"] < 1e-9
+        (['orientation', 'position'], True)
+        """
         if self._error is None:
             self._error = self._owner._residual(self.q)
         return self._error
@@ -81,6 +130,16 @@ class IKSolutions:
 
     ``.q`` is a (k, n) array, ``.best`` the solution nearest to ``near`` (or the first),
     ``.reason`` says why the set is empty (or, when not empty, ``None``).
+
+    >>> import numpy as np, dhlab
+    >>> puma = dhlab.load_robot("puma560")
+    >>> T = puma.fk(puma.configurations["qn"])
+    >>> sols = puma.ik(T, limits=False)
+    >>> len(sols), sols.reason, all(np.allclose(puma.fk(s.q), T, atol=1e-9) for s in sols)
+    (8, None, True)
+    >>> far = puma.ik(dhlab.transforms.transl(5.0, 0.0, 0.0))
+    >>> len(far), far.reason[:12]
+    (0, 'out of reach')
     """
 
     def __init__(self, robot, target, solutions, reason=None, geometry=None, notes=()):
@@ -134,6 +193,13 @@ class IKSolutions:
 
     @property
     def q(self):
+        """All solutions as rows, shape (k, n); (0, n) when there are none.
+
+        >>> import dhlab
+        >>> puma = dhlab.load_robot("puma560")
+        >>> puma.ik(puma.fk(puma.configurations["qn"]), limits=False).q.shape
+        (8, 6)
+        """
         qs = [row[0] for row in self._rows] if self._built is None else [s._q for s in self._built]
         if not qs:
             return np.empty((0, self.robot.n))
@@ -141,12 +207,29 @@ class IKSolutions:
 
     @property
     def best(self):
-        """The first solution (the nearest to ``near`` when that was given), or None."""
+        """The first solution (the nearest to ``near`` when that was given), or None.
+
+        The solution nearest to ``near`` comes first:
+
+        >>> import numpy as np, dhlab
+        >>> puma = dhlab.load_robot("puma560")
+        >>> qn = puma.configurations["qn"]
+        >>> np.allclose(puma.ik(puma.fk(qn), limits=False, near=qn).best.q, qn)
+        True
+        """
         return self._solutions[0] if self._solutions else None
 
     @property
     def singular(self):
-        """True when any solution lies at a singular pose."""
+        """True when any solution lies at a singular pose.
+
+        At the Puma's ``qz`` the wrist is singular (q5 = 0), at ``qn`` it is not:
+
+        >>> import dhlab
+        >>> puma = dhlab.load_robot("puma560")
+        >>> [puma.ik(puma.fk(puma.configurations[k]), limits=False).singular for k in ("qn", "qz")]
+        [False, True]
+        """
         return any(s.singular for s in self._solutions)
 
     def _residual(self, q):
@@ -174,7 +257,13 @@ class IKSolutions:
         return out
 
     def ignored_note(self):
-        """One sentence on the part of the target the class ignores, or None when it hits all of it."""
+        """One sentence on the part of the target the class ignores, or None when it hits all of it.
+
+        >>> import dhlab
+        >>> arm = dhlab.load_robot("planar_2r")
+        >>> print(arm.ik(position=[1.2, 0.5, 0.3]).ignored_note())
+        Planar 2R (planar-2R) controls x and y only: the rest of the target is ignored, and the solutions miss it by 0.3 m in position
+        """
         miss = self.ignored()
         if not miss:
             return None
@@ -193,6 +282,11 @@ class IKSolutions:
         The columns ``ignored pos (m)`` / ``ignored rot (rad)`` appear when the solutions miss
         the part of the target the class does not control (see :meth:`ignored`); the sentences
         of :attr:`notes` and :meth:`ignored_note` are in ``df.attrs["notes"]``.
+
+        >>> import dhlab
+        >>> df = dhlab.load_robot("planar_2r").ik(position=[1.2, 0.5, 0.3]).to_dataframe()
+        >>> df.shape, list(df.columns[:3]), df.columns[-1]
+        ((2, 7), ['q1', 'q2', 'elbow'], 'ignored pos (m)')
         """
         import pandas as pd
 
@@ -217,7 +311,13 @@ class IKSolutions:
 
     def all_notes(self) -> list:
         """The notes of the solve (e.g. the orientation a position-only target was given) and
-        the :meth:`ignored_note`, as sentences."""
+        the :meth:`ignored_note`, as sentences.
+
+        >>> import dhlab
+        >>> notes = dhlab.load_robot("planar_2r").ik(position=[1.2, 0.5, 0.3]).all_notes()
+        >>> len(notes), notes[0][:36]
+        (1, 'Planar 2R (planar-2R) controls x and')
+        """
         note = self.ignored_note() if self else None
         return [*self.notes, *([note] if note else [])]
 
@@ -242,6 +342,14 @@ class IKBatch:
         The branch labels of each of the m slots.
     singular : ndarray of bool, shape (N, m)
         True where that solution lies at a singular pose (as :attr:`IKSolution.singular`).
+
+    Three targets of a planar 2R arm: a regular pose, the stretched arm (one solution), a regular pose:
+
+    >>> import numpy as np, dhlab
+    >>> arm = dhlab.load_robot("planar_2r")
+    >>> batch = arm.ik_batch(np.stack([arm.fk([0.3, 0.4]), arm.fk([0.0, 0.0]), arm.fk([1.0, 1.0])]))
+    >>> batch.q.shape, batch.valid.shape, batch
+    ((3, 2, 2), (3, 2), <IKBatch: 3 targets x 2 branches, 5 valid>)
     """
 
     def __init__(self, q, valid, branches, singular=None):
@@ -252,7 +360,13 @@ class IKBatch:
 
     @property
     def count(self):
-        """Number of valid solutions per target, shape (N,)."""
+        """Number of valid solutions per target, shape (N,).
+
+        >>> import numpy as np, dhlab
+        >>> arm = dhlab.load_robot("planar_2r")
+        >>> arm.ik_batch(np.stack([arm.fk([0.3, 0.4]), arm.fk([0.0, 0.0]), arm.fk([1.0, 1.0])])).count.tolist()
+        [2, 1, 2]
+        """
         return self.valid.sum(axis=1)
 
     def __len__(self):
