@@ -88,7 +88,12 @@ def annulus(r2, l1, l2):
 
 
 def annulus_batch(r2, l1, l2):
-    """:func:`annulus` for an array r2 (the same operations, so the same numbers)."""
+    """:func:`annulus` for an array r2 (the same operations, so the same numbers).
+
+    >>> P, miss = annulus_batch(np.array([1e-12, 1.0, 4.0]), 1.0, 1.0)
+    >>> np.round(np.sqrt(P) / 2.0, 9).tolist(), miss.tolist()
+    ([1e-06, 0.866025404, 0.0], [-1e-06, -1.0, 0.0])
+    """
     r = np.sqrt(r2)
     outer, inner = l1 + l2, abs(l1 - l2)
     return (outer - r) * (outer + r) * ((r - inner) * (r + inner)), np.maximum(r - outer, inner - r)
@@ -101,18 +106,32 @@ def coincide(miss, r, l1, l2, slack=0.0):
     its own (e.g. from a shoulder step, :func:`shoulder_slack`). Within ``ROUNDING`` x
     (r_o + r) + slack of a boundary the two computed branches differ by less than the
     rounding of the target lets one tell apart, and clamping the elbow onto the boundary moves
-    the point by that rounding only. Floats or arrays."""
+    the point by that rounding only. Floats or arrays.
+
+    The stretched equal-link arm (r = 2) is on the outer boundary, r = 1.9 is not:
+
+    >>> [bool(coincide(annulus(r * r, 1.0, 1.0)[1], r, 1.0, 1.0)) for r in (2.0, 1.9)]
+    [True, False]
+    """
     return miss >= -(ROUNDING * (l1 + l2 + r) + slack)
 
 
 def shoulder_slack(m, D):
     """Rounding (m) of :math:`m = \\sqrt{r^2 - D^2}` in the arm plane, :math:`\\epsilon (m + 2 D^2 / m)`
-    up to a few ulps (0 where m = 0); floats or arrays (m > 0 or 0)."""
+    up to a few ulps (0 where m = 0); floats or arrays (m > 0 or 0).
+
+    >>> shoulder_slack(0.5, 0.1) < 1e-15, shoulder_slack(0.0, 0.1)
+    (True, 0.0)
+    """
     return ROUNDING * (m + 2.0 * D * D / m) if m > 0.0 else 0.0
 
 
 def shoulder_slack_batch(m, D):
-    """:func:`shoulder_slack` for an array m (the same operations where m > 0)."""
+    """:func:`shoulder_slack` for an array m (the same operations where m > 0).
+
+    >>> bool(shoulder_slack_batch(np.array([0.5]), 0.1)[0] == shoulder_slack(0.5, 0.1)), shoulder_slack_batch(np.array([0.0]), 0.1).tolist()
+    (True, [0.0])
+    """
     return ROUNDING * (m + 2.0 * D * D / np.where(m > 0.0, m, np.inf))
 
 
@@ -195,7 +214,11 @@ def two_link(a1, a2, eps, x, y):
 
 def elbow_label(a1, a2, sigma):
     """ "up" when the elbow E = a1 (cos t1, sin t1) is counter-clockwise of the line from the
-    shoulder to the point p, seen from +z_0: the cross product p x E = -a1 a2 sigma is positive."""
+    shoulder to the point p, seen from +z_0: the cross product p x E = -a1 a2 sigma is positive.
+
+    >>> elbow_label(1.0, 1.0, -1.0), elbow_label(1.0, 1.0, 1.0)
+    ('up', 'down')
+    """
     return "up" if a1 * a2 * sigma < 0.0 else "down"
 
 
@@ -207,6 +230,12 @@ def two_link_batch(a1, a2, eps, x, y):
     solution or flags them (:math:`|\\sin\\theta_2| <` ``NEAR``: the same arithmetic decides)
     only branch 0 is marked, so the pipeline takes that pose from the scalar solver, which
     flags it.
+
+    The point of :func:`two_link`'s example (both branches) and the stretched arm (branch 0 only: the pipeline takes that pose from the scalar solver):
+
+    >>> t1, t2, ok = two_link_batch(1.0, 1.0, 1.0, np.array([1.0, 2.0]), np.array([1.0, 0.0]))
+    >>> np.round(t1[0], 12).tolist(), np.round(t2[0], 12).tolist(), ok.tolist()
+    ([0.0, 1.570796326795], [1.570796326795, -1.570796326795], [[True, True], [True, False]])
     """
     r2 = x * x + y * y
     l1, l2 = abs(a1), abs(a2)
@@ -264,7 +293,13 @@ def _constant_rotation(alphas):
 
 @dataclass(frozen=True, slots=True)
 class TwoLinkConstants:
-    """Constants of the planar 2R arm (and of the 2R core of SCARA arms)."""
+    """Constants of the planar 2R arm (and of the 2R core of SCARA arms).
+
+    >>> import dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> Planar2R.prepare(chain_from_robot(dhlab.load_robot("planar_2r")))
+    TwoLinkConstants(a1=1.0, a2=1.0, eps=1.0)
+    """
 
     a1: float  # link lengths
     a2: float
@@ -273,7 +308,14 @@ class TwoLinkConstants:
 
 @dataclass(frozen=True, slots=True)
 class Planar3RConstants:
-    """Constants of the planar 3R arm."""
+    """Constants of the planar 3R arm.
+
+    >>> import dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> c = Planar3R.prepare(chain_from_robot(dhlab.load_robot("planar_3r")))
+    >>> c.a1, c.a2, c.a3, c.e1, c.e2
+    (1.0, 1.0, 1.0, 1.0, 1.0)
+    """
 
     a1: float
     a2: float
@@ -284,7 +326,13 @@ class Planar3RConstants:
 
 
 class Planar2R:
-    """planar-2R: n = 2, RR, axes parallel; controls x, y (the origin of frame 2)."""
+    """planar-2R: n = 2, RR, axes parallel; controls x, y (the origin of frame 2).
+
+    >>> import dhlab
+    >>> arm = dhlab.load_robot("planar_2r")
+    >>> arm.geometry.name, arm.geometry.controls, len(arm.ik(position=[1.2, 0.5, 0.0]))
+    ('planar-2R', <Controls.XY: 'xy'>, 2)
+    """
 
     NAME = "planar-2R"
     CONTROLS = Controls.XY
@@ -294,6 +342,17 @@ class Planar2R:
 
     @staticmethod
     def recognise(chain):
+        """``(True, the rules that hold)`` or ``(False, the rules that fail)`` for a
+        :class:`~dhlab.ik.chain.Chain` (the contract: :class:`~dhlab.ik.geometry.ClosedForm`).
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("planar_2r")
+        >>> chain = chain_from_robot(arm)
+        >>> ok, rules = Planar2R.recognise(chain)
+        >>> ok, len(rules)
+        (True, 5)
+        """
         if chain.types != "RR":
             return False, []
         rules = _planar_rules(Rules("n = 2 revolute joints"), chain, 2)
@@ -302,16 +361,55 @@ class Planar2R:
 
     @staticmethod
     def prepare(chain):
+        """The frozen constants of a recognised chain, computed once per robot.
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("planar_2r")
+        >>> chain = chain_from_robot(arm)
+        >>> Planar2R.prepare(chain)
+        TwoLinkConstants(a1=1.0, a2=1.0, eps=1.0)
+        """
         return TwoLinkConstants(chain.a[0], chain.a[1], math.cos(chain.alpha[0]))
 
     @staticmethod
     def solve(consts, T):
+        """``(candidates, reason)`` for the (4, 4) chain target T: each candidate is
+        ``(values, branch, singular)`` with the n full DH joint values (the equations of the
+        module docstring).
+
+        The class controls x and y: both elbows reach the target point (not its orientation).
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("planar_2r")
+        >>> chain = chain_from_robot(arm)
+        >>> q = [0.3, 0.4]
+        >>> T = arm.fk(q)
+        >>> cands, reason = Planar2R.solve(Planar2R.prepare(chain), T)
+        >>> len(cands), reason, all(np.allclose(arm.fk(values)[:3, 3], T[:3, 3], atol=1e-9) for values, _, _ in cands)
+        (2, None, True)
+        """
         a1, a2, eps = consts.a1, consts.a2, consts.eps
         sols, reason = two_link(a1, a2, eps, T[0, 3], T[1, 3])
         return [([t1, t2], {"elbow": e}, s) for t1, t2, e, s in sols], reason
 
     @staticmethod
     def solve_batch(consts, T):
+        """:meth:`solve` for T of shape (N, 4, 4): ``(values (N, COUNT, n), valid (N, COUNT),
+        branches)``, NaN where a branch does not exist.
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("planar_2r")
+        >>> chain = chain_from_robot(arm)
+        >>> T = np.stack([arm.fk([0.3, 0.4]), arm.fk([1.0, -0.5])])
+        >>> values, valid, branches = Planar2R.solve_batch(Planar2R.prepare(chain), T)
+        >>> values.shape, valid.sum(axis=1).tolist()
+        ((2, 2, 2), [2, 2])
+        >>> all(np.allclose(arm.fk(v)[:3, 3], T[0][:3, 3], atol=1e-9) for v in values[0][valid[0]])
+        True
+        """
         a1, a2, eps = consts.a1, consts.a2, consts.eps
         t1, t2, ok = two_link_batch(a1, a2, eps, T[:, 0, 3], T[:, 1, 3])
         values = np.stack([t1, t2], axis=2)
@@ -319,7 +417,13 @@ class Planar2R:
 
 
 class Planar3R:
-    """planar-3R: n = 3, RRR, all axes parallel; controls x, y and phi (rotation about z0)."""
+    """planar-3R: n = 3, RRR, all axes parallel; controls x, y and phi (rotation about z0).
+
+    >>> import dhlab
+    >>> arm = dhlab.load_robot("planar_3r")
+    >>> arm.geometry.name, arm.geometry.controls, len(arm.ik(arm.fk([0.3, 0.4, -0.2])))
+    ('planar-3R', <Controls.XY_PHI: 'xy-phi'>, 2)
+    """
 
     NAME = "planar-3R"
     CONTROLS = Controls.XY_PHI
@@ -329,6 +433,17 @@ class Planar3R:
 
     @staticmethod
     def recognise(chain):
+        """``(True, the rules that hold)`` or ``(False, the rules that fail)`` for a
+        :class:`~dhlab.ik.chain.Chain` (the contract: :class:`~dhlab.ik.geometry.ClosedForm`).
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("planar_3r")
+        >>> chain = chain_from_robot(arm)
+        >>> ok, rules = Planar3R.recognise(chain)
+        >>> ok, len(rules)
+        (True, 6)
+        """
         if chain.types != "RRR":
             return False, []
         rules = _planar_rules(Rules("n = 3 revolute joints"), chain, 3)
@@ -339,11 +454,34 @@ class Planar3R:
 
     @staticmethod
     def prepare(chain):
+        """The frozen constants of a recognised chain, computed once per robot.
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("planar_3r")
+        >>> chain = chain_from_robot(arm)
+        >>> Planar3R.prepare(chain)
+        Planar3RConstants(a1=1.0, a2=1.0, a3=1.0, e1=1.0, e2=1.0, C=((1.0, 0.0, 0.0), (0.0, 1.0, -0.0), (0.0, 0.0, 1.0)))
+        """
         e1, e2 = math.cos(chain.alpha[0]), math.cos(chain.alpha[1])
         return Planar3RConstants(chain.a[0], chain.a[1], chain.a[2], e1, e2, _constant_rotation(chain.alpha))
 
     @staticmethod
     def solve(consts, T):
+        """``(candidates, reason)`` for the (4, 4) chain target T: each candidate is
+        ``(values, branch, singular)`` with the n full DH joint values (the equations of the
+        module docstring).
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("planar_3r")
+        >>> chain = chain_from_robot(arm)
+        >>> q = [0.3, 0.4, -0.2]
+        >>> T = arm.fk(q)
+        >>> cands, reason = Planar3R.solve(Planar3R.prepare(chain), T)
+        >>> len(cands), reason, all(np.allclose(arm.fk(values), T, atol=1e-9) for values, _, _ in cands)
+        (2, None, True)
+        """
         a1, a2, a3, e1, e2, C = consts.a1, consts.a2, consts.a3, consts.e1, consts.e2, consts.C
         R = T[:3, :3].tolist()
         phi = _best_yaw(R, C)
@@ -360,6 +498,20 @@ class Planar3R:
 
     @staticmethod
     def solve_batch(consts, T):
+        """:meth:`solve` for T of shape (N, 4, 4): ``(values (N, COUNT, n), valid (N, COUNT),
+        branches)``, NaN where a branch does not exist.
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("planar_3r")
+        >>> chain = chain_from_robot(arm)
+        >>> T = np.stack([arm.fk([0.3, 0.4, -0.2]), arm.fk([1.0, -0.5, 0.7])])
+        >>> values, valid, branches = Planar3R.solve_batch(Planar3R.prepare(chain), T)
+        >>> values.shape, valid.sum(axis=1).tolist()
+        ((2, 2, 3), [2, 2])
+        >>> all(np.allclose(arm.fk(v), T[0], atol=1e-9) for v in values[0][valid[0]])
+        True
+        """
         a1, a2, a3, e1, e2, C = consts.a1, consts.a2, consts.a3, consts.e1, consts.e2, consts.C
         phi = _best_yaw_batch(T[:, :3, :3], np.array(C))
         xw, yw = T[:, 0, 3] - a3 * np.cos(phi), T[:, 1, 3] - a3 * np.sin(phi)
