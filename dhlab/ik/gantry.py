@@ -43,7 +43,15 @@ __all__ = ["GantryPPPR", "GantryConstants", "GEOMETRIES"]
 
 @dataclass(frozen=True, slots=True)
 class GantryConstants:
-    """Constants of the PPPR gantry (tuples, so they cannot change)."""
+    """Constants of the PPPR gantry (tuples, so they cannot change).
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> from dhlab.ik.geometry import is_frozen
+    >>> c = GantryPPPR.prepare(chain_from_robot(dhlab.load_robot("gantry_pppr")))
+    >>> isinstance(c, GantryConstants), is_frozen(c)
+    (True, True)
+    """
 
     p0: tuple  # (3,) the origin of frame 3 at zero extensions
     Minv: tuple  # (3, 3) rows of [z0 z1 z2]^-1
@@ -74,7 +82,13 @@ def _spin(c, R):
 
 
 class GantryPPPR:
-    """gantry-PPPR: three prismatic axes and a spin about the last; controls position and spin."""
+    """gantry-PPPR: three prismatic axes and a spin about the last; controls position and spin.
+
+    >>> import dhlab
+    >>> arm = dhlab.load_robot("gantry_pppr")
+    >>> arm.geometry.name, arm.geometry.controls, len(arm.ik(arm.fk([0.2, 0.3, 0.1, 0.5]), limits=False))
+    ('gantry-PPPR', <Controls.XYZ_SPIN: 'xyz-spin'>, 1)
+    """
 
     NAME = "gantry-PPPR"
     CONTROLS = Controls.XYZ_SPIN
@@ -84,7 +98,16 @@ class GantryPPPR:
 
     @staticmethod
     def recognise(chain):
-        """Rules: PPPR, independent prismatic axes, alpha_4 in {0°, 180°}."""
+        """Rules: PPPR, independent prismatic axes, alpha_4 in {0°, 180°}.
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("gantry_pppr")
+        >>> chain = chain_from_robot(arm)
+        >>> ok, rules = GantryPPPR.recognise(chain)
+        >>> ok, len(rules)
+        (True, 4)
+        """
         _, M, _ = _affine(chain)
         det = float(np.linalg.det(M))
         rules = Rules("n = 4 joints PPPR: three slides and a spin")
@@ -104,6 +127,16 @@ class GantryPPPR:
 
     @staticmethod
     def prepare(chain):
+        """The frozen constants of a recognised chain, computed once per robot.
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("gantry_pppr")
+        >>> chain = chain_from_robot(arm)
+        >>> c = GantryPPPR.prepare(chain)
+        >>> c.p0, c.d0, c.a4, c.d4, c.eps4
+        ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0), 0.0, 0.1, 1.0)
+        """
         p0, M, R3 = _affine(chain)
         return GantryConstants(
             p0=tuple(float(v) for v in p0),
@@ -117,6 +150,20 @@ class GantryPPPR:
 
     @staticmethod
     def solve(c, T):
+        """``(candidates, reason)`` for the (4, 4) chain target T: each candidate is
+        ``(values, branch, singular)`` with the n full DH joint values (the equations of the
+        module docstring).
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("gantry_pppr")
+        >>> chain = chain_from_robot(arm)
+        >>> q = [0.2, 0.3, 0.1, 0.5]
+        >>> T = arm.fk(q)
+        >>> cands, reason = GantryPPPR.solve(GantryPPPR.prepare(chain), T)
+        >>> len(cands), reason, all(np.allclose(arm.fk(values), T, atol=1e-9) for values, _, _ in cands)
+        (1, None, True)
+        """
         t4 = float(_spin(c, np.asarray(T[:3, :3], dtype=float)))
         offset = np.array(c.R3) @ np.array([c.a4 * math.cos(t4), c.a4 * math.sin(t4), c.d4])
         d = np.array(c.Minv) @ (T[:3, 3] - np.array(c.p0) - offset)
@@ -124,6 +171,20 @@ class GantryPPPR:
 
     @staticmethod
     def solve_batch(c, T):
+        """:meth:`solve` for T of shape (N, 4, 4): ``(values (N, COUNT, n), valid (N, COUNT),
+        branches)``, NaN where a branch does not exist.
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("gantry_pppr")
+        >>> chain = chain_from_robot(arm)
+        >>> T = np.stack([arm.fk([0.2, 0.3, 0.1, 0.5]), arm.fk([0.4, 0.1, 0.2, -1.0])])
+        >>> values, valid, branches = GantryPPPR.solve_batch(GantryPPPR.prepare(chain), T)
+        >>> values.shape, valid.sum(axis=1).tolist()
+        ((2, 1, 4), [1, 1])
+        >>> all(np.allclose(arm.fk(v), T[0], atol=1e-9) for v in values[0][valid[0]])
+        True
+        """
         T = np.asarray(T, dtype=float)
         t4 = _spin(c, T[:, :3, :3])
         local = np.stack([c.a4 * np.cos(t4), c.a4 * np.sin(t4), np.full_like(t4, c.d4)], axis=1)

@@ -46,11 +46,27 @@ ON_AXIS = 1e-10  # |(w_x, w_y)| below this: the direction is along the pan axis
 
 @dataclass(frozen=True, slots=True)
 class PanTiltConstants:
+    """The constants :meth:`PanTiltRR.prepare` computes once per robot (a frozen dataclass).
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> from dhlab.ik.geometry import is_frozen
+    >>> c = PanTiltRR.prepare(chain_from_robot(dhlab.load_robot("pan_tilt_rr")))
+    >>> isinstance(c, PanTiltConstants), is_frozen(c)
+    (True, True)
+    """
+
     sigma: float  # sin(alpha_1) = ±1
 
 
 class PanTiltRR:
-    """pan-tilt-RR: pan and tilt about perpendicular axes; controls the direction of x_2."""
+    """pan-tilt-RR: pan and tilt about perpendicular axes; controls the direction of x_2.
+
+    >>> import dhlab
+    >>> arm = dhlab.load_robot("pan_tilt_rr")
+    >>> arm.geometry.name, arm.geometry.controls, len(arm.ik(arm.fk([0.3, 0.4]), limits=False))
+    ('pan-tilt-RR', <Controls.POINTING: 'pointing'>, 2)
+    """
 
     NAME = "pan-tilt-RR"
     CONTROLS = Controls.POINTING
@@ -60,7 +76,16 @@ class PanTiltRR:
 
     @staticmethod
     def recognise(chain):
-        """Rules: RR, ORTHO(1)."""
+        """Rules: RR, ORTHO(1).
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("pan_tilt_rr")
+        >>> chain = chain_from_robot(arm)
+        >>> ok, rules = PanTiltRR.recognise(chain)
+        >>> ok, len(rules)
+        (True, 3)
+        """
         rules = Rules("n = 2 revolute joints")
         rules.check(
             chain.ORTHO(1),
@@ -72,10 +97,33 @@ class PanTiltRR:
 
     @staticmethod
     def prepare(chain):
+        """The frozen constants of a recognised chain, computed once per robot.
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("pan_tilt_rr")
+        >>> chain = chain_from_robot(arm)
+        >>> PanTiltRR.prepare(chain)
+        PanTiltConstants(sigma=1.0)
+        """
         return PanTiltConstants(1.0 if math.sin(chain.alpha[0]) > 0 else -1.0)
 
     @staticmethod
     def solve(c, T):
+        """``(candidates, reason)`` for the (4, 4) chain target T: each candidate is
+        ``(values, branch, singular)`` with the n full DH joint values (the equations of the
+        module docstring).
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("pan_tilt_rr")
+        >>> chain = chain_from_robot(arm)
+        >>> q = [0.3, 0.4]
+        >>> T = arm.fk(q)
+        >>> cands, reason = PanTiltRR.solve(PanTiltRR.prepare(chain), T)
+        >>> len(cands), reason, all(np.allclose(arm.fk(values)[:3, 0], T[:3, 0], atol=1e-9) for values, _, _ in cands)
+        (2, None, True)
+        """
         wx, wy, wz = float(T[0, 0]), float(T[1, 0]), float(T[2, 0])
         rho = math.hypot(wx, wy)
         up = c.sigma * wz
@@ -91,6 +139,20 @@ class PanTiltRR:
 
     @staticmethod
     def solve_batch(c, T):
+        """:meth:`solve` for T of shape (N, 4, 4): ``(values (N, COUNT, n), valid (N, COUNT),
+        branches)``, NaN where a branch does not exist.
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("pan_tilt_rr")
+        >>> chain = chain_from_robot(arm)
+        >>> T = np.stack([arm.fk([0.3, 0.4]), arm.fk([-1.0, 0.7])])
+        >>> values, valid, branches = PanTiltRR.solve_batch(PanTiltRR.prepare(chain), T)
+        >>> values.shape, valid.sum(axis=1).tolist()
+        ((2, 2, 2), [2, 2])
+        >>> all(np.allclose(arm.fk(v)[:3, 0], T[0][:3, 0], atol=1e-9) for v in values[0][valid[0]])
+        True
+        """
         T = np.asarray(T, dtype=float)
         wx, wy, wz = T[:, 0, 0], T[:, 1, 0], T[:, 2, 0]
         rho = np.hypot(wx, wy)

@@ -152,7 +152,13 @@ def _solve_batch(arm, T):
 
 class PitchArm5R:
     """pitch-arm-5R: the 4R pitch arm plus a wrist roll; controls the position, the pitch of the
-    roll axis in the arm plane and the roll (module docstring)."""
+    roll axis in the arm plane and the roll (module docstring).
+
+    >>> import dhlab
+    >>> arm = dhlab.load_robot("widowx_250")
+    >>> arm.geometry.name, arm.geometry.controls, len(arm.ik(arm.fk([0.3, 0.4, -0.5, 0.2, 0.6]), limits=False))
+    ('pitch-arm-5R', <Controls.XYZ_PITCH_ROLL: 'xyz-pitch-roll'>, 4)
+    """
 
     NAME = "pitch-arm-5R"
     CONTROLS = Controls.XYZ_PITCH_ROLL
@@ -162,7 +168,17 @@ class PitchArm5R:
 
     @staticmethod
     def recognise(chain):
-        """Rules: the 4R pitch arm's, ORTHO(4), a5 = 0, alpha_5 in {0°, 180°}."""
+        """Rules: the 4R pitch arm's, ORTHO(4), a5 = 0, alpha_5 in {0°, 180°}.
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("widowx_250")
+        >>> fk = lambda values: arm.fk(np.subtract(values, arm.geometry.offsets))  # q = values - offsets
+        >>> chain = chain_from_robot(arm)
+        >>> ok, rules = PitchArm5R.recognise(chain)
+        >>> ok, len(rules)
+        (True, 11)
+        """
         rules = pitch_rules(chain, "RRRRR")
         rules.check(
             chain.ORTHO(4),
@@ -185,6 +201,17 @@ class PitchArm5R:
 
     @staticmethod
     def prepare(chain):
+        """The frozen constants of a recognised chain, computed once per robot.
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("widowx_250")
+        >>> fk = lambda values: arm.fk(np.subtract(values, arm.geometry.offsets))  # q = values - offsets
+        >>> chain = chain_from_robot(arm)
+        >>> c = PitchArm5R.prepare(chain)
+        >>> c.d1, round(c.a2, 6), c.a3, c.d5, c.sigma, c.eps2, c.eps23
+        (0.11065, 0.254902, 0.25, 0.158575, -1.0, 1.0, 1.0)
+        """
         return pitch_constants(chain, d5=chain.d[4], eps5=1.0 if math.cos(chain.alpha[4]) > 0 else -1.0)
 
     solve = staticmethod(_solve)

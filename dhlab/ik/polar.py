@@ -46,13 +46,29 @@ NEAR = 1e-7  # relative size below which the two roots are taken as coinciding (
 
 @dataclass(frozen=True, slots=True)
 class PolarConstants:
+    """The constants :meth:`PolarRP.prepare` computes once per robot (a frozen dataclass).
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> from dhlab.ik.geometry import is_frozen
+    >>> c = PolarRP.prepare(chain_from_robot(dhlab.load_robot("polar_rp")))
+    >>> isinstance(c, PolarConstants), is_frozen(c)
+    (True, True)
+    """
+
     sigma: float  # sin(alpha_1) = ±1
     A: float  # a1 + a2 cos(theta2): the end point's distance from axis 1 along x1
     tol: float  # length tolerance (m)
 
 
 class PolarRP:
-    """polar-RP: a turn and a radial slide; controls x, y in the plane normal to axis 1."""
+    """polar-RP: a turn and a radial slide; controls x, y in the plane normal to axis 1.
+
+    >>> import dhlab
+    >>> arm = dhlab.load_robot("polar_rp")
+    >>> arm.geometry.name, arm.geometry.controls, len(arm.ik(arm.fk([0.3, 0.4]), limits=False))
+    ('polar-RP', <Controls.XY: 'xy'>, 2)
+    """
 
     NAME = "polar-RP"
     CONTROLS = Controls.XY
@@ -62,7 +78,17 @@ class PolarRP:
 
     @staticmethod
     def recognise(chain):
-        """Rules: RP, ORTHO(1)."""
+        """Rules: RP, ORTHO(1).
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("polar_rp")
+        >>> fk = lambda values: arm.fk(np.subtract(values, arm.geometry.offsets))  # q = values - offsets
+        >>> chain = chain_from_robot(arm)
+        >>> ok, rules = PolarRP.recognise(chain)
+        >>> ok, len(rules)
+        (True, 3)
+        """
         rules = Rules("n = 2 joints RP: a turn and a slide")
         rules.check(
             chain.ORTHO(1),
@@ -74,11 +100,36 @@ class PolarRP:
 
     @staticmethod
     def prepare(chain):
+        """The frozen constants of a recognised chain, computed once per robot.
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("polar_rp")
+        >>> fk = lambda values: arm.fk(np.subtract(values, arm.geometry.offsets))  # q = values - offsets
+        >>> chain = chain_from_robot(arm)
+        >>> PolarRP.prepare(chain)
+        PolarConstants(sigma=-1.0, A=0.0, tol=1e-11)
+        """
         A = chain.a[0] + chain.a[1] * math.cos(chain.theta[1])
         return PolarConstants(1.0 if math.sin(chain.alpha[0]) > 0 else -1.0, A, 10.0 * chain.tol_length)
 
     @staticmethod
     def solve(c, T):
+        """``(candidates, reason)`` for the (4, 4) chain target T: each candidate is
+        ``(values, branch, singular)`` with the n full DH joint values (the equations of the
+        module docstring).
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("polar_rp")
+        >>> fk = lambda values: arm.fk(np.subtract(values, arm.geometry.offsets))  # q = values - offsets
+        >>> chain = chain_from_robot(arm)
+        >>> q = [0.3, 0.4]
+        >>> T = arm.fk(q)
+        >>> cands, reason = PolarRP.solve(PolarRP.prepare(chain), T)
+        >>> len(cands), reason, all(np.allclose(fk(values)[:2, 3], T[:2, 3], atol=1e-9) for values, _, _ in cands)
+        (2, None, True)
+        """
         x, y = float(T[0, 3]), float(T[1, 3])
         m, short, kind = shoulder_distance(x, y, c.A, c.tol, NEAR)
         if m is None:
@@ -99,6 +150,21 @@ class PolarRP:
 
     @staticmethod
     def solve_batch(c, T):
+        """:meth:`solve` for T of shape (N, 4, 4): ``(values (N, COUNT, n), valid (N, COUNT),
+        branches)``, NaN where a branch does not exist.
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("polar_rp")
+        >>> fk = lambda values: arm.fk(np.subtract(values, arm.geometry.offsets))  # q = values - offsets
+        >>> chain = chain_from_robot(arm)
+        >>> T = np.stack([arm.fk([0.3, 0.4]), arm.fk([-1.0, 0.6])])
+        >>> values, valid, branches = PolarRP.solve_batch(PolarRP.prepare(chain), T)
+        >>> values.shape, valid.sum(axis=1).tolist()
+        ((2, 2, 2), [2, 2])
+        >>> all(np.allclose(fk(v)[:2, 3], T[0][:2, 3], atol=1e-9) for v in values[0][valid[0]])
+        True
+        """
         T = np.asarray(T, dtype=float)
         x, y = T[:, 0, 3], T[:, 1, 3]
         m, reach, one = shoulder_distance_batch(x, y, c.A, c.tol, NEAR)

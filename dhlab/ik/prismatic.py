@@ -51,7 +51,15 @@ CYLINDER_TOL = 1e-12
 
 @dataclass(frozen=True, slots=True)
 class AffineConstants:
-    """Constants of the Cartesian PPP arm: :math:`d = d_0 + M^{-1} (p - p_0)` (read-only arrays)."""
+    """Constants of the Cartesian PPP arm: :math:`d = d_0 + M^{-1} (p - p_0)` (read-only arrays).
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> from dhlab.ik.geometry import is_frozen
+    >>> c = CartesianPPP.prepare(chain_from_robot(dhlab.load_robot("cartesian_ppp")))
+    >>> isinstance(c, AffineConstants), is_frozen(c)
+    (True, True)
+    """
 
     p0: np.ndarray  # (3,) the origin of the last frame at zero extensions
     Minv: np.ndarray  # (3, 3) the inverse of [z0 z1 z2]
@@ -60,7 +68,15 @@ class AffineConstants:
 
 @dataclass(frozen=True, slots=True)
 class CylindricalConstants:
-    """Constants of the cylindrical RPP arm (see the module docstring)."""
+    """Constants of the cylindrical RPP arm (see the module docstring).
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> from dhlab.ik.geometry import is_frozen
+    >>> c = CylindricalRPP.prepare(chain_from_robot(dhlab.load_robot("cylindrical_rpp")))
+    >>> isinstance(c, CylindricalConstants), is_frozen(c)
+    (True, True)
+    """
 
     a1: float
     e1: float  # cos(alpha_1) = ±1
@@ -75,7 +91,15 @@ class CylindricalConstants:
 
 @dataclass(frozen=True, slots=True)
 class PRPConstants:
-    """Constants of the PRP arm (see the module docstring)."""
+    """Constants of the PRP arm (see the module docstring).
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> from dhlab.ik.geometry import is_frozen
+    >>> c = PRP.prepare(chain_from_robot(dhlab.Robot.from_dh([0, 0.1, 0], [0, -np.pi / 2, 0], [0.5, 0, 0], [0, 0, 0], types="PRP", limits=[[0, 0.5], [-3.2, 3.2], [0.1, 0.6]])))
+    >>> isinstance(c, PRPConstants), is_frozen(c)
+    (True, True)
+    """
 
     a1: float
     e1: float  # cos(alpha_1) = ±1
@@ -93,7 +117,13 @@ def _read_only(a):
 
 
 class CartesianPPP:
-    """cartesian-PPP: three prismatic joints with independent axes."""
+    """cartesian-PPP: three prismatic joints with independent axes.
+
+    >>> import dhlab
+    >>> arm = dhlab.load_robot("cartesian_ppp")
+    >>> arm.geometry.name, arm.geometry.controls, len(arm.ik(arm.fk([0.1, 0.2, 0.3]), limits=False))
+    ('cartesian-PPP', <Controls.POSITION: 'position'>, 1)
+    """
 
     NAME = "cartesian-PPP"
     CONTROLS = Controls.POSITION
@@ -112,6 +142,17 @@ class CartesianPPP:
 
     @staticmethod
     def recognise(chain):
+        """``(True, the rules that hold)`` or ``(False, the rules that fail)`` for a
+        :class:`~dhlab.ik.chain.Chain` (the contract: :class:`~dhlab.ik.geometry.ClosedForm`).
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("cartesian_ppp")
+        >>> chain = chain_from_robot(arm)
+        >>> ok, rules = CartesianPPP.recognise(chain)
+        >>> ok, len(rules)
+        (True, 2)
+        """
         if chain.types != "PPP":
             return False, []
         _, M = CartesianPPP._affine(chain)
@@ -125,17 +166,55 @@ class CartesianPPP:
 
     @staticmethod
     def prepare(chain):
+        """The frozen constants of a recognised chain, computed once per robot.
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("cartesian_ppp")
+        >>> chain = chain_from_robot(arm)
+        >>> c = CartesianPPP.prepare(chain)
+        >>> c.p0.tolist(), np.round(c.Minv, 12).tolist(), c.d0
+        ([0.0, 0.0, 0.0], [[0.0, -0.0, 1.0], [-0.0, 1.0, 0.0], [1.0, 0.0, 0.0]], (0.0, 0.0, 0.0))
+        """
         p0, M = CartesianPPP._affine(chain)
         return AffineConstants(_read_only(p0), _read_only(np.linalg.inv(M)), tuple(chain.d[:3]))
 
     @staticmethod
     def solve(consts, T):
+        """``(candidates, reason)`` for the (4, 4) chain target T: each candidate is
+        ``(values, branch, singular)`` with the n full DH joint values (the equations of the
+        module docstring).
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("cartesian_ppp")
+        >>> chain = chain_from_robot(arm)
+        >>> q = [0.1, 0.2, 0.3]
+        >>> T = arm.fk(q)
+        >>> cands, reason = CartesianPPP.solve(CartesianPPP.prepare(chain), T)
+        >>> len(cands), reason, all(np.allclose(arm.fk(values), T, atol=1e-9) for values, _, _ in cands)
+        (1, None, True)
+        """
         p0, Minv, d0 = consts.p0, consts.Minv, consts.d0
         d = Minv @ (T[:3, 3] - p0)
         return [([d0[i] + float(d[i]) for i in range(3)], {}, None)], None
 
     @staticmethod
     def solve_batch(consts, T):
+        """:meth:`solve` for T of shape (N, 4, 4): ``(values (N, COUNT, n), valid (N, COUNT),
+        branches)``, NaN where a branch does not exist.
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("cartesian_ppp")
+        >>> chain = chain_from_robot(arm)
+        >>> T = np.stack([arm.fk([0.1, 0.2, 0.3]), arm.fk([0.3, 0.1, 0.2])])
+        >>> values, valid, branches = CartesianPPP.solve_batch(CartesianPPP.prepare(chain), T)
+        >>> values.shape, valid.sum(axis=1).tolist()
+        ((2, 1, 3), [1, 1])
+        >>> all(np.allclose(arm.fk(v), T[0], atol=1e-9) for v in values[0][valid[0]])
+        True
+        """
         p0, Minv, d0 = consts.p0, consts.Minv, consts.d0
         d = (T[:, :3, 3] - p0) @ Minv.T + np.asarray(d0)
         return d[:, None, :], np.ones((len(T), 1), bool), [{}]
@@ -162,7 +241,13 @@ def _rp_reasons(chain, types, par_i, ortho_i):
 
 
 class CylindricalRPP:
-    """cylindrical-RPP: rotate about a vertical axis, slide vertically, slide radially."""
+    """cylindrical-RPP: rotate about a vertical axis, slide vertically, slide radially.
+
+    >>> import dhlab
+    >>> arm = dhlab.load_robot("cylindrical_rpp")
+    >>> arm.geometry.name, arm.geometry.controls, len(arm.ik(arm.fk([0.3, 0.2, 0.3]), limits=False))
+    ('cylindrical-RPP', <Controls.POSITION: 'position'>, 2)
+    """
 
     NAME = "cylindrical-RPP"
     CONTROLS = Controls.POSITION
@@ -172,10 +257,30 @@ class CylindricalRPP:
 
     @staticmethod
     def recognise(chain):
+        """``(True, the rules that hold)`` or ``(False, the rules that fail)`` for a
+        :class:`~dhlab.ik.chain.Chain` (the contract: :class:`~dhlab.ik.geometry.ClosedForm`).
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("cylindrical_rpp")
+        >>> chain = chain_from_robot(arm)
+        >>> ok, rules = CylindricalRPP.recognise(chain)
+        >>> ok, len(rules)
+        (True, 3)
+        """
         return _rp_reasons(chain, "RPP", 1, 2)
 
     @staticmethod
     def prepare(chain):
+        """The frozen constants of a recognised chain, computed once per robot.
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("cylindrical_rpp")
+        >>> chain = chain_from_robot(arm)
+        >>> CylindricalRPP.prepare(chain)
+        CylindricalConstants(a1=0.0, e1=1.0, s=-1.0, W=0.0, c2=1.0, s2=0.0, g2=0.0, d1=0.4, za3=-0.0)
+        """
         a1, a2, a3 = chain.a
         e1, s = math.cos(chain.alpha[0]), math.sin(chain.alpha[1])
         t2, t3 = chain.theta[1], chain.theta[2]
@@ -185,6 +290,20 @@ class CylindricalRPP:
 
     @staticmethod
     def solve(consts, T):
+        """``(candidates, reason)`` for the (4, 4) chain target T: each candidate is
+        ``(values, branch, singular)`` with the n full DH joint values (the equations of the
+        module docstring).
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("cylindrical_rpp")
+        >>> chain = chain_from_robot(arm)
+        >>> q = [0.3, 0.2, 0.3]
+        >>> T = arm.fk(q)
+        >>> cands, reason = CylindricalRPP.solve(CylindricalRPP.prepare(chain), T)
+        >>> len(cands), reason, all(np.allclose(arm.fk(values)[:3, 3], T[:3, 3], atol=1e-9) for values, _, _ in cands)
+        (2, None, True)
+        """
         c = consts
         a1, e1, s, W, c2, s2, g2, d1, za3 = c.a1, c.e1, c.s, c.W, c.c2, c.s2, c.g2, c.d1, c.za3
         x, y, z = T[0, 3], T[1, 3], T[2, 3]
@@ -216,6 +335,20 @@ class CylindricalRPP:
 
     @staticmethod
     def solve_batch(consts, T):
+        """:meth:`solve` for T of shape (N, 4, 4): ``(values (N, COUNT, n), valid (N, COUNT),
+        branches)``, NaN where a branch does not exist.
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("cylindrical_rpp")
+        >>> chain = chain_from_robot(arm)
+        >>> T = np.stack([arm.fk([0.3, 0.2, 0.3]), arm.fk([-1.0, 0.4, 0.2])])
+        >>> values, valid, branches = CylindricalRPP.solve_batch(CylindricalRPP.prepare(chain), T)
+        >>> values.shape, valid.sum(axis=1).tolist()
+        ((2, 2, 3), [2, 2])
+        >>> all(np.allclose(arm.fk(v)[:3, 3], T[0][:3, 3], atol=1e-9) for v in values[0][valid[0]])
+        True
+        """
         c = consts
         a1, e1, s, W, c2, s2, g2, d1, za3 = c.a1, c.e1, c.s, c.W, c.c2, c.s2, c.g2, c.d1, c.za3
         x, y, z = T[:, 0, 3], T[:, 1, 3], T[:, 2, 3]
@@ -234,7 +367,13 @@ class CylindricalRPP:
 
 
 class PRP:
-    """PRP: slide along axis 1, rotate about a parallel axis 2, slide perpendicular to it."""
+    """PRP: slide along axis 1, rotate about a parallel axis 2, slide perpendicular to it.
+
+    >>> import dhlab
+    >>> arm = dhlab.Robot.from_dh([0, 0.1, 0], [0, -np.pi / 2, 0], [0.5, 0, 0], [0, 0, 0], types="PRP", limits=[[0, 0.5], [-3.2, 3.2], [0.1, 0.6]])
+    >>> arm.geometry.name, arm.geometry.controls, len(arm.ik(arm.fk([0.2, 0.3, 0.4]), limits=False))
+    ('PRP', <Controls.POSITION: 'position'>, 2)
+    """
 
     NAME = "PRP"
     CONTROLS = Controls.POSITION
@@ -244,10 +383,30 @@ class PRP:
 
     @staticmethod
     def recognise(chain):
+        """``(True, the rules that hold)`` or ``(False, the rules that fail)`` for a
+        :class:`~dhlab.ik.chain.Chain` (the contract: :class:`~dhlab.ik.geometry.ClosedForm`).
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.Robot.from_dh([0, 0.1, 0], [0, -np.pi / 2, 0], [0.5, 0, 0], [0, 0, 0], types="PRP", limits=[[0, 0.5], [-3.2, 3.2], [0.1, 0.6]])
+        >>> chain = chain_from_robot(arm)
+        >>> ok, rules = PRP.recognise(chain)
+        >>> ok, len(rules)
+        (True, 3)
+        """
         return _rp_reasons(chain, "PRP", 1, 2)
 
     @staticmethod
     def prepare(chain):
+        """The frozen constants of a recognised chain, computed once per robot.
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.Robot.from_dh([0, 0.1, 0], [0, -np.pi / 2, 0], [0.5, 0, 0], [0, 0, 0], types="PRP", limits=[[0, 0.5], [-3.2, 3.2], [0.1, 0.6]])
+        >>> chain = chain_from_robot(arm)
+        >>> PRP.prepare(chain)
+        PRPConstants(a1=0.0, e1=1.0, s=-1.0, W=0.1, Zc=0.0, c1=1.0, s1=0.0)
+        """
         a1, a2, a3 = chain.a
         e1, s = math.cos(chain.alpha[0]), math.sin(chain.alpha[1])
         t1, t3 = chain.theta[0], chain.theta[2]
@@ -257,6 +416,21 @@ class PRP:
 
     @staticmethod
     def solve(consts, T):
+        """``(candidates, reason)`` for the (4, 4) chain target T: each candidate is
+        ``(values, branch, singular)`` with the n full DH joint values (the equations of the
+        module docstring).
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.Robot.from_dh([0, 0.1, 0], [0, -np.pi / 2, 0], [0.5, 0, 0], [0, 0, 0], types="PRP", limits=[[0, 0.5], [-3.2, 3.2], [0.1, 0.6]])
+        >>> fk = lambda values: arm.fk(np.subtract(values, arm.geometry.offsets))  # q = values - offsets
+        >>> chain = chain_from_robot(arm)
+        >>> q = [0.2, 0.3, 0.4]
+        >>> T = arm.fk(q)
+        >>> cands, reason = PRP.solve(PRP.prepare(chain), T)
+        >>> len(cands), reason, all(np.allclose(fk(values)[:3, 3], T[:3, 3], atol=1e-9) for values, _, _ in cands)
+        (2, None, True)
+        """
         c = consts
         a1, e1, s, W, Zc, c1, s1 = c.a1, c.e1, c.s, c.W, c.Zc, c.c1, c.s1
         x, y, z = T[0, 3], T[1, 3], T[2, 3]
@@ -290,6 +464,21 @@ class PRP:
 
     @staticmethod
     def solve_batch(consts, T):
+        """:meth:`solve` for T of shape (N, 4, 4): ``(values (N, COUNT, n), valid (N, COUNT),
+        branches)``, NaN where a branch does not exist.
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.Robot.from_dh([0, 0.1, 0], [0, -np.pi / 2, 0], [0.5, 0, 0], [0, 0, 0], types="PRP", limits=[[0, 0.5], [-3.2, 3.2], [0.1, 0.6]])
+        >>> fk = lambda values: arm.fk(np.subtract(values, arm.geometry.offsets))  # q = values - offsets
+        >>> chain = chain_from_robot(arm)
+        >>> T = np.stack([arm.fk([0.2, 0.3, 0.4]), arm.fk([0.1, -1.0, 0.2])])
+        >>> values, valid, branches = PRP.solve_batch(PRP.prepare(chain), T)
+        >>> values.shape, valid.sum(axis=1).tolist()
+        ((2, 2, 3), [2, 2])
+        >>> all(np.allclose(fk(v)[:3, 3], T[0][:3, 3], atol=1e-9) for v in values[0][valid[0]])
+        True
+        """
         c = consts
         a1, e1, s, W, Zc, c1, s1 = c.a1, c.e1, c.s, c.W, c.Zc, c.c1, c.s1
         x, y, z = T[:, 0, 3], T[:, 1, 3], T[:, 2, 3]

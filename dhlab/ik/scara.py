@@ -43,7 +43,15 @@ __all__ = ["ScaraRRP", "ScaraRRPR", "GEOMETRIES"]
 
 @dataclass(frozen=True, slots=True)
 class ScaraRRPConstants:
-    """Constants of the SCARA RRP arm."""
+    """Constants of the SCARA RRP arm.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> from dhlab.ik.geometry import is_frozen
+    >>> c = ScaraRRP.prepare(chain_from_robot(dhlab.load_robot("scara_rrp")))
+    >>> isinstance(c, ScaraRRPConstants), is_frozen(c)
+    (True, True)
+    """
 
     a1: float  # link lengths of the 2R core
     a2: float
@@ -54,7 +62,15 @@ class ScaraRRPConstants:
 
 @dataclass(frozen=True, slots=True)
 class ScaraRRPRConstants:
-    """Constants of the SCARA RRPR arm."""
+    """Constants of the SCARA RRPR arm.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> from dhlab.ik.geometry import is_frozen
+    >>> c = ScaraRRPR.prepare(chain_from_robot(dhlab.load_robot("scara")))
+    >>> isinstance(c, ScaraRRPRConstants), is_frozen(c)
+    (True, True)
+    """
 
     a1: float
     a2: float
@@ -96,7 +112,13 @@ def _heights(chain):
 
 
 class ScaraRRP:
-    """scara-RRP: two vertical revolute axes and a vertical prismatic quill; controls position."""
+    """scara-RRP: two vertical revolute axes and a vertical prismatic quill; controls position.
+
+    >>> import dhlab
+    >>> arm = dhlab.load_robot("scara_rrp")
+    >>> arm.geometry.name, arm.geometry.controls, len(arm.ik(arm.fk([0.3, 0.4, 0.1]), limits=False))
+    ('scara-RRP', <Controls.POSITION: 'position'>, 2)
+    """
 
     NAME = "scara-RRP"
     CONTROLS = Controls.POSITION
@@ -106,16 +128,50 @@ class ScaraRRP:
 
     @staticmethod
     def recognise(chain):
+        """``(True, the rules that hold)`` or ``(False, the rules that fail)`` for a
+        :class:`~dhlab.ik.chain.Chain` (the contract: :class:`~dhlab.ik.geometry.ClosedForm`).
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("scara_rrp")
+        >>> chain = chain_from_robot(arm)
+        >>> ok, rules = ScaraRRP.recognise(chain)
+        >>> ok, len(rules)
+        (True, 6)
+        """
         rules = _recognise(chain, "RRP")
         return rules.result() if rules else (False, [])
 
     @staticmethod
     def prepare(chain):
+        """The frozen constants of a recognised chain, computed once per robot.
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("scara_rrp")
+        >>> chain = chain_from_robot(arm)
+        >>> ScaraRRP.prepare(chain)
+        ScaraRRPConstants(a1=0.325, a2=0.275, e1=1.0, e12=-1.0, h=0.387)
+        """
         e, h = _heights(chain)
         return ScaraRRPConstants(chain.a[0], chain.a[1], e[0], e[0] * e[1], h)
 
     @staticmethod
     def solve(consts, T):
+        """``(candidates, reason)`` for the (4, 4) chain target T: each candidate is
+        ``(values, branch, singular)`` with the n full DH joint values (the equations of the
+        module docstring).
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("scara_rrp")
+        >>> chain = chain_from_robot(arm)
+        >>> q = [0.3, 0.4, 0.1]
+        >>> T = arm.fk(q)
+        >>> cands, reason = ScaraRRP.solve(ScaraRRP.prepare(chain), T)
+        >>> len(cands), reason, all(np.allclose(arm.fk(values)[:3, 3], T[:3, 3], atol=1e-9) for values, _, _ in cands)
+        (2, None, True)
+        """
         a1, a2, e1, e12, h = consts.a1, consts.a2, consts.e1, consts.e12, consts.h
         sols, reason = two_link(a1, a2, e1, T[0, 3], T[1, 3])
         d3 = e12 * (T[2, 3] - h)
@@ -123,6 +179,20 @@ class ScaraRRP:
 
     @staticmethod
     def solve_batch(consts, T):
+        """:meth:`solve` for T of shape (N, 4, 4): ``(values (N, COUNT, n), valid (N, COUNT),
+        branches)``, NaN where a branch does not exist.
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("scara_rrp")
+        >>> chain = chain_from_robot(arm)
+        >>> T = np.stack([arm.fk([0.3, 0.4, 0.1]), arm.fk([-0.5, 1.0, 0.05])])
+        >>> values, valid, branches = ScaraRRP.solve_batch(ScaraRRP.prepare(chain), T)
+        >>> values.shape, valid.sum(axis=1).tolist()
+        ((2, 2, 3), [2, 2])
+        >>> all(np.allclose(arm.fk(v)[:3, 3], T[0][:3, 3], atol=1e-9) for v in values[0][valid[0]])
+        True
+        """
         a1, a2, e1, e12, h = consts.a1, consts.a2, consts.e1, consts.e12, consts.h
         t1, t2, ok = two_link_batch(a1, a2, e1, T[:, 0, 3], T[:, 1, 3])
         d3 = np.repeat((e12 * (T[:, 2, 3] - h))[:, None], 2, axis=1)
@@ -132,7 +202,13 @@ class ScaraRRP:
 
 
 class ScaraRRPR:
-    """scara-RRPR: RRP plus a roll joint about the vertical; controls position and yaw."""
+    """scara-RRPR: RRP plus a roll joint about the vertical; controls position and yaw.
+
+    >>> import dhlab
+    >>> arm = dhlab.load_robot("scara")
+    >>> arm.geometry.name, arm.geometry.controls, len(arm.ik(arm.fk([0.3, 0.4, 0.1, 0.5]), limits=False))
+    ('scara-RRPR', <Controls.XYZ_YAW: 'xyz-yaw'>, 2)
+    """
 
     NAME = "scara-RRPR"
     CONTROLS = Controls.XYZ_YAW
@@ -142,6 +218,17 @@ class ScaraRRPR:
 
     @staticmethod
     def recognise(chain):
+        """``(True, the rules that hold)`` or ``(False, the rules that fail)`` for a
+        :class:`~dhlab.ik.chain.Chain` (the contract: :class:`~dhlab.ik.geometry.ClosedForm`).
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("scara")
+        >>> chain = chain_from_robot(arm)
+        >>> ok, rules = ScaraRRPR.recognise(chain)
+        >>> ok, len(rules)
+        (True, 8)
+        """
         rules = _recognise(chain, "RRPR")
         if not rules:
             return False, []
@@ -150,6 +237,16 @@ class ScaraRRPR:
 
     @staticmethod
     def prepare(chain):
+        """The frozen constants of a recognised chain, computed once per robot.
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("scara")
+        >>> chain = chain_from_robot(arm)
+        >>> c = ScaraRRPR.prepare(chain)
+        >>> c.a1, c.a2, c.e1, c.e12, c.e123, c.h, c.a4, c.d4
+        (0.325, 0.275, 1.0, -1.0, -1.0, 0.387, 0.0, 0.0)
+        """
         e, h = _heights(chain)
         return ScaraRRPRConstants(
             chain.a[0],
@@ -166,6 +263,20 @@ class ScaraRRPR:
 
     @staticmethod
     def solve(consts, T):
+        """``(candidates, reason)`` for the (4, 4) chain target T: each candidate is
+        ``(values, branch, singular)`` with the n full DH joint values (the equations of the
+        module docstring).
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("scara")
+        >>> chain = chain_from_robot(arm)
+        >>> q = [0.3, 0.4, 0.1, 0.5]
+        >>> T = arm.fk(q)
+        >>> cands, reason = ScaraRRPR.solve(ScaraRRPR.prepare(chain), T)
+        >>> len(cands), reason, all(np.allclose(arm.fk(values), T, atol=1e-9) for values, _, _ in cands)
+        (2, None, True)
+        """
         c = consts
         a1, a2, e1, e12, e123, h, a4, d4, th3, C = c.a1, c.a2, c.e1, c.e12, c.e123, c.h, c.a4, c.d4, c.th3, c.C
         yaw = _best_yaw(T[:3, :3].tolist(), C)
@@ -179,6 +290,20 @@ class ScaraRRPR:
 
     @staticmethod
     def solve_batch(consts, T):
+        """:meth:`solve` for T of shape (N, 4, 4): ``(values (N, COUNT, n), valid (N, COUNT),
+        branches)``, NaN where a branch does not exist.
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("scara")
+        >>> chain = chain_from_robot(arm)
+        >>> T = np.stack([arm.fk([0.3, 0.4, 0.1, 0.5]), arm.fk([-0.5, 1.0, 0.05, -1.0])])
+        >>> values, valid, branches = ScaraRRPR.solve_batch(ScaraRRPR.prepare(chain), T)
+        >>> values.shape, valid.sum(axis=1).tolist()
+        ((2, 2, 4), [2, 2])
+        >>> all(np.allclose(arm.fk(v), T[0], atol=1e-9) for v in values[0][valid[0]])
+        True
+        """
         c = consts
         a1, a2, e1, e12, e123, h, a4, d4, th3, C = c.a1, c.a2, c.e1, c.e12, c.e123, c.h, c.a4, c.d4, c.th3, c.C
         yaw = _best_yaw_batch(T[:, :3, :3], np.array(C))

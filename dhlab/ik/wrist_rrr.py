@@ -42,7 +42,13 @@ def _renumber(text):
 
 
 class WristRRR:
-    """wrist-RRR: three perpendicular revolute axes through one point; controls the orientation."""
+    """wrist-RRR: three perpendicular revolute axes through one point; controls the orientation.
+
+    >>> import dhlab
+    >>> arm = dhlab.load_robot("wrist_rrr")
+    >>> arm.geometry.name, arm.geometry.controls, len(arm.ik(arm.fk([0.3, 0.4, 0.5]), limits=False))
+    ('wrist-RRR', <Controls.ORIENTATION: 'orientation'>, 2)
+    """
 
     NAME = "wrist-RRR"
     CONTROLS = Controls.ORIENTATION
@@ -52,7 +58,16 @@ class WristRRR:
 
     @staticmethod
     def recognise(chain):
-        """Rules: RRR, SPH(1), ORTHO(1), ORTHO(2)."""
+        """Rules: RRR, SPH(1), ORTHO(1), ORTHO(2).
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("wrist_rrr")
+        >>> chain = chain_from_robot(arm)
+        >>> ok, rules = WristRRR.recognise(chain)
+        >>> ok, len(rules)
+        (True, 5)
+        """
         rules = Rules("n = 3 revolute joints")
         rules.check(
             chain.SPH(1),
@@ -72,17 +87,53 @@ class WristRRR:
 
     @staticmethod
     def prepare(chain):
-        """The :class:`dhlab.ik.wrist.WristConstants` of alpha_1, alpha_2, alpha_3."""
+        """The :class:`dhlab.ik.wrist.WristConstants` of alpha_1, alpha_2, alpha_3.
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("wrist_rrr")
+        >>> chain = chain_from_robot(arm)
+        >>> WristRRR.prepare(chain)
+        WristConstants(s=1.0, e=1.0, cb=1.0, sb=0.0)
+        """
         return wrist_constants(*chain.alpha)
 
     @staticmethod
     def solve(c, T):
+        """``(candidates, reason)`` for the (4, 4) chain target T: each candidate is
+        ``(values, branch, singular)`` with the n full DH joint values (the equations of the
+        module docstring).
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("wrist_rrr")
+        >>> chain = chain_from_robot(arm)
+        >>> q = [0.3, 0.4, 0.5]
+        >>> T = arm.fk(q)
+        >>> cands, reason = WristRRR.solve(WristRRR.prepare(chain), T)
+        >>> len(cands), reason, all(np.allclose(arm.fk(values)[:3, :3], T[:3, :3], atol=1e-9) for values, _, _ in cands)
+        (2, None, True)
+        """
         R = [float(v) for v in np.asarray(T)[:3, :3].ravel()]
         sols = solve_wrist(rotated_target(R, c.cb, c.sb), c.s, c.e)
         return [([t1, t2, t3], {"wrist": label}, _renumber(sing)) for t1, t2, t3, label, sing in sols], None
 
     @staticmethod
     def solve_batch(c, T):
+        """:meth:`solve` for T of shape (N, 4, 4): ``(values (N, COUNT, n), valid (N, COUNT),
+        branches)``, NaN where a branch does not exist.
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> arm = dhlab.load_robot("wrist_rrr")
+        >>> chain = chain_from_robot(arm)
+        >>> T = np.stack([arm.fk([0.3, 0.4, 0.5]), arm.fk([-1.0, 0.7, 2.0])])
+        >>> values, valid, branches = WristRRR.solve_batch(WristRRR.prepare(chain), T)
+        >>> values.shape, valid.sum(axis=1).tolist()
+        ((2, 2, 3), [2, 2])
+        >>> all(np.allclose(arm.fk(v)[:3, :3], T[0][:3, :3], atol=1e-9) for v in values[0][valid[0]])
+        True
+        """
         R, _ = split_pose(T)
         m = rotated_target_batch(R, c.cb, c.sb)
         N = R.shape[2]
