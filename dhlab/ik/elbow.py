@@ -95,7 +95,15 @@ _ELBOWS = ("up", "down")
 # ----------------------------------------------------------------------- recognition
 def arm_rules(chain, rules):
     """Record in ``rules`` (:class:`~dhlab.ik.geometry.Rules`) the rules of the arm part (joints
-    1-3) shared by elbow-3R and elbow-wrist-6R; return ``rules``."""
+    1-3) shared by elbow-3R and elbow-wrist-6R; return ``rules``.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> from dhlab.ik.geometry import Rules
+    >>> ok, rules = arm_rules(chain_from_robot(dhlab.load_robot("puma560")), Rules()).result()
+    >>> ok, rules[0]
+    (True, 'axes 1 and 2 are perpendicular (alpha_1 = 90°)')
+    """
     rules.check(
         chain.ORTHO(1),
         f"axes 1 and 2 are perpendicular (alpha_1 = {deg(chain.alpha[0])})",
@@ -115,7 +123,16 @@ def arm_rules(chain, rules):
 
 
 def recognise(chain):
-    """Is this an elbow 3R arm? Rules: n = 3, RRR, ORTHO(1), PAR(2), a2 != 0, a3 != 0."""
+    """Is this an elbow 3R arm? Rules: n = 3, RRR, ORTHO(1), PAR(2), a2 != 0, a3 != 0.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("elbow_3r")
+    >>> chain = chain_from_robot(arm)
+    >>> ok, rules = recognise(chain)
+    >>> ok, len(rules)
+    (True, 4)
+    """
     if chain.n != 3 or chain.types != "RRR":
         return False, [f"needs 3 revolute joints (RRR), got {chain.n} joints {chain.types}"]
     rules = arm_rules(chain, Rules())
@@ -131,7 +148,14 @@ def recognise(chain):
 @dataclass(frozen=True, slots=True)
 class ArmConstants:
     """Constants of the elbow arm problem (:func:`arm_prepare`), shared by elbow-3R and
-    elbow-wrist-6R; the symbols of the module docstring."""
+    elbow-wrist-6R; the symbols of the module docstring.
+
+    >>> import dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> c = prepare(chain_from_robot(dhlab.load_robot("elbow_3r")))
+    >>> isinstance(c, ArmConstants), c.a2, c.R3, c.D
+    (True, 0.5, 0.4, 0.0)
+    """
 
     a1: float
     sigma: float  # sin(alpha_1) = ±1
@@ -149,7 +173,16 @@ class ArmConstants:
 
 
 def arm_prepare(chain, h, u):
-    """Constants of the arm problem for the point :math:`(a_3 c_3 - u s_3, a_3 s_3 + u c_3, h)` in frame 2."""
+    """Constants of the arm problem for the point :math:`(a_3 c_3 - u s_3, a_3 s_3 + u c_3, h)` in frame 2.
+
+    :func:`prepare` is this with :math:`h = d_3, u = 0` (the point o3):
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> chain = chain_from_robot(dhlab.load_robot("elbow_3r"))
+    >>> arm_prepare(chain, chain.d[2], 0.0) == prepare(chain)
+    True
+    """
     a1, a2, a3 = chain.a[0], chain.a[1], chain.a[2]
     sigma = 1.0 if math.sin(chain.alpha[0]) > 0 else -1.0
     eps = 1.0 if math.cos(chain.alpha[1]) > 0 else -1.0
@@ -162,7 +195,16 @@ def arm_prepare(chain, h, u):
 
 
 def prepare(chain):
-    """Arm constants for the point o3 (u = 0, h = d3)."""
+    """Arm constants for the point o3 (u = 0, h = d3).
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("elbow_3r")
+    >>> chain = chain_from_robot(arm)
+    >>> c = prepare(chain)
+    >>> c.a2, c.R3, c.D, c.sigma, c.eps
+    (0.5, 0.4, 0.0, 1.0, 1.0)
+    """
     return arm_prepare(chain, chain.d[2], 0.0)
 
 
@@ -182,6 +224,17 @@ def shoulder_distance(px, py, D, tol, near):
       with |D| > 0: the two shoulders are one), where m is then 0 (which moves the point by
       :math:`m^2 / 2|D|`, a rounding); ``"close"`` when :math:`0 < m \\le` ``near`` |D|: two
       distinct shoulders, flagged.
+
+    The point (0.3, 0.4) is 0.5 m from axis 1; with a lateral offset D it lies at m = sqrt(0.25 - D^2) in
+    the arm plane, on the boundary for D = 0.5 (one shoulder) and out of reach beyond:
+
+    >>> shoulder_distance(0.3, 0.4, 0.3, 1e-11, 1e-7)
+    (0.4, None, None)
+    >>> shoulder_distance(0.3, 0.4, 0.5, 1e-11, 1e-7)
+    (0.0, None, 'coincide')
+    >>> m, short, kind = shoulder_distance(0.3, 0.4, 0.6, 1e-11, 1e-7)
+    >>> m, round(short, 12), kind
+    (None, 0.1, None)
     """
     r2 = px * px + py * py
     m2 = r2 - D * D
@@ -202,7 +255,15 @@ def shoulder_distance_batch(px, py, D, tol, near):
     """Vectorised :func:`shoulder_distance`: ``(m, reach, one)`` for arrays px, py of shape (N,);
     ``one`` marks where the scalar step returns one shoulder or flags them (the point on axis 1,
     the shoulders coinciding, or close: the pipeline takes those poses from the scalar solver);
-    m is 0 where they coincide or the point is on axis 1."""
+    m is 0 where they coincide or the point is on axis 1.
+
+    One D per arm: with D = 0.3, points 0.5 m (m = 0.4), 0.3 m (on the boundary: one shoulder, marked)
+    and 0.2 m (out of reach) from axis 1:
+
+    >>> m, reach, one = shoulder_distance_batch(np.array([0.3, 0.3, 0.2]), np.array([0.4, 0.0, 0.0]), 0.3, 1e-11, 1e-7)
+    >>> np.round(m, 12).tolist(), reach.tolist(), one.tolist()
+    ([0.4, 0.0, 0.0], [True, True, False], [False, True, True])
+    """
     r2 = px * px + py * py
     m2 = r2 - D * D
     reach = m2 >= 0.0
@@ -231,6 +292,16 @@ def arm_solve(arm, px, py, pz, theta1=None):
 
     Returns ``(solutions, reason)``; each solution is
     ``(theta1, theta2, theta3, shoulder, elbow, singular)`` with ``singular`` None or text.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("elbow_3r")
+    >>> T = arm.fk([0.2, 0.4, -0.6])
+    >>> sols, reason = arm_solve(prepare(chain_from_robot(arm)), *T[:3, 3])
+    >>> [(sh, el) for *_, sh, el, singular in sols], reason
+    ([('right', 'up'), ('right', 'down'), ('left', 'up'), ('left', 'down')], None)
+    >>> any(np.allclose(s[:3], [0.2, 0.4, -0.6]) for s in sols)
+    True
     """
     a1, sigma, d1, a2, eps, D, sumsq = arm.a1, arm.sigma, arm.d1, arm.a2, arm.eps, arm.D, arm.sumsq
     two_a2, R3, gamma, kup, tol, abs_a2 = arm.two_a2, arm.R3, arm.gamma, arm.kup, arm.tol, arm.abs_a2
@@ -305,14 +376,29 @@ def arm_solve(arm, px, py, pz, theta1=None):
 
 
 def solve(consts, T):
-    """Candidates (theta1, theta2, theta3) for the origin of frame 3 at T[:3, 3]; rotation ignored."""
+    """Candidates (theta1, theta2, theta3) for the origin of frame 3 at T[:3, 3]; rotation ignored.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("elbow_3r")
+    >>> chain = chain_from_robot(arm)
+    >>> q = [0.2, 0.4, -0.6]
+    >>> T = arm.fk(q)
+    >>> cands, reason = solve(prepare(chain), T)
+    >>> len(cands), reason, all(np.allclose(arm.fk(values)[:3, 3], T[:3, 3], atol=1e-9) for values, _, _ in cands)
+    (4, None, True)
+    """
     sols, reason = arm_solve(consts, float(T[0, 3]), float(T[1, 3]), float(T[2, 3]))
     return [([t1, t2, t3], {"shoulder": sh, "elbow": el}, sg) for t1, t2, t3, sh, el, sg in sols], reason
 
 
 # ----------------------------------------------------------------------- batch solver
 def arm_branches():
-    """Branch order of :func:`arm_solve_batch`: (shoulder, elbow) pairs."""
+    """Branch order of :func:`arm_solve_batch`: (shoulder, elbow) pairs.
+
+    >>> arm_branches()
+    [('right', 'up'), ('right', 'down'), ('left', 'up'), ('left', 'down')]
+    """
     return [(sh, el) for sh in _SHOULDERS for el in _ELBOWS]
 
 
@@ -330,6 +416,16 @@ def arm_solve_batch(arm, px, py, pz, marked=None):
     The equations of :func:`arm_solve`, with the elbow pair sharing its products:
     with :math:`s_{down} = -s_{up}` and :math:`B = \\cos\\alpha_2\\, s`,
     :math:`\\theta_2^{up,down} = \\operatorname{atan2}(A y_1 \\mp B x_1,\\, A x_1 \\pm B y_1)`.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("elbow_3r")
+    >>> p = np.stack([arm.fk(q)[:3, 3] for q in ([0.2, 0.4, -0.6], [-1.0, 0.3, 0.9])], axis=1)
+    >>> theta, valid = arm_solve_batch(prepare(chain_from_robot(arm)), *p)
+    >>> theta.shape, bool(valid.all())
+    ((4, 3, 2), True)
+    >>> bool(np.allclose(theta[:, :, 0], [s[:3] for s in arm_solve(prepare(chain_from_robot(arm)), *p[:, 0])[0]]))
+    True
     """
     a1, sigma, d1, a2, eps, D, sumsq = arm.a1, arm.sigma, arm.d1, arm.a2, arm.eps, arm.D, arm.sumsq
     two_a2, R3, gamma, kup, tol, abs_a2 = arm.two_a2, arm.R3, arm.gamma, arm.kup, arm.tol, arm.abs_a2
@@ -382,7 +478,19 @@ def arm_solve_batch(arm, px, py, pz, marked=None):
 
 
 def solve_batch(consts, T):
-    """Vectorised :func:`solve` for T of shape (N, 4, 4): (values (N, 4, 3), valid (N, 4), branches)."""
+    """Vectorised :func:`solve` for T of shape (N, 4, 4): (values (N, 4, 3), valid (N, 4), branches).
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("elbow_3r")
+    >>> chain = chain_from_robot(arm)
+    >>> T = np.stack([arm.fk([0.2, 0.4, -0.6]), arm.fk([-1.0, 0.3, 0.9])])
+    >>> values, valid, branches = solve_batch(prepare(chain), T)
+    >>> values.shape, valid.sum(axis=1).tolist()
+    ((2, 4, 3), [4, 4])
+    >>> all(np.allclose(arm.fk(v)[:3, 3], T[0][:3, 3], atol=1e-9) for v in values[0][valid[0]])
+    True
+    """
     T = np.asarray(T, dtype=float)
     theta, valid = arm_solve_batch(consts, T[:, 0, 3], T[:, 1, 3], T[:, 2, 3])
     nan_where_invalid(theta, valid)
@@ -390,7 +498,13 @@ def solve_batch(consts, T):
 
 
 class Elbow3R:
-    """elbow-3R: RRR with axes 1, 2 perpendicular and 2, 3 parallel; controls the position of o3."""
+    """elbow-3R: RRR with axes 1, 2 perpendicular and 2, 3 parallel; controls the position of o3.
+
+    >>> import numpy as np, dhlab
+    >>> arm = dhlab.load_robot("elbow_3r")
+    >>> arm.geometry.name, arm.geometry.controls, len(arm.ik(arm.fk([0.2, 0.4, -0.6]), limits=False))
+    ('elbow-3R', <Controls.POSITION: 'position'>, 4)
+    """
 
     NAME = "elbow-3R"
     CONTROLS = Controls.POSITION  # of the origin of frame 3; orientation ignored

@@ -69,7 +69,14 @@ __all__ = [
 
 @dataclass(frozen=True, slots=True)
 class ElbowWristConstants:
-    """Constants of the elbow arm with a spherical wrist (:func:`prepare`)."""
+    """Constants of the elbow arm with a spherical wrist (:func:`prepare`).
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> c = prepare(chain_from_robot(dhlab.load_robot("puma560")))
+    >>> isinstance(c, ElbowWristConstants), c.arm.a2, c.wrist.s
+    (True, 0.4318, -1.0)
+    """
 
     arm: ArmConstants  # the elbow arm for the wrist centre
     wrist: WristConstants
@@ -82,7 +89,15 @@ class ElbowWristConstants:
 
 
 def wrist_rules(chain, rules, first=4):
-    """Record in ``rules`` the rules of a spherical, orthogonal wrist on joints first..first+2 (1-based)."""
+    """Record in ``rules`` the rules of a spherical, orthogonal wrist on joints first..first+2 (1-based).
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> from dhlab.ik.geometry import Rules
+    >>> ok, rules = wrist_rules(chain_from_robot(dhlab.load_robot("puma560")), Rules()).result()
+    >>> ok, len(rules)
+    (True, 5)
+    """
     i = first
     for ok, text in (
         (chain.zero_length(chain.a[i - 1]), f"a_{i} = {fmt(chain.a[i - 1], 'm')}"),
@@ -104,7 +119,16 @@ def wrist_rules(chain, rules, first=4):
 
 
 def recognise(chain):
-    """Elbow arm + spherical wrist? ORTHO(1), PAR(2), ORTHO(3), SPH(4), ORTHO(4), ORTHO(5), a2 != 0."""
+    """Elbow arm + spherical wrist? ORTHO(1), PAR(2), ORTHO(3), SPH(4), ORTHO(4), ORTHO(5), a2 != 0.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("puma560")
+    >>> chain = chain_from_robot(arm)
+    >>> ok, rules = recognise(chain)
+    >>> ok, len(rules)
+    (True, 10)
+    """
     if chain.n != 6 or chain.types != "RRRRRR":
         return False, [f"needs 6 revolute joints (RRRRRR), got {chain.n} joints {chain.types}"]
     rules = arm_rules(chain, Rules())
@@ -123,7 +147,17 @@ def recognise(chain):
 
 
 def prepare(chain):
-    """Arm constants (wrist centre), wrist constants, tool offset and the constant rotations of R03."""
+    """Arm constants (wrist centre), wrist constants, tool offset and the constant rotations of R03.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("puma560")
+    >>> chain = chain_from_robot(arm)
+    >>> from dhlab.ik.geometry import is_frozen
+    >>> c = prepare(chain)
+    >>> type(c.arm).__name__, c.arm.a2, round(c.arm.D, 5), c.wrist, c.b, is_frozen(c)
+    ('ArmConstants', 0.4318, 0.15005, WristConstants(s=-1.0, e=1.0, cb=1.0, sb=0.0), (0.0, 0.0, 0.0), True)
+    """
     a, alpha, d = chain.a, chain.alpha, chain.d
     arm = arm_prepare(chain, d[2] + d[3] * math.cos(alpha[2]), -math.sin(alpha[2]) * d[3])
     a23 = alpha[1] + alpha[2]
@@ -144,6 +178,16 @@ def solve(consts, T, near=None):
 
     With the wrist centre on axis 1 (no lateral offset) theta1 is free and the wrist follows
     it (a curved family); with ``near`` (full DH joint values) theta1 takes near's value.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("puma560")
+    >>> chain = chain_from_robot(arm)
+    >>> q = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]
+    >>> T = arm.fk(q)
+    >>> cands, reason = solve(prepare(chain), T)
+    >>> len(cands), reason, all(np.allclose(arm.fk(values), T, atol=1e-9) for values, _, _ in cands)
+    (8, None, True)
     """
     return solve_rows(consts, T.tolist(), theta1=None if near is None else near[0])
 
@@ -178,6 +222,19 @@ def solve_rows(consts, rows, wrap=False, theta1=None):
     giving :math:`(\\theta_4, s\\beta, e\\gamma)` and its flip :math:`(\\theta_4 + \\pi, -s\\beta, e(\\gamma + \\pi))`.
     At a wrist singularity (:math:`\\sqrt{m_{13}^2 + m_{23}^2} <` ``WRIST_SINGULAR``) it calls
     :func:`dhlab.ik.wrist.solve_wrist` for the flagged representative.
+
+    The same candidates as :func:`solve`, from ``T.tolist()``:
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("puma560")
+    >>> c = prepare(chain_from_robot(arm))
+    >>> T = arm.fk([0.1, 0.2, 0.3, 0.4, 0.5, 0.6])
+    >>> rows, reason = solve_rows(c, T.tolist(), wrap=True)
+    >>> len(rows), reason, all(np.allclose(arm.fk(values), T, atol=1e-9) for values, _, _ in rows)
+    (8, None, True)
+    >>> all(abs(v) <= np.pi for values, _, _ in rows for v in values)
+    True
     """
     c, w = consts, consts.wrist
     arm, s, e, cb, sb, (b1, b2, b3) = c.arm, w.s, w.e, w.cb, w.sb, c.b
@@ -234,7 +291,11 @@ def solve_rows(consts, rows, wrap=False, theta1=None):
 
 
 def branches():
-    """Branch order of :func:`solve_batch`: arm branches of :func:`dhlab.ik.elbow.arm_branches` x (noflip, flip)."""
+    """Branch order of :func:`solve_batch`: arm branches of :func:`dhlab.ik.elbow.arm_branches` x (noflip, flip).
+
+    >>> len(branches()), branches()[:2]
+    (8, [{'shoulder': 'right', 'elbow': 'up', 'wrist': 'noflip'}, {'shoulder': 'right', 'elbow': 'up', 'wrist': 'flip'}])
+    """
     return [{"shoulder": sh, "elbow": el, "wrist": wr} for sh, el in arm_branches() for wr in ("noflip", "flip")]
 
 
@@ -247,7 +308,19 @@ _TWO_PI = 2.0 * math.pi
 
 
 def solve_batch(consts, T):
-    """Vectorised :func:`solve` (run in blocks of 4096 poses)."""
+    """Vectorised :func:`solve` (run in blocks of 4096 poses).
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("puma560")
+    >>> chain = chain_from_robot(arm)
+    >>> T = np.stack([arm.fk([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]), arm.fk([-0.5, 0.4, -0.3, 1.0, -0.7, 0.2])])
+    >>> values, valid, branches = solve_batch(prepare(chain), T)
+    >>> values.shape, valid.sum(axis=1).tolist()
+    ((2, 8, 6), [8, 8])
+    >>> all(np.allclose(arm.fk(v), T[0], atol=1e-9) for v in values[0][valid[0]])
+    True
+    """
     return solve_batch_marked(consts, T)[:3]
 
 
@@ -255,7 +328,18 @@ def solve_batch_marked(consts, T):
     """:func:`solve_batch` and an (N,) bool mask of the poses the scalar :func:`solve` must
     decide (a shoulder, elbow or wrist singularity, or its band, on a branch in reach). A pose
     with a shoulder out of reach (the back shoulder of an arm with a shoulder offset a1) is not
-    marked, so it stays on the batch path."""
+    marked, so it stays on the batch path.
+
+    The Puma 560 at ``qn`` and at ``qz`` (q5 = 0: the wrist is singular, the pose is marked):
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("puma560")
+    >>> T = np.stack([arm.fk(arm.configurations[k]) for k in ("qn", "qz")])
+    >>> values, valid, labels, marked = solve_batch_marked(prepare(chain_from_robot(arm)), T)
+    >>> values.shape, marked.tolist()
+    ((2, 8, 6), [False, True])
+    """
     return in_blocks(_solve_block, consts, T)
 
 
@@ -297,7 +381,13 @@ def _solve_block(consts, T):
 
 
 class ElbowWrist6R:
-    """elbow-wrist-6R: an elbow arm and a spherical orthogonal wrist; controls the pose."""
+    """elbow-wrist-6R: an elbow arm and a spherical orthogonal wrist; controls the pose.
+
+    >>> import numpy as np, dhlab
+    >>> arm = dhlab.load_robot("puma560")
+    >>> arm.geometry.name, arm.geometry.controls, len(arm.ik(arm.fk([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]), limits=False))
+    ('elbow-wrist-6R', <Controls.POSE: 'pose'>, 8)
+    """
 
     NAME = "elbow-wrist-6R"
     CONTROLS = Controls.POSE  # position and orientation

@@ -90,7 +90,17 @@ BRANCHES = tuple({"shoulder": sh, "elbow": el} for sh in SHOULDERS for el in ("u
 
 @dataclass(frozen=True, slots=True)
 class PitchArmConstants:
-    """Constants of the pitch arm (4R and, with the roll, 5R), computed once per robot."""
+    """Constants of the pitch arm (4R and, with the roll, 5R), computed once per robot.
+
+    The running example of this module is the PincherX 100:
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> robot = dhlab.load_robot("pincherx_100")
+    >>> arm = pitch_constants(chain_from_robot(robot))
+    >>> arm.a2 > 0, arm.a3, arm.sigma, arm.d5
+    (True, 0.1, -1.0, 0.0)
+    """
 
     a1: float  # shoulder offset along x1
     d1: float  # shoulder height
@@ -109,7 +119,14 @@ class PitchArmConstants:
 
 
 def pitch_rules(chain, types):
-    """The rules shared by pitch-arm-4R and pitch-arm-5R, as a :class:`~dhlab.ik.geometry.Rules`."""
+    """The rules shared by pitch-arm-4R and pitch-arm-5R, as a :class:`~dhlab.ik.geometry.Rules`.
+
+    >>> import dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> ok, rules = pitch_rules(chain_from_robot(dhlab.load_robot("pincherx_100")), "RRRR").result()
+    >>> ok, len(rules)
+    (True, 7)
+    """
     rules = Rules(f"n = {len(types)} revolute joints")
     rules.check(
         chain.ORTHO(1),
@@ -149,7 +166,15 @@ def _signs(chain):
 
 
 def pitch_constants(chain, d5=0.0, eps5=1.0):
-    """The :class:`PitchArmConstants` of a recognised chain (d5, eps5 for the 5R's roll)."""
+    """The :class:`PitchArmConstants` of a recognised chain (d5, eps5 for the 5R's roll).
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> robot = dhlab.load_robot("pincherx_100")
+    >>> arm = pitch_constants(chain_from_robot(robot))
+    >>> type(arm).__name__, arm.d1, round(arm.a2, 6), arm.a3, arm.a4
+    ('PitchArmConstants', 0.0931, 0.105948, 0.1, 0.113575)
+    """
     sigma, e2, e23 = _signs(chain)
     tool = chain.alpha[1] + chain.alpha[2] + chain.alpha[3]
     return PitchArmConstants(
@@ -178,6 +203,15 @@ def yaw_candidates(arm, px, py, ux, uy):
     plane comes from the end point (px, py); within ``near_axis`` of axis 1 from the direction
     (ux, uy) instead (the approach of the 4R, the roll axis of the 5R), which defines the plane
     better there; when both are on the axis theta1 is free (0 chosen).
+
+    The front and back shoulders of an end point at (0.1, 0.1): theta1 = 45° and 225°, m = ±r:
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> robot = dhlab.load_robot("pincherx_100")
+    >>> arm = pitch_constants(chain_from_robot(robot))
+    >>> [(round(float(np.degrees(t)), 9), round(m, 9), s) for t, m, s in yaw_candidates(arm, 0.1, 0.1, 1.0, 0.0)]
+    [(45.0, 0.141421356, None), (225.0, -0.141421356, None)]
     """
     r = math.hypot(px, py)
     singular = None
@@ -203,7 +237,14 @@ def world_elbow(arm, label, xw):
 
     Seen in the arm plane with the wrist point ahead (xw > 0) and y1 = sigma z0, the elbow is
     above the line from the shoulder to the wrist point when it is counter-clockwise of it
-    for sigma = +1, clockwise for sigma = -1; a wrist point behind (xw < 0) swaps them."""
+    for sigma = +1, clockwise for sigma = -1; a wrist point behind (xw < 0) swaps them.
+
+    >>> import dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = pitch_constants(chain_from_robot(dhlab.load_robot("pincherx_100")))
+    >>> arm.sigma, world_elbow(arm, "up", 0.2), world_elbow(arm, "up", -0.2), world_elbow(arm, "straight", 0.2)
+    (-1.0, 'down', 'up', 'straight')
+    """
     if label not in ("up", "down"):
         return label
     keep = arm.sigma * (1.0 if xw >= 0.0 else -1.0) > 0.0
@@ -212,19 +253,55 @@ def world_elbow(arm, label, xw):
 
 def plane_angle(arm, c1, s1, ux, uy, uz):
     """Step 2: the angle in the arm plane (frame 1) of the direction u projected onto it,
-    :math:`\\operatorname{atan2}(\\sigma u_z, u_x c_1 + u_y s_1)`."""
+    :math:`\\operatorname{atan2}(\\sigma u_z, u_x c_1 + u_y s_1)`.
+
+    A horizontal approach along the arm's plane has angle 0 in it, a vertical one ±90°:
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> robot = dhlab.load_robot("pincherx_100")
+    >>> arm = pitch_constants(chain_from_robot(robot))
+    >>> round(plane_angle(arm, 1.0, 0.0, 1.0, 0.0, 0.0), 12), round(float(np.degrees(plane_angle(arm, 1.0, 0.0, 0.0, 0.0, -1.0))), 9)
+    (-0.0, 90.0)
+    """
     return math.atan2(arm.sigma * uz, ux * c1 + uy * s1)
 
 
 def plane_angle_batch(arm, c1, s1, ux, uy, uz):
-    """Vectorised :func:`plane_angle` (arrays of shape (N,))."""
+    """Vectorised :func:`plane_angle` (arrays of shape (N,)).
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> robot = dhlab.load_robot("pincherx_100")
+    >>> arm = pitch_constants(chain_from_robot(robot))
+    >>> u = np.array([[1.0, 0.0], [0.0, 0.0], [0.0, -1.0]])
+    >>> bool(np.allclose(plane_angle_batch(arm, 1.0, 0.0, *u), [plane_angle(arm, 1.0, 0.0, *u[:, k]) for k in range(2)]))
+    True
+    """
     return np.arctan2(arm.sigma * uz, ux * c1 + uy * s1)
 
 
 def planar_solve(arm, t1, phi, wx, wy, singular, shoulder):
     """Steps 3: the planar 2R for the wrist point (wx, wy) in frame 1, theta4 from phi.
 
-    Returns ``(candidates, reason)`` with candidates ``([t1, t2, t3, t4], branch, singular)``."""
+    Returns ``(candidates, reason)`` with candidates ``([t1, t2, t3, t4], branch, singular)``.
+
+    The planar step (3) for the PincherX at q = (0.3, 0.4, -0.5, 0.2), from its theta1 and pitch phi (full DH values):
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> robot = dhlab.load_robot("pincherx_100")
+    >>> arm = pitch_constants(chain_from_robot(robot))
+    >>> values = np.add([0.3, 0.4, -0.5, 0.2], robot.geometry.offsets)
+    >>> T = robot.fk([0.3, 0.4, -0.5, 0.2])
+    >>> t1 = values[0]
+    >>> phi = plane_angle(arm, np.cos(t1), np.sin(t1), *T[:3, 0])
+    >>> X = T[0, 3] * np.cos(t1) + T[1, 3] * np.sin(t1) - arm.a1
+    >>> Y = arm.sigma * (T[2, 3] - arm.d1)
+    >>> cands, reason = planar_solve(arm, t1, phi, X - arm.a4 * np.cos(phi), Y - arm.a4 * np.sin(phi), None, "front")
+    >>> len(cands), reason, any(np.allclose(c, values) for c, _, _ in cands)
+    (2, None, True)
+    """
     sols, reason = two_link(arm.a2, arm.a3, arm.eps2, wx, wy)
     out = []
     for t2, t3, label, sing in sols:
@@ -257,7 +334,16 @@ def _solve(arm, T):
 # ----------------------------------------------------------------------- batch solver
 def yaw_batch(arm, px, py):
     """Vectorised step 1 away from axis 1: theta1 (N,) of the front shoulder, r (N,) and the
-    mask of poses that need the scalar solver (closer to axis 1 than ``near_axis``)."""
+    mask of poses that need the scalar solver (closer to axis 1 than ``near_axis``).
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> robot = dhlab.load_robot("pincherx_100")
+    >>> arm = pitch_constants(chain_from_robot(robot))
+    >>> t1, r, near = yaw_batch(arm, np.array([0.1, 0.0]), np.array([0.1, 0.0]))
+    >>> np.round(np.degrees(t1), 9).tolist(), np.round(r, 9).tolist(), near.tolist()
+    ([45.0, 0.0], [0.141421356, 0.0], [False, True])
+    """
     r = np.hypot(px, py)
     return np.arctan2(py, px), r, r < arm.near_axis
 
@@ -265,7 +351,25 @@ def yaw_batch(arm, px, py):
 def planar_batch(arm, t1, X, Y, phi, out):
     """Vectorised step 3 for one shoulder, written into ``out`` (2, n, N): the joint rows of elbow
     up and down (world sense); returns the mask (2, N). A stretched or folded elbow leaves only
-    slot 0 (the scalar solver flags it: those poses are ``ok[0] & ~ok[1]``)."""
+    slot 0 (the scalar solver flags it: those poses are ``ok[0] & ~ok[1]``).
+
+    The batch of :func:`planar_solve`'s example (one pose): both elbows exist.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> robot = dhlab.load_robot("pincherx_100")
+    >>> arm = pitch_constants(chain_from_robot(robot))
+    >>> T = robot.fk([0.3, 0.4, -0.5, 0.2])[None]
+    >>> t1 = np.arctan2(T[:, 1, 3], T[:, 0, 3])
+    >>> phi = plane_angle_batch(arm, np.cos(t1), np.sin(t1), T[:, 0, 0], T[:, 1, 0], T[:, 2, 0])
+    >>> X = np.hypot(T[:, 0, 3], T[:, 1, 3]) - arm.a1
+    >>> Y = arm.sigma * (T[:, 2, 3] - arm.d1)
+    >>> out = np.empty((2, 4, 1))
+    >>> planar_batch(arm, t1, X, Y, phi, out).tolist()
+    [[True], [True]]
+    >>> any(np.allclose(out[k, :, 0], np.add([0.3, 0.4, -0.5, 0.2], robot.geometry.offsets)) for k in range(2))
+    True
+    """
     wx, wy = X - arm.a4 * np.cos(phi), Y - arm.a4 * np.sin(phi)
     t2, t3, ok = two_link_batch(arm.a2, arm.a3, arm.eps2, wx, wy)
     # two_link_batch's slot 0 has sigma > 0: its label is elbow_label(a2, a3, +1) = "up" iff a2 a3 < 0,
@@ -296,6 +400,20 @@ def shoulders_batch(arm, T, n, place):
     the poses near axis 1 and those with a stretched or folded elbow are the singular ones (the
     pipeline takes them from the scalar solver, which flags them); a back branch out of reach at a
     regular pose is not one of them.
+
+    The batch solver of the 4R is this loop with :func:`planar_batch` as ``place``:
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> robot = dhlab.load_robot("pincherx_100")
+    >>> arm = pitch_constants(chain_from_robot(robot))
+    >>> T = np.stack([robot.fk([0.3, 0.4, -0.5, 0.2]), robot.fk([0.0, 0.0, 0.0, 0.0])])
+    >>> ux, uy, uz = T[:, 0, 0], T[:, 1, 0], T[:, 2, 0]
+    >>> def place(t1, c1, s1, X, Y, out):
+    ...     return planar_batch(arm, t1, X, Y, plane_angle_batch(arm, c1, s1, ux, uy, uz), out)
+    >>> values, valid, branches, singular = shoulders_batch(arm, T, 4, place)
+    >>> values.shape, valid.sum(axis=1).tolist(), singular.tolist(), branches[0]
+    ((2, 4, 4), [4, 4], [False, False], {'shoulder': 'front', 'elbow': 'up'})
     """
     t1, r, near = yaw_batch(arm, T[:, 0, 3], T[:, 1, 3])
     Y = arm.sigma * (T[:, 2, 3] - arm.d1)
@@ -333,7 +451,15 @@ def _solve_batch(arm, T):
 def send_to_scalar(values, valid, near):
     """NaN where not valid; the poses ``near`` axis 1 get one valid slot only, so that the
     pipeline (which re-solves a pose with fewer than COUNT branches) takes them from the scalar
-    solver, which chooses their plane and flags them (in place)."""
+    solver, which chooses their plane and flags them (in place).
+
+    A pose near axis 1 keeps one valid slot (the pipeline re-solves it with the scalar solver):
+
+    >>> values, valid = np.ones((2, 4, 4)), np.ones((2, 4), dtype=bool)
+    >>> send_to_scalar(values, valid, np.array([False, True]))
+    >>> valid.sum(axis=1).tolist(), int(np.isnan(values[1]).sum())
+    ([4, 1], 12)
+    """
     values[~valid] = np.nan
     if near.any():
         values[near] = np.nan
@@ -345,7 +471,13 @@ def send_to_scalar(values, valid, near):
 # ----------------------------------------------------------------------- the class
 class PitchArm4R:
     """pitch-arm-4R: a base yaw and three parallel pitch axes; controls the position of frame 4
-    and the pitch of its x axis (the approach) in the arm plane (module docstring)."""
+    and the pitch of its x axis (the approach) in the arm plane (module docstring).
+
+    >>> import numpy as np, dhlab
+    >>> arm = dhlab.load_robot("pincherx_100")
+    >>> arm.geometry.name, arm.geometry.controls, len(arm.ik(arm.fk([0.3, 0.4, -0.5, 0.2]), limits=False))
+    ('pitch-arm-4R', <Controls.XYZ_PITCH: 'xyz-pitch'>, 4)
+    """
 
     NAME = "pitch-arm-4R"
     CONTROLS = Controls.XYZ_PITCH
@@ -355,7 +487,14 @@ class PitchArm4R:
 
     @staticmethod
     def recognise(chain):
-        """Rules: RRRR, ORTHO(1), PAR(2), PAR(3), a2 != 0, a3 != 0, D = 0."""
+        """Rules: RRRR, ORTHO(1), PAR(2), PAR(3), a2 != 0, a3 != 0, D = 0.
+
+        >>> import dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> ok, rules = PitchArm4R.recognise(chain_from_robot(dhlab.load_robot("pincherx_100")))
+        >>> ok, len(rules)
+        (True, 8)
+        """
         rules = pitch_rules(chain, "RRRR")
         rules.note("target: the position of frame 4 and the pitch of its x axis (the approach) in the arm plane")
         return rules.result()

@@ -69,7 +69,15 @@ NEAR = 1e-7
 
 
 def rrp_rules(chain, rules):
-    """Record in ``rules`` the rules of a spherical RRP arm on joints 1-3; return ``rules``."""
+    """Record in ``rules`` the rules of a spherical RRP arm on joints 1-3; return ``rules``.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> from dhlab.ik.geometry import Rules
+    >>> ok, rules = rrp_rules(chain_from_robot(dhlab.load_robot("stanford_arm")), Rules()).result()
+    >>> ok, len(rules)
+    (True, 5)
+    """
     for k in (1, 2):
         rules.check(
             chain.ORTHO(k),
@@ -86,7 +94,16 @@ def rrp_rules(chain, rules):
 
 
 def recognise(chain):
-    """Spherical RRP arm? n = 3, RRP, ORTHO(1), ORTHO(2), a1 = a2 = a3 = 0."""
+    """Spherical RRP arm? n = 3, RRP, ORTHO(1), ORTHO(2), a1 = a2 = a3 = 0.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("spherical_rrp")
+    >>> chain = chain_from_robot(arm)
+    >>> ok, rules = recognise(chain)
+    >>> ok, len(rules)
+    (True, 5)
+    """
     if chain.n != 3 or chain.types != "RRP":
         return False, [f"needs joints RRP, got {chain.n} joints {chain.types}"]
     return rrp_rules(chain, Rules()).result()
@@ -94,7 +111,14 @@ def recognise(chain):
 
 @dataclass(frozen=True, slots=True)
 class RRPConstants:
-    """Constants of the spherical RRP arm problem (:func:`rrp_prepare`)."""
+    """Constants of the spherical RRP arm problem (:func:`rrp_prepare`).
+
+    >>> import dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> c = prepare(chain_from_robot(dhlab.load_robot("spherical_rrp")))
+    >>> isinstance(c, RRPConstants), c.d1, c.d2, c.h
+    (True, 0.412, 0.154, 0.0)
+    """
 
     s1: float  # sin(alpha_1) = ±1
     s2: float  # sin(alpha_2) = ±1
@@ -105,19 +129,47 @@ class RRPConstants:
 
 
 def rrp_prepare(chain, h):
-    """Constants for the point at :math:`t = d_3 + h` along :math:`z_2`."""
+    """Constants for the point at :math:`t = d_3 + h` along :math:`z_2`.
+
+    :func:`prepare` is this with h = 0 (the point o3); the Stanford arm's wrist centre is the same point.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> chain = chain_from_robot(dhlab.load_robot("spherical_rrp"))
+    >>> rrp_prepare(chain, 0.0) == prepare(chain)
+    True
+    """
     s1 = 1.0 if math.sin(chain.alpha[0]) > 0 else -1.0
     s2 = 1.0 if math.sin(chain.alpha[1]) > 0 else -1.0
     return RRPConstants(s1, s2, chain.d[0], chain.d[1], h, 1e-11 * chain.scale)
 
 
 def prepare(chain):
+    """The :class:`RRPConstants` of the origin of frame 3 (h = 0, :func:`rrp_prepare`).
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("spherical_rrp")
+    >>> chain = chain_from_robot(arm)
+    >>> prepare(chain)
+    RRPConstants(s1=-1.0, s2=1.0, d1=0.412, d2=0.154, h=0.0, tol=1e-11)
+    """
     return rrp_prepare(chain, 0.0)
 
 
 def rrp_solve(c, px, py, pz):
     """All (theta1, theta2, d3) placing the point; ``(solutions, reason)``, each solution
-    ``(theta1, theta2, d3, shoulder, sign, singular)``."""
+    ``(theta1, theta2, d3, shoulder, sign, singular)``.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("spherical_rrp")
+    >>> sols, reason = rrp_solve(prepare(chain_from_robot(arm)), *arm.fk([0.3, 0.4, 0.5])[:3, 3])
+    >>> [(sh, sg) for *_, sh, sg, singular in sols], reason
+    ([('right', 'positive'), ('right', 'negative'), ('left', 'positive'), ('left', 'negative')], None)
+    >>> any(np.allclose(s[:3], [0.3, 0.4, 0.5]) for s in sols)
+    True
+    """
     s1, s2, d1, d2, h, tol = c.s1, c.s2, c.d1, c.d2, c.h, c.tol
     m, short, kind = shoulder_distance(px, py, d2, tol, NEAR)
     if m is None:
@@ -155,13 +207,28 @@ def rrp_solve(c, px, py, pz):
 
 
 def solve(consts, T):
-    """Candidates (theta1, theta2, d3) for the origin of frame 3 at T[:3, 3]; rotation ignored."""
+    """Candidates (theta1, theta2, d3) for the origin of frame 3 at T[:3, 3]; rotation ignored.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("spherical_rrp")
+    >>> chain = chain_from_robot(arm)
+    >>> q = [0.3, 0.4, 0.5]
+    >>> T = arm.fk(q)
+    >>> cands, reason = solve(prepare(chain), T)
+    >>> len(cands), reason, all(np.allclose(arm.fk(values)[:3, 3], T[:3, 3], atol=1e-9) for values, _, _ in cands)
+    (4, None, True)
+    """
     sols, reason = rrp_solve(consts, float(T[0, 3]), float(T[1, 3]), float(T[2, 3]))
     return [([t1, t2, d3], {"shoulder": sh, "d3": sg}, note) for t1, t2, d3, sh, sg, note in sols], reason
 
 
 def rrp_branches():
-    """Branch order of :func:`rrp_solve_batch`."""
+    """Branch order of :func:`rrp_solve_batch`.
+
+    >>> rrp_branches()
+    [('right', 'positive'), ('right', 'negative'), ('left', 'positive'), ('left', 'negative')]
+    """
     return [(sh, sg) for sh in ("right", "left") for sg in ("positive", "negative")]
 
 
@@ -170,6 +237,14 @@ def rrp_solve_batch(c, px, py, pz):
 
     Structure-of-arrays (branch, joint, pose) like :func:`dhlab.ik.elbow.arm_solve_batch`;
     the values of invalid branches are unspecified (finite).
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("spherical_rrp")
+    >>> p = np.stack([arm.fk(q)[:3, 3] for q in ([0.3, 0.4, 0.5], [-1.0, 0.7, 0.3])], axis=1)
+    >>> values, valid = rrp_solve_batch(prepare(chain_from_robot(arm)), *p)
+    >>> values.shape, bool(valid.all())
+    ((4, 3, 2), True)
     """
     s1, s2, d1, d2, h, tol = c.s1, c.s2, c.d1, c.d2, c.h, c.tol
     N = px.shape[0]
@@ -202,6 +277,19 @@ def rrp_solve_batch(c, px, py, pz):
 
 
 def solve_batch(consts, T):
+    """Vectorised :func:`solve` for T of shape (N, 4, 4): (values (N, 4, 3), valid (N, 4), branches).
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("spherical_rrp")
+    >>> chain = chain_from_robot(arm)
+    >>> T = np.stack([arm.fk([0.3, 0.4, 0.5]), arm.fk([-1.0, 0.7, 0.3])])
+    >>> values, valid, branches = solve_batch(prepare(chain), T)
+    >>> values.shape, valid.sum(axis=1).tolist()
+    ((2, 4, 3), [4, 4])
+    >>> all(np.allclose(arm.fk(v)[:3, 3], T[0][:3, 3], atol=1e-9) for v in values[0][valid[0]])
+    True
+    """
     T = np.asarray(T, dtype=float)
     values, valid = rrp_solve_batch(consts, T[:, 0, 3], T[:, 1, 3], T[:, 2, 3])
     nan_where_invalid(values, valid)
@@ -209,7 +297,13 @@ def solve_batch(consts, T):
 
 
 class SphericalRRP:
-    """spherical-RRP: two perpendicular revolute axes meeting in a point and a radial prism; controls position."""
+    """spherical-RRP: two perpendicular revolute axes meeting in a point and a radial prism; controls position.
+
+    >>> import numpy as np, dhlab
+    >>> arm = dhlab.load_robot("spherical_rrp")
+    >>> arm.geometry.name, arm.geometry.controls, len(arm.ik(arm.fk([0.3, 0.4, 0.5]), limits=False))
+    ('spherical-RRP', <Controls.POSITION: 'position'>, 4)
+    """
 
     NAME = "spherical-RRP"
     CONTROLS = Controls.POSITION  # of the origin of frame 3; orientation ignored

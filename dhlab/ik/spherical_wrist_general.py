@@ -138,7 +138,16 @@ PRISMATIC = "rrp"  # R-R-P with axes 1, 2 meeting: quadratic (d3), SP2 (theta1, 
 
 @dataclass(frozen=True)
 class WristArm:
-    """Constants of one robot (from :func:`prepare`), all in the chain's base frame at q = 0."""
+    """Constants of one robot (from :func:`prepare`), all in the chain's base frame at q = 0.
+
+    The running example of this module is the offset-wrist 6R robot shipped with dhlab:
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> c = prepare(chain_from_robot(dhlab.load_robot("offset_wrist_6r")))
+    >>> isinstance(c, WristArm), c.case
+    (True, 'general')
+    """
 
     case: str
     h: tuple  # 6 unit axis directions (tuples of 3 floats)
@@ -258,7 +267,16 @@ def _case(chain):
 
 
 def recognise(chain):
-    """Spherical wrist (axes 4, 5, 6 meet in a point) after an R-R-R (or R-R-P) positioning arm; see the module docstring."""
+    """Spherical wrist (axes 4, 5, 6 meet in a point) after an R-R-R (or R-R-P) positioning arm; see the module docstring.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("offset_wrist_6r")
+    >>> chain = chain_from_robot(arm)
+    >>> ok, rules = recognise(chain)
+    >>> ok, len(rules)
+    (True, 5)
+    """
     if chain.n != 6 or chain.types not in ("RRRRRR", "RRPRRR"):
         return False, [
             f"needs 6 joints RRRRRR or RRPRRR (a positioning arm and a revolute wrist), got {chain.n} "
@@ -274,7 +292,17 @@ def recognise(chain):
 
 
 def prepare(chain):
-    """The :class:`WristArm` constants of a recognised chain."""
+    """The :class:`WristArm` constants of a recognised chain.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("offset_wrist_6r")
+    >>> chain = chain_from_robot(arm)
+    >>> from dhlab.ik.geometry import is_frozen
+    >>> c = prepare(chain)
+    >>> c.case, c.meet, c.b[2], is_frozen(c)
+    ('general', None, 0.08, True)
+    """
     case, _ = _case(chain)
     arm, H, o = _geometry(chain)
     c0 = _meeting_point(H[3], o[3], H[4], o[4])
@@ -535,13 +563,34 @@ def _wrist(k, W, base, out, labels, note):
 
 
 def solve(consts, T):
-    """All candidates (up to 8) for the pose T (4, 4) of the chain's last frame: (values, branch, singular) rows."""
+    """All candidates (up to 8) for the pose T (4, 4) of the chain's last frame: (values, branch, singular) rows.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("offset_wrist_6r")
+    >>> chain = chain_from_robot(arm)
+    >>> q = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]
+    >>> T = arm.fk(q)
+    >>> cands, reason = solve(prepare(chain), T)
+    >>> len(cands), reason, all(np.allclose(arm.fk(values), T, atol=1e-9) for values, _, _ in cands)
+    (4, None, True)
+    """
     return solve_rows(consts, T.tolist())
 
 
 def solve_rows(consts, rows, wrap=False):
     """:func:`solve` for T given as its 4 rows of floats; with ``wrap=True`` every angle comes as
-    :math:`\\operatorname{remainder}(\\theta_i, 2\\pi)` (the fast path of :func:`dhlab.ik.solve`)."""
+    :math:`\\operatorname{remainder}(\\theta_i, 2\\pi)` (the fast path of :func:`dhlab.ik.solve`).
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("offset_wrist_6r")
+    >>> c = prepare(chain_from_robot(arm))
+    >>> T = arm.fk([0.1, 0.2, 0.3, 0.4, 0.5, 0.6])
+    >>> rows, reason = solve_rows(c, T.tolist(), wrap=True)
+    >>> len(rows) == len(solve(c, T)[0]), all(np.allclose(arm.fk(values), T, atol=1e-9) for values, _, _ in rows)
+    (True, True)
+    """
     out, reason = _solve_rows(consts, rows)
     if wrap:
         rem, two_pi = math.remainder, 2.0 * math.pi
@@ -589,7 +638,14 @@ def _solve_rows(k, rows):
 
 
 def branches(consts):
-    """The branch labels of :func:`solve_batch`'s slots, arm branches x (noflip, flip)."""
+    """The branch labels of :func:`solve_batch`'s slots, arm branches x (noflip, flip).
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> labels = branches(prepare(chain_from_robot(dhlab.load_robot("offset_wrist_6r"))))
+    >>> len(labels), labels[:2]
+    (8, [{'arm': '1', 'wrist': 'noflip'}, {'arm': '1', 'wrist': 'flip'}])
+    """
     arms = {
         SHOULDER_FIRST: [{"elbow": e, "shoulder": s} for e in "+-" for s in "+-"],
         PRISMATIC: [{"d3": e, "shoulder": s} for e in "+-" for s in "+-"],
@@ -607,6 +663,17 @@ def solve_batch(consts, T):
     Vectorised in blocks of :data:`~dhlab.ik.batching.BLOCK` poses (:func:`_block`); the poses where the scalar path takes a
     special step (a singular or edge pose, a double root, a doubtful quartic root) are solved by
     the scalar :func:`solve` instead, so both paths give the same solutions in the same slots.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("offset_wrist_6r")
+    >>> chain = chain_from_robot(arm)
+    >>> T = np.stack([arm.fk([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]), arm.fk([-0.5, 0.4, -0.3, 1.0, -0.7, 0.2])])
+    >>> values, valid, branches = solve_batch(prepare(chain), T)
+    >>> values.shape, valid.sum(axis=1).tolist()
+    ((2, 8, 6), [4, 8])
+    >>> all(np.allclose(arm.fk(v), T[0], atol=1e-9) for v in values[0][valid[0]])
+    True
     """
     T = np.asarray(T, dtype=float)
     labels = branches(consts)
@@ -845,7 +912,13 @@ def _block(k, T):
 
 
 class SphericalWrist6R:
-    """spherical-wrist-6R: any R-R-R or R-R-P positioning arm and a spherical wrist; controls the pose."""
+    """spherical-wrist-6R: any R-R-R or R-R-P positioning arm and a spherical wrist; controls the pose.
+
+    >>> import numpy as np, dhlab
+    >>> arm = dhlab.load_robot("offset_wrist_6r")
+    >>> arm.geometry.name, arm.geometry.controls, len(arm.ik(arm.fk([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]), limits=False))
+    ('spherical-wrist-6R', <Controls.POSE: 'pose'>, 4)
+    """
 
     NAME = "spherical-wrist-6R"
     CONTROLS = Controls.POSE

@@ -56,7 +56,14 @@ __all__ = ["Stanford6R", "StanfordConstants", "GEOMETRIES", "recognise", "prepar
 
 @dataclass(frozen=True, slots=True)
 class StanfordConstants:
-    """Constants of the Stanford arm (:func:`prepare`)."""
+    """Constants of the Stanford arm (:func:`prepare`).
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> c = prepare(chain_from_robot(dhlab.load_robot("stanford_arm")))
+    >>> isinstance(c, StanfordConstants), c.b
+    (True, (0.0, 0.0, 0.263))
+    """
 
     arm: RRPConstants  # the spherical RRP arm for the wrist centre
     wrist: WristConstants
@@ -72,7 +79,16 @@ class StanfordConstants:
 
 
 def recognise(chain):
-    """Stanford arm? RRPRRR, spherical RRP arm, wrist centre on the prism axis, spherical orthogonal wrist."""
+    """Stanford arm? RRPRRR, spherical RRP arm, wrist centre on the prism axis, spherical orthogonal wrist.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("stanford_arm")
+    >>> chain = chain_from_robot(arm)
+    >>> ok, rules = recognise(chain)
+    >>> ok, len(rules)
+    (True, 11)
+    """
     if chain.n != 6 or chain.types != "RRPRRR":
         return False, [f"needs joints RRPRRR, got {chain.n} joints {chain.types}"]
     rules = rrp_rules(chain, Rules())
@@ -86,6 +102,17 @@ def recognise(chain):
 
 
 def prepare(chain):
+    """The :class:`StanfordConstants` of a recognised chain: the RRP arm's for the wrist centre, the wrist's, the tool offset.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("stanford_arm")
+    >>> chain = chain_from_robot(arm)
+    >>> from dhlab.ik.geometry import is_frozen
+    >>> c = prepare(chain)
+    >>> c.arm, c.b, is_frozen(c)
+    (RRPConstants(s1=-1.0, s2=1.0, d1=0.412, d2=0.154, h=0.0, tol=1e-11), (0.0, 0.0, 0.263), True)
+    """
     a, alpha, d, theta = chain.a, chain.alpha, chain.d, chain.theta
     arm = rrp_prepare(chain, d[3] * math.cos(alpha[2]))
     return StanfordConstants(
@@ -104,7 +131,18 @@ def prepare(chain):
 
 
 def solve(consts, T):
-    """All candidates (8: 4 with d3 > 0) for the pose T (4, 4) of frame 6."""
+    """All candidates (8: 4 with d3 > 0) for the pose T (4, 4) of frame 6.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("stanford_arm")
+    >>> chain = chain_from_robot(arm)
+    >>> q = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]
+    >>> T = arm.fk(q)
+    >>> cands, reason = solve(prepare(chain), T)
+    >>> len(cands), reason, all(np.allclose(arm.fk(values), T, atol=1e-9) for values, _, _ in cands)
+    (8, None, True)
+    """
     c, w = consts, consts.wrist
     arm, s, e, cb, sb, (b1, b2, b3) = c.arm, w.s, w.e, w.cb, w.sb, c.b
     ca1, sa1, ca2, sa2, c3, s3, ca3, sa3 = c.ca1, c.sa1, c.ca2, c.sa2, c.c3, c.s3, c.ca3, c.sa3
@@ -130,7 +168,19 @@ def solve(consts, T):
 
 
 def solve_batch(consts, T):
-    """Vectorised :func:`solve` (run in blocks of 4096 poses)."""
+    """Vectorised :func:`solve` (run in blocks of 4096 poses).
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("stanford_arm")
+    >>> chain = chain_from_robot(arm)
+    >>> T = np.stack([arm.fk([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]), arm.fk([-0.5, 0.4, 0.2, 1.0, -0.7, 0.2])])
+    >>> values, valid, branches = solve_batch(prepare(chain), T)
+    >>> values.shape, valid.sum(axis=1).tolist()
+    ((2, 8, 6), [8, 8])
+    >>> all(np.allclose(arm.fk(v), T[0], atol=1e-9) for v in values[0][valid[0]])
+    True
+    """
     return in_blocks(_solve_block, consts, T)
 
 
@@ -169,7 +219,13 @@ def _solve_block(consts, T):
 
 
 class Stanford6R:
-    """stanford-6R: a spherical RRP arm and a spherical orthogonal wrist; controls the pose."""
+    """stanford-6R: a spherical RRP arm and a spherical orthogonal wrist; controls the pose.
+
+    >>> import numpy as np, dhlab
+    >>> arm = dhlab.load_robot("stanford_arm")
+    >>> arm.geometry.name, arm.geometry.controls, len(arm.ik(arm.fk([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]), limits=False))
+    ('stanford-6R', <Controls.POSE: 'pose'>, 8)
+    """
 
     NAME = "stanford-6R"
     CONTROLS = Controls.POSE  # position and orientation

@@ -127,7 +127,18 @@ ALIGNED = 1e-10  # |h1 . v6 -+ h1 . h2| and |h5 . h6 -+ h5 . h2| below this: axi
 
 @dataclass(frozen=True, slots=True)
 class ThreeParallelArm:
-    """Constants of one robot (from :func:`prepare`), in the chain's base frame at q = 0."""
+    """Constants of one robot (from :func:`prepare`), in the chain's base frame at q = 0.
+
+    The running example of this module (axes 2, 3, 4 parallel, other twists arbitrary):
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.Robot.from_dh([0.1, 0.4, 0.35, 0.05, 0.07, 0.02], [0.7, 0, np.pi, -1.1, 0.9, 0.3],
+    ...                           [0.2, 0.03, -0.05, 0.1, 0.12, 0.08], [0, 0, 0, 0, 0, 0])
+    >>> c = prepare(chain_from_robot(arm))
+    >>> isinstance(c, ThreeParallelArm), c.case
+    (True, 'sp6')
+    """
 
     case: str  # GENERAL or INTERSECTING
     h: tuple  # the 6 unit axes h1..h6
@@ -151,7 +162,16 @@ class ThreeParallelArm:
 
 
 def recognise(chain):
-    """Axes 2, 3, 4 parallel, on three lines; axes 1-2, 4-5, 5-6 not parallel (see the module docstring)."""
+    """Axes 2, 3, 4 parallel, on three lines; axes 1-2, 4-5, 5-6 not parallel (see the module docstring).
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.Robot.from_dh([0.1, 0.4, 0.35, 0.05, 0.07, 0.02], [0.7, 0, np.pi, -1.1, 0.9, 0.3], [0.2, 0.03, -0.05, 0.1, 0.12, 0.08], [0, 0, 0, 0, 0, 0])
+    >>> chain = chain_from_robot(arm)
+    >>> ok, rules = recognise(chain)
+    >>> ok, len(rules)
+    (True, 8)
+    """
     if chain.n != 6 or chain.types != "RRRRRR":
         return False, [f"needs 6 revolute joints (RRRRRR), got {chain.n} joints {chain.types}"]
     rules = Rules()
@@ -190,7 +210,17 @@ def _t(v):
 
 
 def prepare(chain):
-    """The :class:`ThreeParallelArm` constants of a recognised chain."""
+    """The :class:`ThreeParallelArm` constants of a recognised chain.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.Robot.from_dh([0.1, 0.4, 0.35, 0.05, 0.07, 0.02], [0.7, 0, np.pi, -1.1, 0.9, 0.3], [0.2, 0.03, -0.05, 0.1, 0.12, 0.08], [0, 0, 0, 0, 0, 0])
+    >>> chain = chain_from_robot(arm)
+    >>> from dhlab.ik.geometry import is_frozen
+    >>> c = prepare(chain)
+    >>> c.case, c.s3, c.s4, is_frozen(c)
+    ('sp6', 1.0, -1.0, True)
+    """
     arm = poe_from_dh(chain.a, chain.alpha, chain.d, chain.theta, chain.types)
     H = arm.H
     r = arm.points()
@@ -382,13 +412,35 @@ def _rest(k, q1, q5, w, R06, labels, note, out):
 
 
 def solve(consts, T):
-    """All candidates (up to 8) for the pose T (4, 4) of the chain's last frame: (values, branch, singular) rows."""
+    """All candidates (up to 8) for the pose T (4, 4) of the chain's last frame: (values, branch, singular) rows.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.Robot.from_dh([0.1, 0.4, 0.35, 0.05, 0.07, 0.02], [0.7, 0, np.pi, -1.1, 0.9, 0.3], [0.2, 0.03, -0.05, 0.1, 0.12, 0.08], [0, 0, 0, 0, 0, 0])
+    >>> chain = chain_from_robot(arm)
+    >>> q = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]
+    >>> T = arm.fk(q)
+    >>> cands, reason = solve(prepare(chain), T)
+    >>> len(cands), reason, all(np.allclose(arm.fk(values), T, atol=1e-9) for values, _, _ in cands)
+    (2, None, True)
+    """
     return solve_rows(consts, np.asarray(T, dtype=float).tolist())
 
 
 def solve_rows(consts, rows, wrap=False):
     """:func:`solve` for T given as its 4 rows of floats; with ``wrap=True`` every angle comes as
-    :math:`\\operatorname{remainder}(\\theta_i, 2\\pi)` (the fast path of :func:`dhlab.ik.solve`)."""
+    :math:`\\operatorname{remainder}(\\theta_i, 2\\pi)` (the fast path of :func:`dhlab.ik.solve`).
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.Robot.from_dh([0.1, 0.4, 0.35, 0.05, 0.07, 0.02], [0.7, 0, np.pi, -1.1, 0.9, 0.3],
+    ...                           [0.2, 0.03, -0.05, 0.1, 0.12, 0.08], [0, 0, 0, 0, 0, 0])
+    >>> c = prepare(chain_from_robot(arm))
+    >>> T = arm.fk([0.1, 0.2, 0.3, 0.4, 0.5, 0.6])
+    >>> rows, reason = solve_rows(c, T.tolist(), wrap=True)
+    >>> len(rows) == len(solve(c, T)[0]), all(np.allclose(arm.fk(values), T, atol=1e-9) for values, _, _ in rows)
+    (True, True)
+    """
     k = consts
     (r11, r12, r13, px), (r21, r22, r23, py), (r31, r32, r33, pz), _ = rows
     p = (px, py, pz)
@@ -417,7 +469,16 @@ def solve_rows(consts, rows, wrap=False):
 
 
 def branches(consts):
-    """The branch labels of :func:`solve_batch`'s 8 slots."""
+    """The branch labels of :func:`solve_batch`'s 8 slots.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.Robot.from_dh([0.1, 0.4, 0.35, 0.05, 0.07, 0.02], [0.7, 0, np.pi, -1.1, 0.9, 0.3],
+    ...                           [0.2, 0.03, -0.05, 0.1, 0.12, 0.08], [0, 0, 0, 0, 0, 0])
+    >>> labels = branches(prepare(chain_from_robot(arm)))
+    >>> len(labels), labels[0]
+    (8, {'arm': '1', 'elbow': '+'})
+    """
     if consts.case == GENERAL:
         firsts = [{"arm": str(i)} for i in range(1, 5)]
     else:
@@ -426,7 +487,19 @@ def branches(consts):
 
 
 def solve_batch(consts, T):
-    """:func:`solve` for T (N, 4, 4): (values (N, 8, 6), valid (N, 8), branches); see :func:`solve_batch_marked`."""
+    """:func:`solve` for T (N, 4, 4): (values (N, 8, 6), valid (N, 8), branches); see :func:`solve_batch_marked`.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.Robot.from_dh([0.1, 0.4, 0.35, 0.05, 0.07, 0.02], [0.7, 0, np.pi, -1.1, 0.9, 0.3], [0.2, 0.03, -0.05, 0.1, 0.12, 0.08], [0, 0, 0, 0, 0, 0])
+    >>> chain = chain_from_robot(arm)
+    >>> T = np.stack([arm.fk([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]), arm.fk([-0.5, 0.4, -0.3, 1.0, -0.7, 0.2])])
+    >>> values, valid, branches = solve_batch(prepare(chain), T)
+    >>> values.shape, valid.sum(axis=1).tolist()
+    ((2, 8, 6), [2, 2])
+    >>> all(np.allclose(arm.fk(v), T[0], atol=1e-9) for v in values[0][valid[0]])
+    True
+    """
     return solve_batch_marked(consts, T)[:3]
 
 
@@ -439,6 +512,15 @@ def solve_batch_marked(consts, T):
     near axes 2-4, theta1 near free, a subproblem 3 or 4 near a tangent) are solved by the scalar
     :func:`solve` instead, every candidate in the slot of its branch labels, and marked when one is
     flagged or two coincide (within ``COINCIDE`` rad), where the scalar pipeline flags or merges them.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.Robot.from_dh([0.1, 0.4, 0.35, 0.05, 0.07, 0.02], [0.7, 0, np.pi, -1.1, 0.9, 0.3],
+    ...                           [0.2, 0.03, -0.05, 0.1, 0.12, 0.08], [0, 0, 0, 0, 0, 0])
+    >>> T = np.stack([arm.fk([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]), arm.fk([-0.5, 0.4, -0.3, 1.0, -0.7, 0.2])])
+    >>> values, valid, labels, marked = solve_batch_marked(prepare(chain_from_robot(arm)), T)
+    >>> values.shape, valid.sum(axis=1).tolist(), marked.tolist()
+    ((2, 8, 6), [2, 2], [False, False])
     """
     T = np.asarray(T, dtype=float)
     labels = branches(consts)
@@ -542,7 +624,13 @@ def _block(k, T):
 
 
 class ThreeParallel6R:
-    """three-parallel-6R: any 6R arm whose axes 2, 3, 4 are parallel; controls the pose."""
+    """three-parallel-6R: any 6R arm whose axes 2, 3, 4 are parallel; controls the pose.
+
+    >>> import numpy as np, dhlab
+    >>> arm = dhlab.Robot.from_dh([0.1, 0.4, 0.35, 0.05, 0.07, 0.02], [0.7, 0, np.pi, -1.1, 0.9, 0.3], [0.2, 0.03, -0.05, 0.1, 0.12, 0.08], [0, 0, 0, 0, 0, 0])
+    >>> arm.geometry.name, arm.geometry.controls, len(arm.ik(arm.fk([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]), limits=False))
+    ('three-parallel-6R', <Controls.POSE: 'pose'>, 2)
+    """
 
     NAME = "three-parallel-6R"
     CONTROLS = Controls.POSE

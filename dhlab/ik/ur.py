@@ -74,7 +74,16 @@ NEAR = 1e-6  # |sin theta3'| (or m / |D|) below this: the two elbows (shoulders)
 
 
 def recognise(chain):
-    """UR family? a1 = 0, ORTHO(1), PAR3(2), ORTHO(4), ORTHO(5), a4 = a5 = 0, d5 != 0."""
+    """UR family? a1 = 0, ORTHO(1), PAR3(2), ORTHO(4), ORTHO(5), a4 = a5 = 0, d5 != 0.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("ur5")
+    >>> chain = chain_from_robot(arm)
+    >>> ok, rules = recognise(chain)
+    >>> ok, len(rules)
+    (True, 11)
+    """
     if chain.n != 6 or chain.types != "RRRRRR":
         return False, [f"needs 6 revolute joints (RRRRRR), got {chain.n} joints {chain.types}"]
     rules = Rules()
@@ -118,7 +127,14 @@ def recognise(chain):
 
 @dataclass(frozen=True, slots=True)
 class URConstants:
-    """Constants of the UR arm (:func:`prepare`); the symbols of the module docstring."""
+    """Constants of the UR arm (:func:`prepare`); the symbols of the module docstring.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> c = prepare(chain_from_robot(dhlab.load_robot("ur5")))
+    >>> isinstance(c, URConstants), c.links
+    (True, (0.425, 0.39225))
+    """
 
     sig1: float  # sin(alpha_1) = ±1
     e2: float  # cos(alpha_2), cos(alpha_3) = ±1
@@ -139,6 +155,17 @@ class URConstants:
 
 
 def prepare(chain):
+    """The :class:`URConstants` of a recognised chain (the symbols of the module docstring).
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("ur5")
+    >>> chain = chain_from_robot(arm)
+    >>> from dhlab.ik.geometry import is_frozen
+    >>> c = prepare(chain)
+    >>> c.a2, c.a3, c.d1, c.d5, c.b, is_frozen(c)
+    (-0.425, -0.39225, 0.089159, 0.09465, (0.0, 0.0, 0.0823), True)
+    """
     a, al, d = chain.a, chain.alpha, chain.d
     s1 = 1.0 if math.sin(al[0]) > 0 else -1.0
     e2 = 1.0 if math.cos(al[1]) > 0 else -1.0
@@ -224,6 +251,16 @@ def solve(consts, T, near=None):
 
     At the wrist singularity theta6 is free (a curved family: theta2..theta4 follow it);
     with ``near`` (full DH joint values) it takes near's theta6, else :func:`_singular_theta6`.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("ur5")
+    >>> chain = chain_from_robot(arm)
+    >>> q = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]
+    >>> T = arm.fk(q)
+    >>> cands, reason = solve(prepare(chain), T)
+    >>> len(cands), reason, all(np.allclose(arm.fk(values), T, atol=1e-9) for values, _, _ in cands)
+    (8, None, True)
     """
     c = consts
     sig1, e2, e3, D, tau, sa5, ca6, sa6 = c.sig1, c.e2, c.e3, c.D, c.tau, c.sa5, c.ca6, c.sa6
@@ -338,7 +375,11 @@ def solve(consts, T, near=None):
 
 
 def branches():
-    """Branch order of :func:`solve_batch`: shoulder x wrist x elbow."""
+    """Branch order of :func:`solve_batch`: shoulder x wrist x elbow.
+
+    >>> len(branches()), branches()[:2]
+    (8, [{'shoulder': 'right', 'elbow': 'up', 'wrist': 'noflip'}, {'shoulder': 'right', 'elbow': 'down', 'wrist': 'noflip'}])
+    """
     return [
         {"shoulder": sh, "elbow": el, "wrist": wr}
         for sh in ("right", "left")
@@ -348,7 +389,19 @@ def branches():
 
 
 def solve_batch(consts, T):
-    """Vectorised :func:`solve` (run in blocks of 4096 poses)."""
+    """Vectorised :func:`solve` (run in blocks of 4096 poses).
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("ur5")
+    >>> chain = chain_from_robot(arm)
+    >>> T = np.stack([arm.fk([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]), arm.fk([-0.5, 0.4, -0.3, 1.0, -0.7, 0.2])])
+    >>> values, valid, branches = solve_batch(prepare(chain), T)
+    >>> values.shape, valid.sum(axis=1).tolist()
+    ((2, 8, 6), [8, 6])
+    >>> all(np.allclose(arm.fk(v), T[0], atol=1e-9) for v in values[0][valid[0]])
+    True
+    """
     return solve_batch_marked(consts, T)[:3]
 
 
@@ -356,7 +409,18 @@ def solve_batch_marked(consts, T):
     """:func:`solve_batch` and an (N,) bool mask of the poses the scalar :func:`solve` must
     decide: a wrist, elbow or shoulder singularity (or the band around it) on a branch that is
     in reach. A pose whose branches are only out of reach (an elbow beyond the annulus for one
-    shoulder) is not marked, so it stays on the batch path."""
+    shoulder) is not marked, so it stays on the batch path.
+
+    The UR5 at a regular pose and with q5 = 0 (the wrist singularity: the pose is marked):
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("ur5")
+    >>> T = np.stack([arm.fk([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]), arm.fk([0.1, 0.2, 0.3, 0.4, 0.0, 0.6])])
+    >>> values, valid, labels, marked = solve_batch_marked(prepare(chain_from_robot(arm)), T)
+    >>> values.shape, marked.tolist()
+    ((2, 8, 6), [False, True])
+    """
     return in_blocks(_solve_block, consts, T)
 
 
@@ -452,7 +516,13 @@ def _solve_block(consts, T):
 
 
 class UR6R:
-    """ur-6R: three parallel axes (2, 3, 4) and a non-spherical wrist (UR3 ... UR30); controls the pose."""
+    """ur-6R: three parallel axes (2, 3, 4) and a non-spherical wrist (UR3 ... UR30); controls the pose.
+
+    >>> import numpy as np, dhlab
+    >>> arm = dhlab.load_robot("ur5")
+    >>> arm.geometry.name, arm.geometry.controls, len(arm.ik(arm.fk([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]), limits=False))
+    ('ur-6R', <Controls.POSE: 'pose'>, 8)
+    """
 
     NAME = "ur-6R"
     CONTROLS = Controls.POSE  # position and orientation

@@ -87,7 +87,12 @@ _PI = math.pi
 
 
 def tool_offset(a6, d6, alpha6):
-    """The vector :math:`b = [a_6, d_6 \\sin\\alpha_6, d_6 \\cos\\alpha_6]` (frame 6) with :math:`p = p_c + R b`."""
+    """The vector :math:`b = [a_6, d_6 \\sin\\alpha_6, d_6 \\cos\\alpha_6]` (frame 6) with :math:`p = p_c + R b`.
+
+    >>> import math
+    >>> tool_offset(0.0, 0.2, 0.0), [round(v, 12) for v in tool_offset(0.1, 0.2, math.pi / 2)]
+    ((0.0, 0.0, 0.2), [0.1, 0.2, 0.0])
+    """
     return (float(a6), d6 * math.sin(alpha6), d6 * math.cos(alpha6))
 
 
@@ -117,7 +122,12 @@ def wrist_center(T, a6=0.0, d6=0.0, alpha6=0.0):
 
 @dataclass(frozen=True, slots=True)
 class WristConstants:
-    """Constants of a spherical orthogonal wrist (:func:`wrist_constants`)."""
+    """Constants of a spherical orthogonal wrist (:func:`wrist_constants`).
+
+    >>> import math
+    >>> wrist_constants(-math.pi / 2, math.pi / 2, 0.0)
+    WristConstants(s=1.0, e=1.0, cb=1.0, sb=0.0)
+    """
 
     s: float  # -sin(alpha_4) = ±1
     e: float  # cos(alpha_4 + alpha_5) = ±1
@@ -128,7 +138,14 @@ class WristConstants:
 def wrist_constants(alpha4, alpha5, alpha6):
     """:class:`WristConstants` ``(s, e, cos beta, sin beta)`` with :math:`s = -\\sin\\alpha_4`,
     :math:`e = \\cos(\\alpha_4 + \\alpha_5)`, :math:`\\beta = \\alpha_4 + \\alpha_5 + \\alpha_6`, for a
-    wrist with :math:`|\\sin\\alpha_4| = |\\sin\\alpha_5| = 1`."""
+    wrist with :math:`|\\sin\\alpha_4| = |\\sin\\alpha_5| = 1`.
+
+    The Puma 560's wrist (alpha_4 = 90°, alpha_5 = -90°, alpha_6 = 0):
+
+    >>> import math
+    >>> wrist_constants(math.pi / 2, -math.pi / 2, 0.0)
+    WristConstants(s=-1.0, e=1.0, cb=1.0, sb=0.0)
+    """
     s = -1.0 if math.sin(alpha4) > 0 else 1.0
     e = 1.0 if math.cos(alpha4 + alpha5) > 0 else -1.0
     beta = alpha4 + alpha5 + alpha6
@@ -140,6 +157,14 @@ def rotate_back(m, c, s, ca, sa):
 
     ``c, s`` = cos, sin of theta; ``ca, sa`` = cos, sin of alpha. Pure arithmetic, so the
     same code serves the scalar and the batch solvers.
+
+    Undoing :math:`R_z(0.3) R_x(0.5)` from :math:`M = R_z(0.3) R_x(0.5) R_y(0.2)` leaves :math:`R_y(0.2)`:
+
+    >>> import math, numpy as np
+    >>> from dhlab.transforms import rotx, roty, rotz
+    >>> M = (rotz(0.3) @ rotx(0.5) @ roty(0.2)).ravel()
+    >>> np.allclose(rotate_back(M, math.cos(0.3), math.sin(0.3), math.cos(0.5), math.sin(0.5)), roty(0.2).ravel())
+    True
     """
     m11, m12, m13, m21, m22, m23, m31, m32, m33 = m
     r21, r22, r23 = c * m21 - s * m11, c * m22 - s * m12, c * m23 - s * m13
@@ -157,7 +182,14 @@ def rotate_back(m, c, s, ca, sa):
 
 
 def rotated_target(R, cb, sb):
-    """:math:`R\\, R_x(-\\beta)` row by row (9 numbers) from R given row by row; ``cb, sb`` of beta."""
+    """:math:`R\\, R_x(-\\beta)` row by row (9 numbers) from R given row by row; ``cb, sb`` of beta.
+
+    >>> import math, numpy as np
+    >>> from dhlab.transforms import rotx, rotz
+    >>> R = (rotz(0.3) @ rotx(0.4)).ravel()
+    >>> np.allclose(rotated_target(R, math.cos(0.4), math.sin(0.4)), rotz(0.3).ravel())
+    True
+    """
     r11, r12, r13, r21, r22, r23, r31, r32, r33 = R
     return (
         r11,
@@ -217,6 +249,14 @@ def wrist_center_batch(T, b):
     :math:`a_6 = 0` and :math:`\\alpha_6 \\in \\{0, \\pi\\}` exactly, e.g. the Puma 560) it is
     computed without BLAS as :math:`r_{:k} b_k + 0` (the same number: one exact product, and
     the +0 gives the dot product's sign of zero).
+
+    The batch of :func:`wrist_center` (rows, shape (3, N)):
+
+    >>> import numpy as np
+    >>> from dhlab.transforms import pose
+    >>> T = np.stack([pose([1.0, 2.0, 3.0], rpy=[0.1, 0.2, 0.3]), pose([0.5, 0.0, 1.0], rpy=[0.0, 1.0, 0.0])])
+    >>> np.allclose(wrist_center_batch(T, tool_offset(0.0, 0.2, 0.0)).T, wrist_center(T, d6=0.2))
+    True
     """
     nonzero = [k for k in range(3) if b[k] != 0.0]
     if len(nonzero) > 1:
@@ -232,7 +272,15 @@ def wrist_center_batch(T, b):
 
 
 def rotated_target_batch(R, cb, sb):
-    """:func:`rotated_target` for R (3, 3, N): :math:`R\\, R_x(-\\beta)`, column by column, as (3, 3, N)."""
+    """:func:`rotated_target` for R (3, 3, N): :math:`R\\, R_x(-\\beta)`, column by column, as (3, 3, N).
+
+    >>> import math, numpy as np
+    >>> from dhlab.transforms import rotx, rotz
+    >>> R = np.stack([rotz(0.3) @ rotx(0.4), rotx(0.4)], axis=2)
+    >>> out = rotated_target_batch(R, math.cos(0.4), math.sin(0.4))
+    >>> out.shape, np.allclose(out[:, :, 0], rotz(0.3)), np.allclose(out[:, :, 1], np.eye(3))
+    ((3, 3, 2), True, True)
+    """
     out = np.empty_like(R)
     out[:, 0] = R[:, 0]
     np.multiply(R[:, 1], cb, out=out[:, 1])
@@ -249,6 +297,14 @@ def rotate_back_batch(m, c, s, ca, sa, out, work):
     Row by row, with the same products and sums as :func:`rotate_back`:
     :math:`\\text{row}_1 = c\\,m_1 + s\\,m_2`, :math:`r = c\\,m_2 - s\\,m_1`,
     :math:`\\text{row}_2 = c_\\alpha r + s_\\alpha m_3`, :math:`\\text{row}_3 = c_\\alpha m_3 - s_\\alpha r`.
+
+    >>> import math, numpy as np
+    >>> from dhlab.transforms import rotx, roty, rotz
+    >>> m = np.stack([rotz(0.3) @ rotx(0.5) @ roty(0.2)] * 2, axis=2)
+    >>> out, work = np.empty_like(m), np.empty((3, 2))
+    >>> out = rotate_back_batch(m, math.cos(0.3), math.sin(0.3), math.cos(0.5), math.sin(0.5), out, work)
+    >>> np.allclose(out[:, :, 0], roty(0.2)), np.allclose(out[:, :, 1], roty(0.2))
+    (True, True)
     """
     r, tmp = work, out[2]  # row 3 of out is free until the last step
     np.multiply(m[0], c, out=out[0])
@@ -270,6 +326,16 @@ def solve_wrist_batch(m, s, e, out_a, out_b):
     bool, :math:`|\\sin\\theta_5| <` ``SINGULAR_SIN`` (the band the scalar solver decides): there the flip is invalid and ``out_a`` is the representative with theta4 = 0. Which of
     a/b is ``"noflip"`` depends on s, as in :func:`solve_wrist`. Same equations as
     :func:`solve_wrist` (module docstring); m31, m32 are not used.
+
+    :math:`M = R_z(0.3) R_y(0.4) R_z(0.5)` and the singular :math:`R_z(0.3) R_z(0.5)` (theta5 = 0):
+
+    >>> import numpy as np
+    >>> from dhlab.transforms import roty, rotz
+    >>> m = np.stack([rotz(0.3) @ roty(0.4) @ rotz(0.5), rotz(0.3) @ rotz(0.5)], axis=2)
+    >>> out_a, out_b = np.empty((3, 2)), np.empty((3, 2))
+    >>> singular = solve_wrist_batch(m, 1.0, 1.0, out_a, out_b)
+    >>> np.round(out_a[:, 0], 12).tolist(), np.round(out_a[:, 1], 12).tolist(), singular.tolist()
+    ([0.3, 0.4, 0.5], [0.0, 0.0, 0.8], [False, True])
     """
     m11, m12, m13 = m[0]
     m21, m22, m23 = m[1]
