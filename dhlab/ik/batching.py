@@ -21,13 +21,28 @@ BLOCK = 4096  # poses per block: the working arrays of a block stay in cache
 
 def split_pose(T):
     """T (N, 4, 4) as structure-of-arrays: R (3, 3, N) with ``R[i, j]`` the contiguous (N,) array of
-    :math:`r_{i+1, j+1}`, and p (3, N). Every batch step then works on whole contiguous rows."""
+    :math:`r_{i+1, j+1}`, and p (3, N). Every batch step then works on whole contiguous rows.
+
+    >>> import numpy as np
+    >>> from dhlab.transforms import pose
+    >>> T = np.stack([pose([1.0, 2.0, 3.0]), pose([4.0, 5.0, 6.0], rpy=[0.0, 0.0, 0.5])])
+    >>> R, p = split_pose(T)
+    >>> R.shape, p.tolist(), bool(np.array_equal(R[:, :, 1], T[1, :3, :3]))
+    ((3, 3, 2), [[1.0, 4.0], [2.0, 5.0], [3.0, 6.0]], True)
+    """
     T = np.asarray(T, dtype=float)
     return (np.ascontiguousarray(T[:, :3, :3].transpose(1, 2, 0)), np.ascontiguousarray(T[:, :3, 3].T))
 
 
 def nan_where_invalid(values, valid):
-    """Set NaN in the branches that do not exist: values (m, n, N) structure-of-arrays, valid (m, N)."""
+    """Set NaN in the branches that do not exist: values (m, n, N) structure-of-arrays, valid (m, N).
+
+    >>> import numpy as np
+    >>> values = np.zeros((2, 3, 4))                      # 2 branches, 3 joints, 4 poses
+    >>> valid = np.array([[True, True, False, True], [False, True, True, True]])
+    >>> int(np.isnan(nan_where_invalid(values, valid)).sum()), bool(np.isnan(values[0, :, 2]).all())
+    (6, True)
+    """
     for k in range(values.shape[0]):
         values[k][:, np.flatnonzero(~valid[k])] = np.nan
     return values
@@ -37,7 +52,20 @@ def in_blocks(block_solver, consts, T, block=BLOCK):
     """Run a batch solver on blocks of poses so its working arrays stay in cache; same result.
 
     The block solver returns ``(values, valid, branches)`` or, for ``solve_batch_marked``,
-    ``(values, valid, branches, marked)``; every part but the shared ``branches`` is joined."""
+    ``(values, valid, branches, marked)``; every part but the shared ``branches`` is joined.
+
+    The planar 2R's batch solver on 5 poses in blocks of 2: the same result as in one go.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> from dhlab.ik.planar import Planar2R
+    >>> arm = dhlab.load_robot("planar_2r")
+    >>> consts = Planar2R.prepare(chain_from_robot(arm))
+    >>> T = np.stack([arm.fk([0.1 * k, 0.3]) for k in range(5)])
+    >>> values, valid, branches = in_blocks(Planar2R.solve_batch, consts, T, block=2)
+    >>> values.shape, bool(np.array_equal(values, Planar2R.solve_batch(consts, T)[0], equal_nan=True))
+    ((5, 2, 2), True)
+    """
     T = np.asarray(T, dtype=float)
     if T.shape[0] <= block:
         return block_solver(consts, T)

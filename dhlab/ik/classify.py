@@ -93,6 +93,14 @@ class Geometry:
 
     A geometry does not change once made: what the IK pipeline precomputes for the robot
     (``joint_table``, ``fast_path``) is computed on first use by the geometry itself.
+
+    >>> import dhlab
+    >>> g = classify(dhlab.load_robot("puma560"))
+    >>> g.name, g.controls, g.count, g.limits[0]
+    ('elbow-wrist-6R', <Controls.POSE: 'pose'>, 8, (-2.792526803190927, 2.792526803190927))
+    >>> none = classify(dhlab.Robot.from_dh([1, 0.5, 1], [0.3, 1, 0], [0, 0.2, 0], [0, 0, 0]))
+    >>> none.name, none.module, len(none.reasons)
+    ('none', None, 3)
     """
 
     def __init__(self, name, reasons, failed, module=None, chain=None, consts=None, base=None, tool=None, limits=()):
@@ -113,14 +121,28 @@ class Geometry:
 
     @cached_property
     def joint_table(self):
-        """The constants of step 3 of the IK pipeline (:class:`dhlab.ik.pipeline.JointTable`)."""
+        """The constants of step 3 of the IK pipeline (:class:`dhlab.ik.pipeline.JointTable`).
+
+        >>> import dhlab
+        >>> table = classify(dhlab.load_robot("puma560")).joint_table
+        >>> table.plain, table.off
+        (True, (0.0, 0.0, 0.0, 0.0, 0.0, 0.0))
+        """
         from .pipeline import JointTable
 
         return JointTable(self.offsets, [t == "P" for t in self.chain.types], self.limits)
 
     @cached_property
     def fast_path(self):
-        """The IK pipeline's fast path for this class (:func:`dhlab.ik.pipeline.fast_path`), or False."""
+        """The IK pipeline's fast path for this class (:func:`dhlab.ik.pipeline.fast_path`), or False.
+
+        The Puma 560 (no offsets, no base or tool, a class with ``solve_rows``) takes the fast path;
+        the planar 2R does not:
+
+        >>> import dhlab
+        >>> bool(classify(dhlab.load_robot("puma560")).fast_path), classify(dhlab.load_robot("planar_2r")).fast_path
+        (True, False)
+        """
         from .pipeline import fast_path
 
         return fast_path(self)
@@ -136,7 +158,15 @@ class Geometry:
         return f"**{self.name}**\n\n" + "\n".join(f"- {r}" for r in self.reasons)
 
     def residual(self, robot, q, target):
-        """FK residual of q against target, split into the controlled and the ignored part."""
+        """FK residual of q against target, split into the controlled and the ignored part.
+
+        >>> import dhlab
+        >>> arm = dhlab.load_robot("planar_2r")
+        >>> target = arm.fk([0.3, 0.4])
+        >>> target[2, 3] += 0.5
+        >>> {k: round(v, 12) for k, v in arm.geometry.residual(arm, [0.3, 0.4], target).items()}
+        {'position': 0.0, 'orientation': 0.0, 'ignored_position': 0.5, 'ignored_orientation': 0.0}
+        """
         from .residual import residual
 
         return residual(self, robot, q, target)

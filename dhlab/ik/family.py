@@ -56,6 +56,16 @@ def free_direction(robot, geometry, q0):
     """The direction v of a straight free family through q0 (max |v_i| = 1), or None.
 
     ``q0`` is a joint vector (list or array, shape (n,)) at a singular pose.
+
+    The Puma 560 with q5 = 0: joints 4 and 6 turn about one line, so q4 + t, q6 - t is a straight
+    family; at ``qn`` there is none:
+
+    >>> import dhlab
+    >>> puma = dhlab.load_robot("puma560")
+    >>> free_direction(puma, puma.geometry, [0.1, 0.2, -0.3, 0.4, 0.0, 0.6]).tolist()
+    [0.0, 0.0, 0.0, 1.0, 0.0, -1.0]
+    >>> print(free_direction(puma, puma.geometry, puma.configurations["qn"]))
+    None
     """
     from ..jacobian import TASK_ROWS, task_jacobian
 
@@ -110,6 +120,18 @@ def serve(robot, geometry, values, offsets, near, limits, singular=""):
     which member was chosen; or the inputs unchanged when there is no straight family, or
     when no ``near`` is given and the representative is already inside the limits.
     ``offsets`` are the joint offsets (q = values - offsets).
+
+    The member of that family nearest ``near`` = (0, 0, 0, 0.5, 0, 0), over all joints:
+    q4 = 0.4 + t, q6 = 0.6 - t with t = 0.35; it reaches the same pose:
+
+    >>> import dhlab
+    >>> puma = dhlab.load_robot("puma560")
+    >>> g = puma.geometry
+    >>> values, flag = serve(puma, g, [0.1, 0.2, -0.3, 0.4, 0.0, 0.6], g.offsets, [0, 0, 0, 0.5, 0, 0], True, "wrist singular")
+    >>> [round(v, 12) for v in values], flag
+    ([0.1, 0.2, -0.3, 0.75, 0.0, 0.25], 'wrist singular; free family: the member nearest near (q4 = 0.75, q6 = 0.25) chosen')
+    >>> bool(np.allclose(puma.fk(values), puma.fk([0.1, 0.2, -0.3, 0.4, 0.0, 0.6])))
+    True
     """
     q0 = [v - off for v, off in zip(values, offsets)]
     revolute = [not p for p in robot.is_prismatic]

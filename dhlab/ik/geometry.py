@@ -73,6 +73,12 @@ class Controls(StrEnum):
     controlled part is ``position`` (m) and ``orientation`` (rad); what a reduced class cannot
     reach is reported as ``ignored_position`` and ``ignored_orientation``
     (:mod:`dhlab.ik.residual`).
+
+    >>> Controls.POSE == "pose", Controls("xy-phi").name
+    (True, 'XY_PHI')
+    >>> import dhlab
+    >>> dhlab.load_robot("scara").geometry.controls
+    <Controls.XYZ_YAW: 'xyz-yaw'>
     """
 
     POSE = "pose"  #: position and orientation (6-DOF arms)
@@ -91,7 +97,18 @@ class Controls(StrEnum):
 
 @runtime_checkable
 class ClosedForm(Protocol):
-    """A closed-form geometry class (see the module docstring for each member's contract)."""
+    """A closed-form geometry class (see the module docstring for each member's contract).
+
+    Every registered class satisfies the protocol; a class missing a member does not:
+
+    >>> from dhlab.ik.classify import registry
+    >>> all(isinstance(g, ClosedForm) for g in registry())
+    True
+    >>> class Half:
+    ...     NAME, CONTROLS, COUNT, TYPES = "half", Controls.XY, 2, ("RR",)
+    >>> isinstance(Half, ClosedForm)
+    False
+    """
 
     NAME: str
     CONTROLS: Controls
@@ -99,19 +116,69 @@ class ClosedForm(Protocol):
     TYPES: tuple
 
     def recognise(self, chain) -> tuple[bool, list[str]]:
-        """``(True, rules that hold)`` or ``(False, rules that fail)`` for a :class:`~dhlab.ik.chain.Chain`."""
+        """``(True, rules that hold)`` or ``(False, rules that fail)`` for a :class:`~dhlab.ik.chain.Chain`.
+
+        The running example of the protocol's members is the planar 2R class:
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> from dhlab.ik.planar import Planar2R
+        >>> ok, rules = Planar2R.recognise(chain_from_robot(dhlab.load_robot("planar_2r")))
+        >>> ok, rules[1]
+        (True, 'axes 1 and 2 are parallel (alpha_1 = 0°)')
+        """
 
     def prepare(self, chain) -> Any:
-        """The class's frozen constants (a frozen dataclass) for a recognised chain."""
+        """The class's frozen constants (a frozen dataclass) for a recognised chain.
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> from dhlab.ik.planar import Planar2R
+        >>> consts = Planar2R.prepare(chain_from_robot(dhlab.load_robot("planar_2r")))
+        >>> consts, is_frozen(consts)
+        (TwoLinkConstants(a1=1.0, a2=1.0, eps=1.0), True)
+        """
 
     def solve(self, consts, T) -> tuple[list, str | None]:
-        """``(candidates, reason)`` for the (4, 4) chain target T."""
+        """``(candidates, reason)`` for the (4, 4) chain target T.
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> from dhlab.ik.planar import Planar2R
+        >>> arm = dhlab.load_robot("planar_2r")
+        >>> cands, reason = Planar2R.solve(Planar2R.prepare(chain_from_robot(arm)), arm.fk([0.3, 0.4]))
+        >>> [(np.round(values, 6).tolist(), branch, singular) for values, branch, singular in cands], reason
+        ([([0.3, 0.4], {'elbow': 'down'}, None), ([0.7, -0.4], {'elbow': 'up'}, None)], None)
+        """
 
     def solve_batch(self, consts, T) -> tuple[np.ndarray, np.ndarray, list[dict]]:
-        """``(values (N, COUNT, n), valid (N, COUNT), branches)`` for T of shape (N, 4, 4)."""
+        """``(values (N, COUNT, n), valid (N, COUNT), branches)`` for T of shape (N, 4, 4).
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> from dhlab.ik.planar import Planar2R
+        >>> arm = dhlab.load_robot("planar_2r")
+
+        >>> from dhlab.transforms import transl
+        >>> T = np.stack([arm.fk([0.3, 0.4]), arm.fk([0.0, 0.0]), transl(3.0, 0.0, 0.0)])
+        >>> values, valid, branches = Planar2R.solve_batch(Planar2R.prepare(chain_from_robot(arm)), T)
+        >>> values.shape, valid.tolist(), branches
+        ((3, 2, 2), [[True, True], [True, False], [False, False]], [{'elbow': 'down'}, {'elbow': 'up'}])
+        """
 
     def residual(self, Tc, Tt) -> dict:
-        """The residual of the controlled part between the reached and the target chain pose."""
+        """The residual of the controlled part between the reached and the target chain pose.
+
+        >>> import numpy as np, dhlab
+        >>> from dhlab.ik.chain import chain_from_robot
+        >>> from dhlab.ik.planar import Planar2R
+        >>> arm = dhlab.load_robot("planar_2r")
+
+        >>> target = arm.fk([0.3, 0.4])
+        >>> target[2, 3] += 0.5
+        >>> {k: round(v, 12) for k, v in Planar2R.residual(arm.fk([0.3, 0.4]), target).items()}
+        {'position': 0.0, 'orientation': 0.0, 'ignored_position': 0.5, 'ignored_orientation': 0.0}
+        """
 
 
 class Rules:
@@ -133,21 +200,45 @@ class Rules:
         self.passed, self.failed = list(facts), []
 
     def check(self, ok, yes, no):
-        """Record ``yes`` if ``ok`` holds, else ``no``; return ``ok``."""
+        """Record ``yes`` if ``ok`` holds, else ``no``; return ``ok``.
+
+        >>> r = Rules()
+        >>> r.check(1 + 1 == 2, "arithmetic holds", "arithmetic fails"), r.passed
+        (True, ['arithmetic holds'])
+        """
         (self.passed if ok else self.failed).append(yes if ok else no)
         return ok
 
     def note(self, text):
-        """Record a fact that is not a condition (shown when all rules pass)."""
+        """Record a fact that is not a condition (shown when all rules pass).
+
+        >>> r = Rules("n = 2 revolute joints")
+        >>> r.note("target: x, y of the end point")
+        >>> r.result()
+        (True, ['n = 2 revolute joints', 'target: x, y of the end point'])
+        """
         self.passed.append(text)
 
     def extend(self, passed, failed=()):
-        """Record lists of rules already sorted into passed and failed ones."""
+        """Record lists of rules already sorted into passed and failed ones.
+
+        >>> r = Rules().extend(["axes 1 and 2 are parallel"], ["link 1 has no length"])
+        >>> r.result()
+        (False, ['link 1 has no length'])
+        """
         self.passed += list(passed)
         self.failed += list(failed)
         return self
 
     def result(self):
+        """``(ok, reasons)``: True and every rule when all pass, else False and only the failed ones.
+
+        >>> r = Rules("n = 2 revolute joints")
+        >>> r.check(True, "axes 1 and 2 are parallel", "axes 1 and 2 are not parallel")
+        True
+        >>> r.result()
+        (True, ['n = 2 revolute joints', 'axes 1 and 2 are parallel'])
+        """
         return (not self.failed), (self.failed or self.passed)
 
 

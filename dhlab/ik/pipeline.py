@@ -57,6 +57,13 @@ class JointTable:
     change whether joint i is inside its limits. It cannot when the limits hold all of
     [-pi, pi] (a wrapped angle is always inside) or lie strictly inside (-pi, pi) (a shifted
     angle is always outside), and then step 3 only compares.
+
+    >>> import math
+    >>> t = JointTable([0.0, 0.1], [False, True], [(-math.pi, math.pi), (0.0, 0.5)])
+    >>> t.plain, t.rev, t.shifts, t.checked
+    (False, (True, False), (True, False), ((1, -1e-12, 0.500000000001),))
+    >>> JointTable([0.0, 0.0], [False, False], [(-math.pi, math.pi), (-3.0, 3.0)]).plain
+    True
     """
 
     __slots__ = (
@@ -198,6 +205,11 @@ class FastPath:
     is that plain wrap :math:`q_i = \\operatorname{remainder}(\\theta_i, 2\\pi)` followed by a
     comparison with the limits (see :class:`JointTable`), for a float64 (4, 4) target with
     ``limits=True`` and no ``near``.
+
+    >>> import dhlab
+    >>> fast = dhlab.load_robot("puma560").geometry.fast_path
+    >>> type(fast).__name__, fast.curved, fast.solve_rows.__module__
+    ('FastPath', True, 'dhlab.ik.elbow_wrist')
     """
 
     __slots__ = ("geo", "solve_rows", "consts", "checked", "curved")
@@ -211,7 +223,15 @@ class FastPath:
 
 
 def fast_path(geo):
-    """The :class:`FastPath` of a geometry, or False when it does not apply."""
+    """The :class:`FastPath` of a geometry, or False when it does not apply.
+
+    The Puma 560 qualifies; the PincherX 100 (joint offsets) and the Stanford arm (no ``solve_rows``)
+    do not:
+
+    >>> import dhlab
+    >>> [bool(fast_path(dhlab.load_robot(n).geometry)) for n in ("puma560", "pincherx_100", "stanford_arm")]
+    [True, False, False]
+    """
     table = geo.joint_table
     usable = (
         geo.name != "none"
@@ -473,6 +493,19 @@ def solve_batch(robot, T, *, limits=True):
 
     The poses are solved in blocks of :data:`BLOCK`; steps 2-4 of :func:`solve` run in place
     on each block (no Python loop over poses).
+
+    A regular pose (8 solutions) and the Puma's ``qz`` (the wrist singular: taken from :func:`solve`,
+    flagged):
+
+    >>> import numpy as np, dhlab
+    >>> puma = dhlab.load_robot("puma560")
+    >>> Q = np.array([[0.1, 0.2, 0.3, 0.4, 0.5, 0.6], puma.configurations["qz"]])
+    >>> T = np.stack([puma.fk(q) for q in Q])
+    >>> batch = solve_batch(puma, T, limits=False)
+    >>> batch.q.shape, batch.count.tolist(), batch.singular.any(axis=1).tolist()
+    ((2, 8, 6), [8, 7], [False, True])
+    >>> all(np.allclose(puma.fk(q), T[i], atol=1e-9) for i in range(2) for q in batch.q[i][batch.valid[i]])
+    True
     """
     geo = _geometry(robot)
     T = check_real(T, "ik_batch targets")

@@ -615,6 +615,14 @@ def quartic_roots_batch(c4, c3, c2, c1, c0):
     """:func:`quartic_roots` for arrays of N quartics: the same Ferrari steps and Newton polish, shape (4, N) complex.
 
     Bound to the scalar version by ``tests/test_subproblems.py``. ``c4`` must be nonzero everywhere.
+
+    :math:`x^4 - 5x^2 + 4 = (x^2 - 1)(x^2 - 4)` and :math:`x^4 - 1` as one batch, shape (4, N):
+
+    >>> roots = quartic_roots_batch([1.0, 1.0], [0.0, 0.0], [-5.0, 0.0], [0.0, 0.0], [4.0, -1.0])
+    >>> roots.shape, sorted(np.round(roots[:, 0].real, 12).tolist())
+    ((4, 2), [-2.0, -1.0, 1.0, 2.0])
+    >>> bool(np.allclose(sorted(roots[:, 0], key=lambda z: z.real), sorted(quartic_roots(1, 0, -5, 0, 4), key=lambda z: z.real)))
+    True
     """
     c4 = np.asarray(c4, dtype=complex)
     b, c, d, e = (np.asarray(v, dtype=complex) / c4 for v in (c3, c2, c1, c0))

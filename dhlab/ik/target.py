@@ -128,6 +128,17 @@ def parse_target(target=None, position=None, orientation=None, rpy=None, zyz=Non
     ``position`` is ``(x, y, z)``, ``(rho, phi, z)`` or ``(r, theta, phi)`` according to
     ``coords``; at most one of ``orientation`` (3x3), ``rpy``, ``zyz``, ``quat`` may accompany
     it. Without an orientation, T's rotation is the identity and ``orientation_given`` is False.
+
+    >>> T, given = parse_target(position=[1.0, 2.0, 3.0])
+    >>> T[:3, 3].tolist(), given
+    ([1.0, 2.0, 3.0], False)
+    >>> T, given = parse_target(position=[1.0, 0.0, 0.5], coords="cylindrical", rpy=[0.0, 0.0, 0.3])
+    >>> [round(float(v), 12) for v in T[:3, 3]], given
+    ([1.0, 0.0, 0.5], True)
+    >>> parse_target(position=[1.0, 2.0, 3.0], rpy=[0, 0, 0], quat=[1, 0, 0, 0])
+    Traceback (most recent call last):
+    ...
+    ValueError: give at most one orientation, got rpy, quat
     """
     if (target is None) == (position is None):
         raise ValueError("give either a 4x4 target pose or position=(x, y, z) (with an optional orientation)")
