@@ -43,13 +43,27 @@ REACH_TOL = 1e-9
 
 
 def prp_fk(q):
-    """The tool point (origin of frame 3) ``[x, y, z]`` at ``q = (q1, q2, q3)``."""
+    """The tool point (origin of frame 3) ``[x, y, z]`` at ``q = (q1, q2, q3)``.
+
+    The running example of this exercise: q = (0.2, 0.3, 0.4), i.e. the slide 0.2 m up, the arm turned
+    0.3 rad, the radial slide out 0.4 m.
+
+    >>> np.round(prp_fk([0.2, 0.3, 0.4]), 6).tolist()
+    [-0.022674, 0.411687, 0.7]
+    """
     q1, q2, q3 = (float(v) for v in q)
     return [A2 * math.cos(q2) - q3 * math.sin(q2), A2 * math.sin(q2) + q3 * math.cos(q2), D1 + q1]
 
 
 def prp_ik(p):
-    """All solutions ``[[q1, q2, q3], ...]`` ignoring the limits: 2, 1 on the cylinder rho = a2, [] inside it."""
+    """All solutions ``[[q1, q2, q3], ...]`` ignoring the limits: 2, 1 on the cylinder rho = a2, [] inside it.
+
+    >>> sols = prp_ik(prp_fk([0.2, 0.3, 0.4]))
+    >>> len(sols), all(np.allclose(prp_fk(q), prp_fk([0.2, 0.3, 0.4]), atol=1e-9) for q in sols)
+    (2, True)
+    >>> prp_ik([0.05, 0.0, 0.7])
+    []
+    """
     x, y, z = (float(v) for v in p)
     h = x * x + y * y - A2 * A2
     if h < -REACH_TOL:
@@ -60,17 +74,32 @@ def prp_ik(p):
 
 
 def within_limits(q) -> bool:
+    """True when every joint of ``q`` is inside :data:`LIMITS` (to 1e-12).
+
+    >>> within_limits([0.2, 0.3, 0.4]), within_limits([0.2, 0.3, -0.4])
+    (True, False)
+    """
     return all(lo - 1e-12 <= v <= hi + 1e-12 for v, (lo, hi) in zip(q, LIMITS))
 
 
 def prp_ik_limits(p):
-    """The solution inside :data:`LIMITS`, or None (at most one: the limits keep q3 > 0)."""
+    """The solution inside :data:`LIMITS`, or None (at most one: the limits keep q3 > 0).
+
+    >>> np.round(prp_ik_limits(prp_fk([0.2, 0.3, 0.4])), 9).tolist()
+    [0.2, 0.3, 0.4]
+    """
     inside = [q for q in prp_ik(p) if within_limits(q)]
     return inside[0] if inside else None
 
 
 def lands(q, case):
-    """How far FK of ``q`` lands from the target p; None when it reaches it."""
+    """How far FK of ``q`` lands from the target p; None when it reaches it.
+
+    >>> from dhlab.grading._exercise import Case
+    >>> case = Case((prp_fk([0.2, 0.3, 0.4]),), None)
+    >>> lands([0.2, 0.3, 0.4], case), lands([0.2, 0.3, 0.5], case)
+    (None, 'FK of your answer lands 0.1 m from the target')
+    """
     miss = float(np.linalg.norm(np.subtract(prp_fk(q), case.args[0])))
     return None if miss <= 1e-6 else f"FK of your answer lands {miss:.3g} m from the target"
 

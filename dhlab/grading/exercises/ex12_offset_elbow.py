@@ -41,7 +41,13 @@ def _dims():
 
 
 def wrist_centre(q123):
-    """The Puma's wrist centre (origin of frame 4) for the arm joints ``q123`` (any q4..q6)."""
+    """The Puma's wrist centre (origin of frame 4) for the arm joints ``q123`` (any q4..q6).
+
+    The running example of this exercise: the Puma at q123 = (0.1, 0.2, -0.3).
+
+    >>> np.round(wrist_centre([0.1, 0.2, -0.3]), 6).tolist()
+    [0.499049, -0.100731, 1.185232]
+    """
     return load_robot(ROBOT).frames(np.r_[np.asarray(q123, dtype=float), 0.0, 0.0, 0.0])[4][:3, 3]
 
 
@@ -50,6 +56,12 @@ def shoulder_angles(p):
 
     Two for a point farther than D from axis 1 (right: m > 0 first), one when m = 0, [] when
     closer than D (no solution: the offset keeps the wrist centre D away from the axis).
+
+    >>> p = wrist_centre([0.1, 0.2, -0.3])
+    >>> [[round(t1, 9), round(m, 6)] for t1, m in shoulder_angles(p)]
+    [[0.1, 0.486499], [2.64325108, -0.486499]]
+    >>> shoulder_angles([0.1, 0.0, 0.5])
+    []
     """
     d1, a2, a3, D, d4 = _dims()
     x, y = float(p[0]), float(p[1])
@@ -62,7 +74,15 @@ def shoulder_angles(p):
 
 
 def ik_offset_arm(p):
-    """All ``[q1, q2, q3]`` putting the Puma's wrist centre at p (4, 2 on a boundary, [] out of reach)."""
+    """All ``[q1, q2, q3]`` putting the Puma's wrist centre at p (4, 2 on a boundary, [] out of reach).
+
+    Four solutions, each putting the wrist centre on the target, the original among them:
+
+    >>> p = wrist_centre([0.1, 0.2, -0.3])
+    >>> sols = ik_offset_arm(p)
+    >>> len(sols), all(np.allclose(wrist_centre(q), p, atol=1e-9) for q in sols), any(np.allclose(q, [0.1, 0.2, -0.3]) for q in sols)
+    (4, True, True)
+    """
     d1, a2, a3, D, d4 = _dims()
     R3, gamma = math.hypot(a3, d4), math.atan2(d4, a3)
     pz = float(p[2]) - d1
@@ -86,6 +106,9 @@ def arm_branch(q):
     Shoulder ``right`` when the wrist centre lies in front of the shoulder along :math:`x_1`
     (m > 0); elbow ``up`` when the elbow (axis 3) is above the line from axis 2 to the wrist
     centre, looked at from the side on which the wrist centre is in front.
+
+    >>> sorted(arm_branch(q) for q in ik_offset_arm(wrist_centre([0.1, 0.2, -0.3])))
+    [('left', 'down'), ('left', 'up'), ('right', 'down'), ('right', 'up')]
     """
     F = load_robot(ROBOT).frames(np.r_[np.asarray(q, dtype=float), 0.0, 0.0, 0.0])
     x1 = F[1][:3, 0]
@@ -98,7 +121,13 @@ def arm_branch(q):
 
 
 def lands(q, case):
-    """How far the wrist centre of ``q`` lands from the target p; None when it reaches it."""
+    """How far the wrist centre of ``q`` lands from the target p; None when it reaches it.
+
+    >>> from dhlab.grading._exercise import Case
+    >>> case = Case((wrist_centre([0.1, 0.2, -0.3]),), None)
+    >>> lands([0.1, 0.2, -0.3], case), lands([0.1, 0.2, -0.2], case)
+    (None, 'the wrist centre of your answer lands 0.0432 m from the target')
+    """
     miss = float(np.linalg.norm(wrist_centre(q) - case.args[0]))
     return None if miss <= 1e-6 else f"the wrist centre of your answer lands {miss:.3g} m from the target"
 
