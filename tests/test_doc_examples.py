@@ -1,7 +1,8 @@
-"""Every public function of the modules below has a docstring with an example that runs as a
-doctest (``make test`` runs them): the style guide's rule, held by a test so that it stays true.
+"""Every public function, class and method of dhlab has a docstring with an example that runs as
+a doctest (``make test`` runs them): the style guide's rule, held by a test so that it stays true.
+A new module is held to it as soon as it exists.
 
-``tools/doc_examples.py`` counts the rest of the package (``python tools/doc_examples.py --list``).
+``tools/doc_examples.py`` counts them (``python tools/doc_examples.py --list``).
 """
 
 import sys
@@ -13,44 +14,30 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "tools"))
 import doc_examples  # noqa: E402
 
-DONE = [
-    "dhlab/transforms.py",
-    "dhlab/dh.py",
-    "dhlab/robot.py",
-    "dhlab/trajectory.py",
-    "dhlab/jacobian.py",
-    "dhlab/numeric.py",
-    "dhlab/poe.py",
-    "dhlab/units.py",
-    "dhlab/urdf.py",
-    "dhlab/robot_file.py",
-    "dhlab/symbolic.py",
-    "dhlab/sim.py",
-    "dhlab/widgets.py",
-    "dhlab/viz/matplotlib_plots.py",
-    "dhlab/viz/meshcat_view.py",
-    "dhlab/cli/__init__.py",
-    "dhlab/cli/ik_commands.py",
-    "dhlab/cli/robot_commands.py",
-    "dhlab/cli/sim_commands.py",
-    "dhlab/cli/trajectory_commands.py",
-    "dhlab/cli/grade_commands.py",
-    "dhlab/grading/exercises/__init__.py",
-    "dhlab/grading/exercises/ex02_dh_table.py",
-    "dhlab/grading/exercises/ex04_planar_2r.py",
-    "dhlab/grading/exercises/ex06_elbow_3r.py",
-    "dhlab/grading/exercises/ex07_spherical_wrist.py",
-    "dhlab/grading/exercises/ex08_quintic.py",
-    "dhlab/grading/exercises/ex09_classify.py",
-    "dhlab/grading/exercises/ex10_jacobian_2r.py",
-]
+#: The only public definitions without an example: the full two-robot PyBullet experiment (tens
+#: of seconds; its pieces ``trajectories`` and ``report`` have examples).
+EXEMPT = {"dhlab/examples/seed_experiment.py": {"run", "main"}}
+
+MODULES = sorted(doc_examples.survey([ROOT / "dhlab"]))
 
 
-@pytest.mark.parametrize("module", DONE)
+def _missing(module):
+    return {name for name, _, has_example in doc_examples.survey([ROOT / module])[module] if not has_example}
+
+
+def test_the_survey_covers_the_package():
+    assert "dhlab/ik/planar.py" in MODULES and "dhlab/transforms.py" in MODULES and len(MODULES) >= 50
+
+
+@pytest.mark.parametrize("module", MODULES)
 def test_every_public_function_has_an_example(module):
-    defs = doc_examples.survey([ROOT / module])[module]
-    missing = [name for name, _, has_example in defs if not has_example]
+    missing = sorted(_missing(module) - EXEMPT.get(module, set()))
     assert not missing, f"{module}: public definitions without a doctest example: {missing}"
+
+
+@pytest.mark.parametrize("module", sorted(EXEMPT))
+def test_the_exemptions_are_still_needed(module):
+    assert EXEMPT[module] <= _missing(module), f"{module}: drop the names that now have an example from EXEMPT"
 
 
 def test_the_survey_sees_a_missing_example_and_skips_private_names(tmp_path):
