@@ -927,3 +927,118 @@ def test_legend_puts_the_points_legend_where_asked_in_every_panel():
     )
     assert [corner(a) for a in fig.axes] == ["lower right", "lower right"]
     assert [t.get_text() for t in fig.axes[0].get_legend().get_texts()] == ["target"]
+
+
+# ------------------------------------------- labels and ticks that do not crowd (issue 11, round 3)
+def _drawn_labels(ax):
+    ax.figure.canvas.draw()
+    return [t for t in ax.texts if t.get_visible() and t.get_text().startswith("$")]
+
+
+def _arrow_points(ax, three_d=True):
+    """Display points along the frame arrows (the last 60 % of each: the labels sit beyond the tips)."""
+    from matplotlib.colors import to_hex
+    from mpl_toolkits.mplot3d import proj3d
+
+    from dhlab.viz.matplotlib_plots import AXIS_COLORS
+
+    out = []
+    for ln in ax.lines:
+        if to_hex(ln.get_color()) not in {to_hex(c) for c in AXIS_COLORS}:
+            continue
+        P = np.array(ln.get_data_3d()).T
+        S = P[0] + np.linspace(0.4, 1.0, 5)[:, None] * (P[1] - P[0])
+        x, y, _ = proj3d.proj_transform(*S.T, ax.get_proj())
+        out.append(ax.transData.transform(np.c_[x, y]))
+    return np.concatenate(out)
+
+
+def test_merge_labels_joins_near_coincident_parallel_axes_only():
+    from dhlab.viz.matplotlib_plots import merge_labels
+
+    up, side = [0, 0, 1], [1, 0, 0]
+    origins = [[0, 0, 0], [0, 0.01, 0], [0, 0, 0], [0.5, 0, 0]]
+    assert merge_labels(origins, [up, up, side, up], ["0", "1", "2", "3"], 0.1) == [[0, 1], [2], [3]]
+    # the top view: axes above one another coincide on the screen
+    assert merge_labels([[0, 0, 0], [0, 0, 0.6]], [up, up], ["0", "1"], 0.1, top=True) == [[0, 1]]
+    assert merge_labels([[0, 0, 0], [0, 0, 0.6]], [up, up], ["0", "1"], 0.1) == [[0], [1]]
+
+
+def test_near_coincident_frames_get_one_merged_label():
+    from dhlab.viz import plot_robot
+
+    # link 2 is 5 mm long: frames 1 and 2 nearly coincide, with parallel axes
+    arm = dhlab.Robot.from_dh(a=[0.5, 0.005, 0.4], alpha=[0, 0, 0], d=[0, 0, 0], theta=[0, 0, 0])
+    ax = plot_robot(arm, [0.3, 0.0, 0.5])
+    texts = {t.get_text() for t in _drawn_labels(ax)}
+    assert {"$x_{1,2}$", "$y_{1,2}$", "$z_{1,2}$"} <= texts, texts
+    assert sorted(_label_names(ax)) == sorted((c, str(i)) for c in "xyz" for i in range(4))  # each frame once
+
+
+def test_label_of_an_axis_seen_end_on_leaves_the_origin():
+    from dhlab.viz.matplotlib_plots import label_anchor
+
+    # z points at the viewer (its tip projects onto the origin); x right, y up on the screen
+    at = label_anchor([100, 100], [100.5, 100], [[130, 100], [100, 130]], (14, 10))
+    assert at[0] < 100 and at[1] < 100  # opposite x and y
+    assert np.hypot(*(at - 100)) > 7  # clear of the origin by more than half the label
+    far = label_anchor([100, 100], [140, 100], [[100, 130]], (14, 10))
+    assert far[0] > 140 + 7 and far[1] == 100  # beyond the tip, along the arrow
+
+
+@pytest.mark.parametrize(
+    "name,q,frames",
+    [
+        ("puma560_mdh", np.radians([20.0, -40.0, 60.0, 0.0, 30.0, 0.0]), [2, 3]),  # notebook 02
+        ("cartesian_ppp", [0.4, 0.6, 0.3], True),  # 05, the gantry
+        ("irb140", None, [0, 6]),  # 08
+        ("puma560", np.radians([0, -30, 30, 20, 0, 10]), [3, 5]),  # 09: theta5 = 0
+        ("puma560", "qn", True),
+    ],
+)
+def test_labels_keep_apart_and_off_the_arrows(name, q, frames):
+    from dhlab.viz import plot_robot
+
+    robot = dhlab.load_robot(name)
+    if q is None:
+        q = random_q(robot, np.random.default_rng(5))
+    elif isinstance(q, str):
+        q = robot.configurations[q]
+    ax = plot_robot(robot, q, frames=frames)
+    labels = _drawn_labels(ax)
+    assert len(labels) >= 3
+    boxes = _boxes(labels)
+    assert _overlapping(boxes) == []
+    centres = np.array([[(b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2] for b in boxes])
+    gaps = np.linalg.norm(centres[:, None] - centres[None], axis=-1)[np.triu_indices(len(centres), 1)]
+    height = min(b.height for b in boxes)
+    assert gaps.min() > height  # no two labels closer than one label height
+    P = _arrow_points(ax)
+    covered = [
+        (t.get_text(), int(np.count_nonzero((P[:, 0] > b.x0) & (P[:, 0] < b.x1) & (P[:, 1] > b.y0) & (P[:, 1] < b.y1))))
+        for t, b in zip(labels, boxes)
+    ]
+    assert sum(c for _, c in covered) <= 1, covered  # at most one arrow point under any label
+
+
+@pytest.mark.parametrize("make", ["robot", "workspace", "explorer"])
+def test_3d_axes_have_few_ticks_that_do_not_overlap(make):
+    import matplotlib.pyplot as plt
+
+    from dhlab import widgets
+    from dhlab.viz import plot_robot, plot_workspace
+
+    puma = dhlab.load_robot("puma560")
+    if make == "robot":
+        ax = plot_robot(puma, puma.configurations["qn"])
+    elif make == "workspace":
+        ax = [a for a in plot_workspace(puma, samples=500).axes if a.name == "3d"][0]
+    else:
+        ax = widgets.dh_explorer_figure(0.5, 90, 0.3, 30)
+    ax.figure.canvas.draw()
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+        lo, hi = sorted(axis.get_view_interval())
+        ticks = [t for t, at in zip(axis.get_majorticklabels(), axis.get_majorticklocs()) if lo <= at <= hi]
+        assert 2 <= len(ticks) <= 6
+        assert _overlapping(_boxes(ticks)) == []
+    plt.close(ax.figure)

@@ -27,6 +27,8 @@ __all__ = [
     "plot_path",
     "draw_triad",
     "place_labels",
+    "label_anchor",
+    "merge_labels",
     "has_wrist",
     "vertical_axes",
 ]
@@ -70,8 +72,14 @@ def _new_axes2d(ax, figsize=(5.6, 5.0)):
     return fig.add_subplot()
 
 
+TICKS_3D = 5  # at most this many intervals per 3D axis: tick labels of a foreshortened axis stay apart
+
+
 def _set_equal(ax, points, margin=0.08):
-    """Equal scale on x, y and z: a cube around all points (matplotlib 3D has no 'equal' data limits)."""
+    """Equal scale on x, y and z: a cube around all points (matplotlib 3D has no 'equal' data limits),
+    with few ticks (``TICKS_3D``)."""
+    from matplotlib.ticker import MaxNLocator
+
     P = np.asarray(points, dtype=float).reshape(-1, 3)
     P = P[np.all(np.isfinite(P), axis=1)]
     lo, hi = P.min(axis=0), P.max(axis=0)
@@ -81,6 +89,8 @@ def _set_equal(ax, points, margin=0.08):
     ax.set_ylim(centre[1] - half, centre[1] + half)
     ax.set_zlim(centre[2] - half, centre[2] + half)
     ax.set_box_aspect((1, 1, 1))
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+        axis.set_major_locator(MaxNLocator(nbins=TICKS_3D, steps=[1, 2, 2.5, 5, 10]))
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.set_zlabel("z (m)")
@@ -122,6 +132,10 @@ def draw_triad(ax, T, length, label=None, linewidth=1.8, fontsize=9):
 
 
 # ------------------------------------------------------------------ labels that do not overlap
+LABEL_GAP = 3.0  # pixels between an arrow's tip (or a frame's origin) and its label
+OBSTACLE_COST = 40.0  # cost (px²) of one arrow point under a label; a label on a label costs its overlap area
+
+
 def _overlap(a, b, pad):
     """Area of the overlap of two display boxes (x0, y0, x1, y1), each grown by ``pad`` pixels."""
     w = min(a[2], b[2]) - max(a[0], b[0]) + 2 * pad
@@ -129,17 +143,28 @@ def _overlap(a, b, pad):
     return w * h if w > 0 and h > 0 else 0.0
 
 
-def place_labels(boxes, pad=1.0, rings=8, spokes=12):
-    """Offsets (pixels) that move each box off the boxes placed before it, nearest first.
+def _covered(box, points, pad):
+    """How many of the points (k, 2) lie inside the display box grown by ``pad`` pixels."""
+    if len(points) == 0:
+        return 0
+    x, y = points[:, 0], points[:, 1]
+    return int(np.count_nonzero((x > box[0] - pad) & (x < box[2] + pad) & (y > box[1] - pad) & (y < box[3] + pad)))
+
+
+def place_labels(boxes, pad=1.0, rings=8, spokes=12, obstacles=None):
+    """Offsets (pixels) that move each box off the boxes placed before it and off the obstacles.
 
     A greedy placement: box k stays where it is if it overlaps none of boxes 0..k-1 as
-    placed; otherwise it tries offsets on rings of growing radius (a fraction of its height)
-    around its anchor and takes the first free one (the least overlapping one if none is free).
+    placed and covers no obstacle point; otherwise it tries offsets on rings of growing radius
+    (a fraction of its height) around its anchor and takes the first free one (the cheapest
+    one if none is free: overlap area plus ``OBSTACLE_COST`` per covered point).
 
     Parameters
     ----------
     boxes : array-like, shape (m, 4)
         Display boxes ``(x0, y0, x1, y1)`` of the labels at their anchors.
+    obstacles : array-like, shape (k, 2), optional
+        Display points no label should cover (points along the frame arrows).
 
     Returns
     -------
@@ -147,8 +172,11 @@ def place_labels(boxes, pad=1.0, rings=8, spokes=12):
 
     >>> place_labels([[0, 0, 10, 10], [2, 2, 12, 12]]).round(1).tolist()
     [[0.0, 0.0], [12.0, 0.0]]
+    >>> place_labels([[0, 0, 10, 10]], obstacles=[[5, 5]]).round(1).tolist()  # off the arrow point
+    [[12.0, 0.0]]
     """
     B = np.asarray(boxes, dtype=float).reshape(-1, 4)
+    obs = np.zeros((0, 2)) if obstacles is None else np.asarray(obstacles, dtype=float).reshape(-1, 2)
     offsets = np.zeros((len(B), 2))
     placed = []
     for k, box in enumerate(B):
@@ -161,7 +189,7 @@ def place_labels(boxes, pad=1.0, rings=8, spokes=12):
         best, best_cost = tries[0], np.inf
         for dx, dy in tries:
             moved = box + [dx, dy, dx, dy]
-            cost = sum(_overlap(moved, other, pad) for other in placed)
+            cost = sum(_overlap(moved, other, pad) for other in placed) + OBSTACLE_COST * _covered(moved, obs, pad)
             if cost < best_cost:
                 best, best_cost = (dx, dy), cost
             if cost == 0:
@@ -169,6 +197,50 @@ def place_labels(boxes, pad=1.0, rings=8, spokes=12):
         offsets[k] = best
         placed.append(box + [best[0], best[1], best[0], best[1]])
     return offsets
+
+
+def label_anchor(origin, tip, others, size, gap=LABEL_GAP):
+    """Display point (pixels) of the centre of an axis label: just beyond the arrow's tip, along the
+    arrow as seen on the screen.
+
+    An arrow seen nearly end-on (shorter on the screen than the label) gives no direction; its
+    label then goes to the side opposite the frame's other arrows (``others``, their tips), clear
+    of the origin, where the frame leaves room.
+
+    Parameters
+    ----------
+    origin, tip : array-like (2,)
+        The frame's origin and the arrow's tip, in pixels.
+    others : array-like (k, 2)
+        Tips of the frame's other arrows, in pixels.
+    size : (width, height)
+        The label's size in pixels.
+
+    >>> label_anchor([0, 0], [30, 0], [[0, 30]], (10, 10)).tolist()  # beyond the tip along +x
+    [38.0, 0.0]
+    >>> label_anchor([0, 0], [1, 0], [[0, 30], [30, 0]], (10, 10)).round(1).tolist()  # end-on: away from the others
+    [-7.1, -7.1]
+    """
+    o, t = np.asarray(origin, dtype=float), np.asarray(tip, dtype=float)
+    w, h = size
+    d = t - o
+    r = float(np.hypot(*d))
+    if r >= max(w, h):
+        u, base = d / r, t
+    else:
+        away = (
+            -sum(
+                (np.asarray(p, dtype=float) - o) / max(np.hypot(*(np.asarray(p, dtype=float) - o)), 1e-9)
+                for p in others
+            )
+            if len(others)
+            else np.zeros(2)
+        )
+        n = float(np.hypot(*away))
+        u = away / n if n > 1e-6 else np.array([1.0, 1.0]) / np.sqrt(2)
+        base = o
+    reach = 0.5 * (w * abs(u[0]) + h * abs(u[1])) + gap  # centre to box edge along u, plus the gap
+    return base + reach * u
 
 
 def _label_layout_artist():
@@ -181,10 +253,17 @@ def _label_layout_artist():
     class LabelLayout(Artist):
         def __init__(self, ax, three_d):
             super().__init__()
-            self.ax, self.three_d, self.items = ax, three_d, []
+            self.ax, self.three_d, self.items, self.arrows = ax, three_d, [], []
             self.set_zorder(LABEL_ZORDER - 0.5)  # drawn (placing the labels) just before them
 
-        def add(self, anchor, text, color, fontsize):
+        def add_arrow(self, origin, tip, start=0.15):
+            """A segment (3-D points) that no label should cover, from ``start`` (a fraction: an
+            arrow's own origin is where the labels of end-on arrows go) to its end."""
+            self.arrows.append((np.array([origin, tip], dtype=float), start))
+
+        def add(self, origin, tip, others, text, color, fontsize):
+            """The label of the arrow origin -> tip (3-D points); ``others`` are the tips of the
+            frame's other arrows (where the label should not go when the arrow is seen end-on)."""
             make = self.ax.text2D if self.three_d else self.ax.text
             t = make(
                 0.0,
@@ -198,29 +277,38 @@ def _label_layout_artist():
                 zorder=LABEL_ZORDER,
             )
             t.set_in_layout(False)  # placed at draw time: tight_layout must not see the (0, 0) start
-            self.items.append((np.asarray(anchor, dtype=float), t))
+            points = np.vstack([origin, tip, np.asarray(others, dtype=float).reshape(-1, 3)])
+            self.items.append((points, t))
             return t
 
-        def anchors_display(self):
-            A = np.array([a for a, _ in self.items]).reshape(-1, 3 if self.three_d else 2)
+        def to_display(self, P):
+            P = np.asarray(P, dtype=float).reshape(-1, 3)
             if self.three_d:
                 from mpl_toolkits.mplot3d import proj3d
 
                 M = self.ax.M if getattr(self.ax, "M", None) is not None else self.ax.get_proj()
-                x, y, _ = proj3d.proj_transform(A[:, 0], A[:, 1], A[:, 2], M)
-                A = np.c_[x, y]
-            return self.ax.transData.transform(A)
+                x, y, _ = proj3d.proj_transform(P[:, 0], P[:, 1], P[:, 2], M)
+                P2 = np.c_[x, y]
+            else:
+                P2 = P[:, :2]
+            return self.ax.transData.transform(P2)
 
         def draw(self, renderer):
             if not self.items:
                 return
-            P = self.anchors_display()
-            boxes = []
-            for (_, t), p in zip(self.items, P):
-                t.set_position(p)
+            anchors, boxes = [], []
+            for points, t in self.items:
+                D = self.to_display(points)
+                t.set_position(D[0])
                 e = t.get_window_extent(renderer)
-                boxes.append([e.x0, e.y0, e.x1, e.y1])
-            for (_, t), p, d in zip(self.items, P, place_labels(boxes)):
+                at = label_anchor(D[0], D[1], D[2:], (e.width, e.height))
+                anchors.append(at)
+                boxes.append([at[0] - e.width / 2, at[1] - e.height / 2, at[0] + e.width / 2, at[1] + e.height / 2])
+            obstacles = [
+                self.to_display(a[0] + np.linspace(start, 1.0, 8)[:, None] * (a[1] - a[0])) for a, start in self.arrows
+            ]
+            obstacles = np.concatenate(obstacles) if obstacles else None
+            for (_, t), p, d in zip(self.items, anchors, place_labels(boxes, obstacles=obstacles)):
                 t.set_position(p + d)
 
     return LabelLayout
@@ -430,16 +518,49 @@ def _draw_hand(pen, robot, F, T_tool, L, radius, gripper, with_tool):
             pen.line(seg, color=TOOL_COLOR, linewidth=2.5, solid_capstyle="round", zorder=2.6)
 
 
-def _draw_frames(pen, T_all, names, chosen, length, labels):
-    """RGB triads of the chosen frames; one label per group of coinciding axes ("$z_{4,6}$").
+MERGE_DISTANCE = 0.25  # labels of parallel axes whose origins are closer than this (x arrow length) merge
+MERGE_COS = 0.98  # "parallel": the cosine of the angle between the two axes
 
-    In the top view an axis along the line of sight is a ⊙ (towards the viewer) or a ⊗ (away),
-    labelled on the side opposite the frame's other two arrows.
+
+def merge_labels(origins, directions, names, length, top=False):
+    """Group the axes of one name (all x, all y or all z) whose labels would sit on one another.
+
+    Two axes share a label when they are parallel (cosine > ``MERGE_COS``) and their origins are
+    closer than ``MERGE_DISTANCE * length`` (in the x-y plane for the top view, where axes above
+    one another coincide): coincident frames such as the wrist frames 4, 6 of a Puma get one label
+    "$z_{4,6}$" instead of two piled up.
+
+    Returns a list of groups, each a list of indices into ``names`` (first-drawn first).
+
+    >>> merge_labels([[0, 0, 0], [0, 0, 1e-3], [1, 0, 0]], [[0, 0, 1]] * 3, ["0", "1", "2"], 0.1)
+    [[0, 1], [2]]
     """
-    merged = {}  # (axis, label anchor in units of 1e-6 length) -> (anchor, colour, frame names)
+    P = np.asarray(origins, dtype=float).reshape(-1, 3)
+    U = np.asarray(directions, dtype=float).reshape(-1, 3)
+    flat = P[:, :2] if top else P
+    groups = []
+    for k in range(len(names)):
+        for g in groups:
+            j = g[0]
+            if U[k] @ U[j] > MERGE_COS and np.linalg.norm(flat[k] - flat[j]) < MERGE_DISTANCE * length:
+                g.append(k)
+                break
+        else:
+            groups.append([k])
+    return groups
+
+
+def _draw_frames(pen, T_all, names, chosen, length, labels):
+    """RGB triads of the chosen frames; one label per group of (nearly) coinciding axes ("$z_{4,6}$").
+
+    In the top view an axis along the line of sight is a ⊙ (towards the viewer) or a ⊗ (away).
+    Each label sits beyond its arrow's tip as seen on the screen (or, for an arrow seen end-on,
+    on the side away from the frame's other arrows) and is moved off the other labels and arrows
+    at every draw (:func:`label_anchor`, :func:`place_labels`).
+    """
     for k in chosen:
         T, o = T_all[k], T_all[k][:3, 3]
-        for a, (axis, color) in enumerate(zip("xyz", AXIS_COLORS)):
+        for a, color in enumerate(AXIS_COLORS):
             u = T[:3, a]
             if pen.top and abs(u[2]) > 0.95:
                 pen.scatter(o, s=70, facecolors="white", edgecolors=color, linewidths=1.3, zorder=3)
@@ -451,16 +572,20 @@ def _draw_frames(pen, T_all, names, chosen, length, labels):
                     linewidths=1.3,
                     zorder=3.1,
                 )
-                away = u - T[:3, :3].sum(axis=1)
-                at = o + 0.45 * length * away / max(np.linalg.norm(away[:2]), 1e-9)
             else:
                 pen.line([o, o + length * u], color=color, linewidth=1.8, solid_capstyle="round", zorder=3)
-                at = o + 1.15 * length * u
-            key = (axis, tuple(np.round(pen.flat(at)[0] / (1e-5 * length)).astype(np.int64)))
-            merged.setdefault(key, (at, color, []))[2].append(names[k])
-    if labels:
-        for (axis, _), (at, color, who) in merged.items():
-            pen.layout.add(pen.flat(at)[0], f"${axis}_{{{','.join(who)}}}$", color, 9)
+                pen.layout.add_arrow(o, o + length * u)
+    if not labels or not chosen:
+        return
+    for a, (axis, color) in enumerate(zip("xyz", AXIS_COLORS)):
+        origins = np.array([T_all[k][:3, 3] for k in chosen])
+        U = np.array([T_all[k][:3, a] for k in chosen])
+        for g in merge_labels(origins, U, [names[k] for k in chosen], length, top=pen.top):
+            T = T_all[chosen[g[0]]]
+            o = T[:3, 3]
+            others = [o + length * T[:3, b] for b in range(3) if b != a]
+            who = ",".join(names[chosen[i]] for i in g)
+            pen.layout.add(o, o + length * T[:3, a], others, f"${axis}_{{{who}}}$", color, 9)
 
 
 def plot_robot(
@@ -549,7 +674,10 @@ def plot_robot(
     L = robot_scale(robot)
     T_tool = F[-1] @ robot.tool
 
-    pen.line(skeleton(robot, F, q), color=LINK_COLOR, linewidth=4, solid_capstyle="round", zorder=1)
+    links = skeleton(robot, F, q)
+    pen.line(links, color=LINK_COLOR, linewidth=4, solid_capstyle="round", zorder=1)
+    for p0, p1 in zip(links[:-1], links[1:]):
+        pen.layout.add_arrow(p0, p1, start=0.0)  # no label on a link
     pen.scatter(F[0, :3, 3], color="black", s=30, marker="s", zorder=1)  # the base
     radius = _draw_joints(pen, robot, F, L)
     _draw_hand(pen, robot, F, T_tool, L, radius, has_wrist(robot) if tool is None else bool(tool), with_tool)
