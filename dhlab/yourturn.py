@@ -28,6 +28,10 @@ True
 >>> check("J qdot", [0.1, 0.05], [0.1, 0.1], apply=lambda qd: np.dot(J, qd))
 J qdot: correct
 True
+>>> row = lambda r: np.array([np.cos(r[1]), r[0]])
+>>> check("the row (a, alpha)", [0.5, 90.0], [0.0, 0.5], apply=row, angles=[False, True])
+the row (a, alpha): not yet right: entry [0] is off by 0.448 (1 of 2 entries differ); entries [1] of your answer look like degrees: dhlab works in radians (np.radians(...))
+False
 >>> check("the classes", ["elbow-3R", "none"], ["elbow-3R", "planar-3R"])
 the classes: not yet right: entry [1] ('none') is not the right name (1 of 2 names differ)
 False
@@ -80,7 +84,9 @@ def check(name, answer, expected, *, atol=TOLERANCE, unordered=False, angles=Fal
     apply : callable, optional
         Compare ``apply(answer)`` with ``expected`` instead of the answer itself, e.g. the
         hand velocity :math:`J\\dot q` of the student's joint rates, when any of several
-        answers is right.
+        answers is right. ``angles`` then marks entries of the answer (not of ``apply``'s
+        value, which is compared as it is): a wrong answer whose angles look like degrees
+        is told so.
 
     Returns
     -------
@@ -129,9 +135,18 @@ def _verdict(answer, expected, *, atol, unordered, angles, apply):
         return False, f"{NOT_DONE} (write your answer in the cell above, then run this cell again)"
     if apply is not None:
         try:
-            answer = apply(np.asarray(answer, dtype=float))
+            raw = np.asarray(answer, dtype=float)
+            answer = apply(raw)
         except Exception as err:  # the student's answer, whatever it is, gets a sentence, not a traceback
             return False, f"not yet right: your answer cannot be used here ({type(err).__name__}: {err})"
+        right, text = _verdict(answer, expected, atol=atol, unordered=unordered, angles=False, apply=None)
+        if right or angles is False:
+            return right, text
+        try:
+            hint = _degrees_hint(raw, np.broadcast_to(np.asarray(angles, dtype=bool), raw.shape))
+        except ValueError:  # angles= of another shape than the answer: no hint
+            hint = ""
+        return False, text + hint.replace(" look like degrees", " of your answer look like degrees")
     if _is_labels(expected):
         return _labels(answer, expected)
     want = np.asarray(expected, dtype=float)

@@ -240,3 +240,21 @@ def test_apply_that_fails_in_any_way_is_told_not_raised(capsys):
 
     assert not check("J qdot", [0.1, 0.0], [0.1, 0.0], apply=singular)
     assert "cannot be used here (LinAlgError" in said(capsys)
+
+
+def test_apply_names_degrees_among_the_answers_angles(capsys):
+    # notebook 02: a DH row (a, alpha, d, theta) judged by the link transform it makes
+    from dhlab.dh import standard_link
+
+    row = [0.0, math.pi / 2, 0.3, math.radians(35.0)]
+    A = standard_link(*row)
+    kw = dict(atol=1e-3, apply=lambda r: standard_link(*r), angles=[False, True, False, True])
+    assert check("the row", row, A, **kw)
+    assert "correct" in capsys.readouterr().out
+    assert not check("the row", [0.0, 90.0, 0.3, 35.0], A, **kw)
+    out = capsys.readouterr().out
+    assert "entries [1], [3] of your answer look like degrees" in out and "np.radians" in out
+    assert not check("the row", [0.0, math.pi / 2, 0.4, math.radians(35.0)], A, **kw)  # wrong d, radians
+    assert "degrees" not in capsys.readouterr().out
+    assert not check("the row", [0.0, 90.0, 0.3, 35.0], A, atol=1e-3, apply=kw["apply"])  # no angles=: no hint
+    assert "degrees" not in capsys.readouterr().out
