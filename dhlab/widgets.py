@@ -24,7 +24,7 @@ import time
 
 import numpy as np
 
-from .transforms import rpy_from_matrix
+from .transforms import rpy_from_matrix, wrap_angle
 
 __all__ = [
     "joint_sliders",
@@ -479,6 +479,25 @@ def on_target(robot, request, view=None):
     return solutions
 
 
+def nearest_choice(solutions, q, prismatic=None):
+    """Index of the solution nearest ``q`` (revolute angles compared modulo 2π), or None when there
+    is none: the IK panel preselects the branch the arm is on, not solution 1.
+
+    Examples
+    --------
+    >>> import dhlab
+    >>> sols = dhlab.load_robot("planar_2r").ik(position=[1, 1, 0])
+    >>> nearest_choice(sols, [1.5, -1.5]), nearest_choice(sols, [0.1, 1.4]), nearest_choice([], [0, 0])
+    (1, 0, None)
+    """
+    if len(solutions) == 0:
+        return None
+    q = np.asarray(q, dtype=float)
+    wrap = ~np.asarray(prismatic if prismatic is not None else np.zeros(len(q), bool), dtype=bool)
+    d = [np.abs(np.where(wrap, wrap_angle(s.q - q), s.q - q)).max() for s in solutions]
+    return int(np.argmin(d))
+
+
 def on_branch(solutions, index, view=None):
     """Branch callback: move the view to solution ``index``; returns its q (or None).
 
@@ -501,7 +520,9 @@ def ik_panel(robot, view=None, coords="cartesian", q=None):
     """Sliders for a target position (Cartesian, cylindrical or spherical) and orientation (RPY).
 
     Lists every IK solution with its branch; a dropdown picks the branch and the robot moves
-    to it; an unreachable target is shown plainly, with the reason, and a singular one with
+    to it. The dropdown preselects the solution nearest the pose shown (at the start, the
+    branch of ``q`` itself; then the branch the arm is on, as the target moves: see
+    :func:`nearest_choice`), not solution 1. An unreachable target is shown plainly, with the reason, and a singular one with
     its singular family. Orientation sliders appear only for the angles the robot's class
     controls (:func:`orientation_sliders`): none for a position-only class such as the elbow
     3R, which therefore lists all its solutions for a point. The panel starts at the pose of
@@ -593,8 +614,13 @@ def ik_panel(robot, view=None, coords="cartesian", q=None):
         status.value = f"<b style='color:{color}'>{html.escape(ik_status(sols))}</b>"
         table.value = ik_table(robot, sols)
         branch.options = ik_choices(sols)
-        branch.value = 0 if ok else None
-        on_branch(sols, branch.value, view)
+        branch.value = nearest_choice(sols, panel.shown, getattr(robot, "is_prismatic", None)) if ok else None
+        show(sols, branch.value)
+
+    def show(sols, index):
+        q = on_branch(sols, index, view)
+        if q is not None:
+            panel.shown = np.asarray(q, dtype=float)  # the next target keeps the branch nearest this pose
 
     def change_coords(change):
         old = ik_request(change["old"], *[s.value for s in pos])["position"]
@@ -610,7 +636,7 @@ def ik_panel(robot, view=None, coords="cartesian", q=None):
     for s in pos + list(rot.values()):
         s.observe(solve, names="value")
     coord_box.observe(change_coords, names="value")
-    branch.observe(lambda ch: on_branch(panel.solutions, ch["new"], view), names="value")
+    branch.observe(lambda ch: show(panel.solutions, ch["new"]), names="value")
     what = w.HTML(
         f"<i>{html.escape(robot.name)} controls {html.escape(CONTROLS_TEXT.get(controls, controls))}"
         + ("" if offered == ("roll", "pitch", "yaw") else f"; orientation sliders: {', '.join(offered) or 'none'}")
@@ -628,6 +654,7 @@ def ik_panel(robot, view=None, coords="cartesian", q=None):
     ] + ([view.widget()] if view is not None else [])
     panel.position, panel.orientation, panel.coords = pos, list(rot.values()), coord_box
     panel.status, panel.table, panel.branch, panel.controls = status, table, branch, controls
+    panel.shown = np.asarray(q0, dtype=float)  # the dropdown starts at the branch of the starting pose
     solve()
     return panel
 

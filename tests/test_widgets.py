@@ -370,3 +370,20 @@ def test_ik_start_pose_is_never_singular_for_the_course_robots():
         req, _ = W.target_request(robot, q, controls)
         sols = robot.ik(**req)
         assert robot.within_limits(q) and len(sols) >= 1 and not sols.singular, name
+
+
+def test_ik_panel_preselects_the_branch_of_its_pose_and_keeps_the_nearest_as_the_target_moves():
+    puma = dhlab.load_robot("puma560")
+    q = np.array([0.2, 0.3, -0.4, 0.5, 0.7, 0.1])  # notebook 09's pose: not solution 1 of its target
+    view = RecordingView()
+    panel = W.ik_panel(puma, view, q=q)
+    k = panel.branch.value
+    assert k != 0 and np.allclose(panel.solutions[k].q, q, atol=1e-9)  # its own branch, not solution 1
+    assert np.allclose(view.shown[-1], q, atol=1e-9)
+    other = panel.branch.options[-1][1]
+    assert other != k
+    panel.branch.value = other  # the student picks another branch; a small move of the target keeps it
+    chosen = panel.solutions[other].branch
+    panel.position[0].value += 0.01
+    assert panel.solutions[panel.branch.value].branch == chosen
+    assert W.nearest_choice(panel.solutions, view.shown[-1], puma.is_prismatic) == panel.branch.value
