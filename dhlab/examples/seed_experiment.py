@@ -27,6 +27,9 @@ from ..sim import validate
 from ..trajectory import joint_trajectory, line
 
 KINEMATIC_GOAL = 1e-6  # m
+#: Sample period: a whole number (2) of PyBullet's 1/240 s steps, so playback has no sampling sawtooth
+#: (notebook 12, section 3; :func:`dhlab.sim.physics_steps`).
+DT = 1 / 120
 
 # (robot, joint start, joint goal, line offset) in degrees and metres
 RUNS = {
@@ -35,14 +38,14 @@ RUNS = {
 }
 
 
-def trajectories(name, duration=2.0, dt=0.01):
+def trajectories(name, duration=2.0, dt=DT):
     """The two trajectories of one robot: {"joint": Trajectory, "line": Trajectory}.
 
     Examples
     --------
-    >>> robot, trajs = trajectories("planar_3r", duration=0.2, dt=0.01)
+    >>> robot, trajs = trajectories("planar_3r", duration=0.25)  # dt = DT = 1/120 s
     >>> robot.name, sorted(trajs), len(trajs["joint"]), len(trajs["line"])
-    ('Planar 3R', ['joint', 'line'], 21, 21)
+    ('Planar 3R', ['joint', 'line'], 31, 31)
     """
     robot = load_robot(name)
     q_start, q_goal, offset = RUNS[name]
@@ -55,7 +58,7 @@ def trajectories(name, duration=2.0, dt=0.01):
     return robot, {"joint": joint, "line": cart}
 
 
-def run(out=None, duration=2.0, dt=0.01):
+def run(out=None, duration=2.0, dt=DT):
     """Run every experiment; returns a list of result rows (dicts) and writes CSVs to ``out``."""
     rows = []
     out = Path(out) if out is not None else None

@@ -25,7 +25,7 @@ import numpy as np
 from ..transforms import inv_transform
 from .chain import deg, fmt, normalisations
 
-__all__ = ["classify", "registry", "Geometry", "SOLVERS"]
+__all__ = ["classify", "registry", "rules", "Geometry", "SOLVERS"]
 
 # Order matters only where two rules could both match; n and joint types separate most.
 SOLVERS = (
@@ -69,6 +69,25 @@ def registry():
                 "tuple; end the module with GEOMETRIES = (YourClass,)"
             ) from None
     return tuple(classes)
+
+
+def rules():
+    """One row per registered class, in the order :func:`classify` tries them: its name, its
+    joint types, its rule in one line (the first line of the class's docstring, which the
+    class's ``match`` implements) and what its IK controls.
+
+    >>> rows = rules()
+    >>> rows[2]["class"], rows[2]["joints"], rows[2]["controls"]
+    ('planar-2R', 'RR', 'xy')
+    >>> rows[2]["rule"]
+    'n = 2, RR, axes parallel'
+    """
+    out = []
+    for g in registry():
+        line = " ".join((g.__doc__ or "").strip().split("\n\n")[0].split())
+        rule = line.split(": ", 1)[-1].split("; controls")[0].rstrip(".")
+        out.append({"class": g.NAME, "joints": " or ".join(g.TYPES), "rule": rule, "controls": str(getattr(g.CONTROLS, "value", g.CONTROLS))})
+    return out
 
 
 class Geometry:

@@ -150,7 +150,8 @@ EXERCISE = Exercise(
             "the solution within the joint limits, None when there is none",
             _limits_cases,
             compare_optional_solution(REVOLUTE),
-            hint="keep the solutions of prp_ik with 0 <= q1 <= 0.5 and 0.1 <= q3 <= 0.6 (q2 is free); "
+            hint="keep the solutions of prp_ik with 0 <= q1 <= 0.5 and 0.1 <= q3 <= 0.6, after wrapping q2 into [-pi, pi] "
+            "(np.arctan2(np.sin(q2), np.cos(q2))); "
             "None when none is left",
         ),
     ],
