@@ -86,7 +86,14 @@ def rules():
     for g in registry():
         line = " ".join((g.__doc__ or "").strip().split("\n\n")[0].split())
         rule = line.split(": ", 1)[-1].split("; controls")[0].rstrip(".")
-        out.append({"class": g.NAME, "joints": " or ".join(g.TYPES), "rule": rule, "controls": str(getattr(g.CONTROLS, "value", g.CONTROLS))})
+        out.append(
+            {
+                "class": g.NAME,
+                "joints": " or ".join(g.TYPES),
+                "rule": rule,
+                "controls": str(getattr(g.CONTROLS, "value", g.CONTROLS)),
+            }
+        )
     return out
 
 
