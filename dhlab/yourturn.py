@@ -51,12 +51,14 @@ import numpy as np
 
 from .transforms import wrap_angle as _wrap
 
-__all__ = ["NOT_DONE", "TOLERANCE", "check"]
+__all__ = ["NOT_DONE", "ROUNDING", "TOLERANCE", "TASKS", "check", "check_task", "task"]
 
 #: What an unanswered "your turn" cell reports.
 NOT_DONE = "not done yet"
 #: Largest accepted absolute difference per entry; a hand computation in float64 meets it easily.
 TOLERANCE = 1e-6
+#: Below this difference (and above TOLERANCE) the answer is called close: a rounded hand value.
+ROUNDING = 1e-3
 
 
 def check(name, answer, expected, *, atol=TOLERANCE, unordered=False, angles=False, apply=None) -> bool:
@@ -184,6 +186,8 @@ def _verdict(answer, expected, *, atol, unordered, angles, apply):
     unit = " rad" if mask[k] else ""
     count = f" ({int(np.sum(diff > atol))} of {diff.size} entries differ)" if diff.ndim else ""
     text = f"not yet right: {where} is off by {float(diff[k]):.3g}{unit}{count}"
+    if float(diff.max()) < ROUNDING:
+        text += "; that is close: it looks like rounding, so keep the full-precision value (no rounded numbers)"
     return False, text + _degrees_hint(got, mask)
 
 
@@ -262,3 +266,77 @@ def _labels(answer, expected):
     where = "your answer" if one else f"entry [{k}]"
     count = "" if one else f" ({len(wrong)} of {len(want)} names differ)"
     return False, f"not yet right: {where} ({got[k]!r}) is not the right name{count}"
+
+
+# --- tasks: the expected values of the notebooks' "your turn" cells, kept out of the notebooks ---
+
+#: The registered "your turn" tasks: name -> function(**given) -> {part: (expected, check options)}.
+#: They live in :mod:`dhlab.yourturn_tasks` (loaded by :func:`check_task` when first needed).
+TASKS = {}
+
+
+def task(name):
+    """Register a "your turn" task under ``name`` (a decorator, used by :mod:`dhlab.yourturn_tasks`).
+
+    The function takes the notebook's inputs by keyword and returns, for each part of the
+    answer, ``(expected, options)``, where ``options`` are keywords of :func:`check`.
+
+    >>> @task("demo: a square")
+    ... def _square(x):
+    ...     return {"x squared": (x * x, {})}
+    >>> check_task("demo: a square", given={"x": 3.0}, **{"x squared": 9.0})
+    x squared: correct
+    True
+    >>> del TASKS["demo: a square"]
+    """
+
+    def register(function):
+        if name in TASKS:
+            raise ValueError(f"task {name!r} is registered twice; give each task its own name")
+        TASKS[name] = function
+        return function
+
+    return register
+
+
+def check_task(name, *, given=None, **answers) -> bool:
+    """Check a notebook's "your turn" answers against dhlab's values, which the notebook never sees.
+
+    The expected values are computed by the task's function (in :mod:`dhlab.yourturn_tasks`)
+    from the notebook's inputs ``given``; each answer is then checked by :func:`check`, which
+    prints ``not done yet``, ``correct`` or what is off, and never the expected value.
+
+    Parameters
+    ----------
+    name : str
+        The task, e.g. ``"07: the spherical arm by hand"`` (see :data:`TASKS`).
+    given : dict, optional
+        The notebook's inputs the task needs (a target, a robot), by keyword.
+    **answers
+        The student's values, one per part, by the part's name (``theta1=theta1``).
+
+    Returns
+    -------
+    bool
+        True when every part is answered and right.
+
+    >>> import numpy as np
+    >>> check_task("04: c2 and the elbow-down solution", given={"target": [0.9, 1.1, 0.0]},
+    ...            c2=None, q_down=None)
+    c2: not done yet (write your answer in the cell above, then run this cell again)
+    q_down: not done yet (write your answer in the cell above, then run this cell again)
+    False
+    """
+    if not TASKS or name not in TASKS:
+        from . import yourturn_tasks  # noqa: F401  (registers the tasks)
+    if name not in TASKS:
+        known = ", ".join(repr(k) for k in sorted(TASKS))
+        raise KeyError(f"check_task: no task named {name!r}; the tasks are {known}")
+    parts = TASKS[name](**(given or {}))
+    unknown = sorted(set(answers) - set(parts))
+    if unknown:
+        raise TypeError(f"check_task({name!r}): no part named {unknown}; the parts are {sorted(parts)}")
+    right = True
+    for part, (expected, options) in parts.items():
+        right &= check(part, answers.get(part), expected, **options)
+    return bool(right)

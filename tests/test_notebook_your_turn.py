@@ -1,8 +1,9 @@
-"""Every course notebook has a "your turn" cell, checked by dhlab.yourturn.check.
+"""Every course notebook has a "your turn" cell, checked by dhlab.yourturn.check_task.
 
 The cell leaves the student's answer at None or ``...``; the next code cell calls
-``check(...)`` and, as stored (executed unfilled, as nbval runs it), says "not done yet"
-rather than raising.
+``check_task(...)``, whose expected values are computed in dhlab.yourturn_tasks (so the notebook
+does not hold the answer: no ``print`` there reveals it), and, as stored (executed unfilled,
+as nbval runs it), says "not done yet" for each part rather than raising.
 """
 
 import json
@@ -41,9 +42,10 @@ def test_the_notebook_has_a_your_turn_cell_and_a_check_that_says_not_done_yet(na
     k = turns[0]
     assert "= None" in source[k] or "..." in source[k], "the student's answer starts as None or ..."
     check = code[k + 1]
-    assert "from dhlab.yourturn import check" in source[k + 1] and "check(" in source[k + 1]
+    assert "from dhlab.yourturn import check_task" in source[k + 1] and "check_task(" in source[k + 1]
+    assert "check(" not in source[k + 1].replace("check_task(", ""), "expected values belong in dhlab.yourturn_tasks"
     printed = "".join("".join(o.get("text", "")) for o in check.get("outputs", []))
-    assert printed.count(NOT_DONE) == source[k + 1].count("check(") and "Error" not in printed, printed
+    assert printed.count(NOT_DONE) >= source[k + 1].count("check_task(") and "Error" not in printed, printed
 
 
 def test_every_notebook_is_listed_and_none_uses_another_checker():

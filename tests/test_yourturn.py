@@ -258,3 +258,32 @@ def test_apply_names_degrees_among_the_answers_angles(capsys):
     assert "degrees" not in capsys.readouterr().out
     assert not check("the row", [0.0, 90.0, 0.3, 35.0], A, atol=1e-3, apply=kw["apply"])  # no angles=: no hint
     assert "degrees" not in capsys.readouterr().out
+
+
+def test_a_rounded_hand_value_is_called_close_and_a_wrong_one_is_not(capsys):
+    from dhlab.yourturn import check
+
+    assert not check("d3", 0.661, 0.661 + 5.3e-6)
+    assert "looks like rounding" in capsys.readouterr().out
+    assert not check("d3", 0.7, 0.661)
+    assert "rounding" not in capsys.readouterr().out
+
+
+def test_check_task_keeps_the_expected_value_out_of_the_notebook_and_names_bad_parts(capsys):
+    import numpy as np
+
+    import dhlab
+    from dhlab.yourturn import check_task
+
+    arm = dhlab.load_robot("planar_2r")
+    down = next(s for s in arm.ik(position=[0.9, 1.1, 0.0]) if s.branch["elbow"] == "down")
+    given = {"target": [0.9, 1.1, 0.0]}
+    assert check_task("04: c2 and the elbow-down solution", given=given, c2=np.cos(down.q[1]), q_down=down.q)
+    assert capsys.readouterr().out.count("correct") == 2
+    assert not check_task("04: c2 and the elbow-down solution", given=given, c2=0.0, q_down=down.q)
+    out = capsys.readouterr().out
+    assert "c2: not yet right" in out and f"{np.cos(down.q[1]):.3g}" not in out
+    with pytest.raises(TypeError, match="no part named"):
+        check_task("04: c2 and the elbow-down solution", given=given, c3=0.0)
+    with pytest.raises(KeyError, match="no task named"):
+        check_task("04: no such task")
