@@ -280,7 +280,7 @@ def test_check_task_keeps_the_expected_value_out_of_the_notebook_and_names_bad_p
     given = {"target": [0.9, 1.1, 0.0]}
     assert check_task("04: c2 and the elbow-down solution", given=given, c2=np.cos(down.q[1]), q_down=down.q)
     assert capsys.readouterr().out.count("correct") == 2
-    assert not check_task("04: c2 and the elbow-down solution", given=given, c2=0.0, q_down=down.q)
+    assert not check_task("04: c2 and the elbow-down solution", given=given, c2=0.5, q_down=down.q)
     out = capsys.readouterr().out
     assert "c2: not yet right" in out and f"{np.cos(down.q[1]):.3g}" not in out
     with pytest.raises(TypeError, match="no part named"):
