@@ -61,7 +61,7 @@ TOLERANCE = 1e-6
 ROUNDING = 1e-3
 
 
-def check(name, answer, expected, *, atol=TOLERANCE, unordered=False, angles=False, apply=None) -> bool:
+def check(name, answer, expected, *, atol=TOLERANCE, unordered=False, angles=False, apply=None, others=None) -> bool:
     """Print whether ``answer`` equals dhlab's ``expected``; return True when it does.
 
     Parameters
@@ -89,6 +89,10 @@ def check(name, answer, expected, *, atol=TOLERANCE, unordered=False, angles=Fal
         answers is right. ``angles`` then marks entries of the answer (not of ``apply``'s
         value, which is compared as it is): a wrong answer whose angles look like degrees
         is told so.
+    others : dict, optional
+        Right answers to other questions, by name (``{"the elbow-up solution": q_up}``): a
+        wrong answer that equals one of them is told which one it is ("this is the
+        elbow-up solution"), e.g. the other IK branch.
 
     Returns
     -------
@@ -104,11 +108,19 @@ def check(name, answer, expected, *, atol=TOLERANCE, unordered=False, angles=Fal
     >>> check("q", [0.1, 30.0], [0.1, np.radians(30.0)], angles=True)
     q: not yet right: entry [1] is off by 1.94 rad (1 of 2 entries differ); entries [1] look like degrees: dhlab works in radians (np.radians(...))
     False
+    >>> check("q_down", [0.3, -1.2], [-0.9, 1.2], angles=True, others={"the elbow-up solution": [0.3, -1.2]})
+    q_down: not yet right: your answer is the elbow-up solution, not the one asked for
+    False
     >>> check("R", np.eye(2), np.eye(3))
     R: not yet right: expected shape (3, 3), got shape (2, 2)
     False
     """
     right, message = _verdict(answer, expected, atol=atol, unordered=unordered, angles=angles, apply=apply)
+    if not right and others and not _missing(answer):
+        for label, value in others.items():
+            if _verdict(answer, value, atol=atol, unordered=unordered, angles=angles, apply=apply)[0]:
+                message = f"not yet right: your answer is {label}, not the one asked for"
+                break
     print(f"{name}: {message}")
     return right
 

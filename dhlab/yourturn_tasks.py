@@ -33,8 +33,13 @@ from .yourturn import task
 @task("04: c2 and the elbow-down solution")
 def _planar_2r_by_hand(target):
     arm = load_robot("planar_2r")
-    down = next(s for s in arm.ik(position=target) if s.branch["elbow"] == "down")
-    return {"c2": (np.cos(down.q[1]), {}), "q_down": (down.q, {"angles": True})}
+    sols = arm.ik(position=target)
+    down = next(s for s in sols if s.branch["elbow"] == "down")
+    up = next(s for s in sols if s.branch["elbow"] == "up")
+    return {
+        "c2": (np.cos(down.q[1]), {}),
+        "q_down": (down.q, {"angles": True, "others": {"the elbow-up solution": up.q}}),
+    }
 
 
 # --- 05 ---

@@ -287,3 +287,12 @@ def test_check_task_keeps_the_expected_value_out_of_the_notebook_and_names_bad_p
         check_task("04: c2 and the elbow-down solution", given=given, c3=0.0)
     with pytest.raises(KeyError, match="no task named"):
         check_task("04: no such task")
+
+
+def test_the_other_branch_is_named_when_the_student_gives_it(capsys):
+    import dhlab
+    from dhlab.yourturn import check_task
+
+    up = next(s for s in dhlab.load_robot("planar_2r").ik(position=[0.9, 1.1, 0.0]) if s.branch["elbow"] == "up")
+    assert not check_task("04: c2 and the elbow-down solution", given={"target": [0.9, 1.1, 0.0]}, q_down=up.q)
+    assert "q_down: not yet right: your answer is the elbow-up solution" in capsys.readouterr().out
