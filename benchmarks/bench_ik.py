@@ -9,7 +9,9 @@ the decomposition of its paper that fits each arm, roboticstoolbox's analytic ``
 the Puma), and their times, exact solutions per pose and the ratios are printed. A peer that is
 not installed is said so; no figure is ever quoted. Both are optional: dhlab never imports them.
 
-Run: ``make bench`` or ``.venv/bin/python benchmarks/bench_ik.py [--quick]``.
+Run: ``make bench`` or ``.venv/bin/python benchmarks/bench_ik.py [--quick] [--six] [--batch N]``
+(``--six``: only the 6R arms of issue 13's speed targets and the Puma variants of
+:data:`VARIANTS`, with limits past ±180° and with offsets, base and tool).
 """
 
 import argparse
@@ -37,6 +39,38 @@ ROBOTS = [
     "stanford_arm",
     "ur5",
 ]
+
+#: The 6R arms of issue 13's speed targets (<= 15 us per ik call, >= 1 M poses/s in ik_batch).
+SIX_R = ["puma560", "puma560_mdh", "irb140", "kr5", "stanford_arm", "ur5", "ur10"]
+
+
+def puma560_rtb_limits():
+    """The Puma 560 with roboticstoolbox's joint limits (``rtb.models.DH.Puma560``: joint 2
+    -45°..225°, joint 3 -225°..45°), which extend past ±180°: step 3 must try the 2 pi shifts."""
+    puma = dhlab.load_robot("puma560")
+    lim = np.radians([[-160, 160], [-45, 225], [-225, 45], [-110, 170], [-100, 100], [-266, 266]])
+    return puma.replace(limits=lim, name="Puma 560 (rtb limits)")
+
+
+def puma560_offsets_base_tool():
+    """The Puma 560 with theta offsets on every joint, a base and a tool transform (the same
+    class; step 1 folds base and tool out, step 3 subtracts the offsets)."""
+    from dhlab.transforms import pose
+
+    puma = dhlab.load_robot("puma560")
+    theta = np.radians([10.0, -20.0, 30.0, -40.0, 50.0, -60.0])
+    base = pose(xyz=[0.1, -0.2, 0.3], rpy=[0.1, 0.2, 0.3])
+    tool = pose(xyz=[0.01, 0.02, 0.1], rpy=[0.0, 0.3, 0.0])
+    return puma.replace(theta=theta, base=base, tool=tool, name="Puma 560 (offsets, base, tool)")
+
+
+#: Variants that are no robot file: name -> builder.
+VARIANTS = {"puma560_rtb": puma560_rtb_limits, "puma560_obt": puma560_offsets_base_tool}
+
+
+def build(name):
+    """A robot file by name, or one of :data:`VARIANTS`."""
+    return VARIANTS[name]() if name in VARIANTS else dhlab.load_robot(name)
 
 
 def sample_targets(robot, n, rng):
@@ -159,19 +193,25 @@ def peers(name, robot, T, repeat):
 def main(argv=None):
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="fewer samples")
+    ap.add_argument("--six", action="store_true", help="only the 6R arms of issue 13 (SIX_R and VARIANTS)")
+    ap.add_argument("--batch", type=int, default=None, help="poses per ik_batch run")
     args = ap.parse_args(argv)
     rng = np.random.default_rng(7)
     n_single, n_batch, n_acc = (2000, 100_000, 200) if args.quick else (20000, 1_000_000, 1000)
+    n_batch = args.batch or n_batch
+    names = [*SIX_R, *VARIANTS] if args.six else [*ROBOTS, *VARIANTS]
     print(
         f"{'robot':14s} {'class':16s} {'ik median us':>12s} {'batch poses/s':>14s} {'sols/pose':>9s} "
         f"{'worst resid':>11s}"
     )
     measured = {}
-    for name in ROBOTS:
-        robot = dhlab.load_robot(name)
+    for name in names:
+        robot = build(name)
         us, rate, per, worst, T = measure(robot, rng, n_single, n_batch, n_acc, 3 if args.quick else 5)
         measured[name] = (us, per, T)
         print(f"{name:14s} {robot.geometry.name:16s} {us:12.1f} {rate:14,.0f} {per:9.2f} {worst:11.1e}")
+    if args.six:
+        return 0
     print()
     t0 = time.perf_counter()
     for _ in range(200):

@@ -155,3 +155,43 @@ def test_lazy_solutions_give_the_same_q_len_and_iteration():
     assert len(sols) == 8 and q.shape == (8, 6) and bool(sols)
     np.testing.assert_array_equal(np.array([s.q for s in sols]), q)
     assert sols.best is sols[0]
+
+
+def offsets_base_tool_puma():
+    """A Puma with theta offsets, limits past ±pi on joints 2 and 3, a base and a tool."""
+    from dhlab.transforms import pose
+
+    puma = dhlab.load_robot("puma560")
+    limits = np.radians([[-160, 160], [-45, 225], [-225, 45], [-110, 170], [-100, 100], [-266, 266]])
+    theta = np.radians([10.0, -20.0, 30.0, -40.0, 50.0, -60.0])
+    base, tool = pose([0.1, -0.2, 0.3], rpy=[0.1, 0.2, 0.3]), pose([0.01, 0.02, 0.1], rpy=[0.0, 0.3, 0.0])
+    return puma.replace(theta=theta, limits=limits, base=base, tool=tool, name="puma, offsets, base, tool")
+
+
+FAST_ROBOTS = ["puma560", "puma560_mdh", "irb140", "kr5", "stanford_arm", "ur5", "ur10", "shifted", "obt"]
+
+
+@pytest.mark.parametrize("name", FAST_ROBOTS)
+def test_fast_path_gives_the_general_paths_results_bit_for_bit(name):
+    """robot.ik(T) of a float64 ndarray takes the fast path (pipeline.FastPath); the same T as
+    a nested list takes the general one. Both must give the same q (exactly), branches, flags
+    and reasons, at regular, singular, out-of-limit and unreachable targets."""
+    robot = offsets_base_tool_puma() if name == "obt" else robot_by_name(name)
+    assert robot.geometry.fast_path
+    rng = np.random.default_rng(15)
+    lo, hi = robot.limits[:, 0], robot.limits[:, 1]
+    Q = rng.uniform(lo - 0.3 * (hi - lo), hi + 0.3 * (hi - lo), (300, robot.n))  # some outside the limits
+    Q[::10, 4] = 0.0  # wrist singular
+    T = robot.fk(Q)
+    T[::13, :3, 3] *= 4.0  # out of reach
+    shifted = 0
+    for Tk in T:
+        fast, general = robot.ik(Tk), robot.ik(Tk.tolist())
+        assert len(fast) == len(general)
+        assert fast.reason == general.reason
+        for a, b in zip(fast, general):
+            assert a.q.tolist() == b.q.tolist()
+            assert a.branch == b.branch and a.singular == b.singular
+        shifted += int(any(np.any(np.abs(s.q) > math.pi) for s in fast))
+    if name in ("shifted", "obt", "puma560_mdh"):
+        assert shifted > 0  # the 2 pi shift was exercised

@@ -20,6 +20,7 @@ when the representative is outside the limits.
 from __future__ import annotations
 
 import math
+from math import remainder
 from operator import le
 
 import numpy as np
@@ -35,7 +36,6 @@ __all__ = ["solve", "solve_batch"]
 PI = math.pi
 TWO_PI = 2.0 * math.pi
 DUP_TOL = 1e-9
-_ZEROS = (0.0,) * 6
 
 
 def _geometry(robot):
@@ -192,63 +192,83 @@ class FastPath:
     """What the fast path of :func:`solve` needs (built once, held by the robot's
     :class:`~dhlab.ik.classify.Geometry` as ``geometry.fast_path``).
 
-    It applies to a robot whose class solver takes the target's rows and wraps the angles
-    itself (``solve_rows(consts, rows, wrap=True)``, see
-    :func:`dhlab.ik.elbow_wrist.solve_rows`), with no base or tool transform, and whose step 3
-    is that plain wrap :math:`q_i = \\operatorname{remainder}(\\theta_i, 2\\pi)` followed by a
-    comparison with the limits (see :class:`JointTable`), for a float64 (4, 4) target with
-    ``limits=True`` and no ``near``.
+    It applies to a robot whose class solver takes the target's rows
+    (``solve_rows(consts, rows, wrap)``, see :func:`dhlab.ik.elbow_wrist.solve_rows`), for a
+    float64 (4, 4) target with ``limits=True`` and no ``near``, and does steps 1-3 with
+    everything that depends only on the robot computed here once:
+
+    * step 1 with the robot's ``base_inv`` and ``tool_inv`` (the same products as :func:`solve`);
+    * step 3 for a plain table (all revolute, no offsets) by the solver itself (``wrap=True``:
+      :math:`q_i = \\operatorname{remainder}(\\theta_i, 2\\pi)`), else by :func:`_to_q`'s formula;
+      then the comparison with the limits of the joints a value can leave (``checked``, see
+      :class:`JointTable`), and the ±2 pi shift only for a value outside them whose joint can
+      shift back in (``shift``).
+
+    A target whose candidates include a singular one (a free family to serve, duplicates to
+    merge) goes to the general path of :func:`solve`, which handles those.
     """
 
-    __slots__ = ("geo", "solve_rows", "consts", "checked", "curved")
+    __slots__ = ("geo", "solve_rows", "consts", "wrap", "convert", "checked", "shift", "base_inv", "tool_inv")
 
     def __init__(self, geo, table):
         self.geo = geo
         self.solve_rows = geo.module.solve_rows
         self.consts = geo.consts
+        self.wrap = table.plain
+        self.convert = None if table.plain else tuple(zip(table.off, table.rev))
         self.checked = table.checked
-        self.curved = getattr(geo.module, "FREE_JOINT", None) is not None
+        # joint i -> (lo, hi) when a 2 pi shift may bring its value inside the limits, else None
+        self.shift = tuple((lo, hi) if sh else None for sh, lo, hi in zip(table.shifts, table.lo, table.hi))
+        self.base_inv = geo.base_inv
+        self.tool_inv = geo.tool_inv
 
 
 def fast_path(geo):
     """The :class:`FastPath` of a geometry, or False when it does not apply."""
-    table = geo.joint_table
-    usable = (
-        geo.name != "none"
-        and geo.module is not None
-        and hasattr(geo.module, "solve_rows")
-        and geo.base_inv is None
-        and geo.tool_inv is None
-        and table.plain
-        and not table.any_shift
-    )
-    return FastPath(geo, table) if usable else False
+    usable = geo.name != "none" and geo.module is not None and hasattr(geo.module, "solve_rows")
+    return FastPath(geo, geo.joint_table) if usable else False
 
 
 def _solve_fast(robot, fast, target, rows):
-    """:func:`solve` for the common case (see :class:`FastPath`): steps 2-4 with
-    :math:`q_i = \\operatorname{remainder}(\\theta_i, 2\\pi)` (done by the solver) and
-    :math:`lo_i - 10^{-12} \\le q_i \\le hi_i + 10^{-12}` for the joints whose limits do not
-    hold all of [-pi, pi] (the others always pass). The same results as the general path."""
-    candidates, reason = fast.solve_rows(fast.consts, rows, True)
-    if fast.curved and any(c[2] for c in candidates):
-        candidates = _curved_members(fast.geo, target, None, candidates)
-    checked = fast.checked
+    """:func:`solve` for the common case (see :class:`FastPath`), or None for a target with a
+    singular candidate (then the general path decides). Steps 1-3 as :func:`solve` does them
+    (the same products, the same wrap, the same comparisons and 2 pi shifts as
+    :func:`_to_q`), so the same results; a value inside
+    :math:`[lo_i - 10^{-12}, hi_i + 10^{-12}]` is kept as it is, which is what the shift
+    rule gives there too."""
+    if fast.base_inv is not None or fast.tool_inv is not None:
+        Tc = target if fast.base_inv is None else fast.base_inv @ target
+        if fast.tool_inv is not None:
+            Tc = Tc @ fast.tool_inv
+        rows = Tc.tolist()
+    candidates, reason = fast.solve_rows(fast.consts, rows, fast.wrap)
+    checked, convert = fast.checked, fast.convert
     kept, out_of_limits = [], []
-    check_dups = False
     for q, branch, singular in candidates:
-        if singular is not None:  # a free family: a member inside the limits (see dhlab.ik.family)
-            q, singular = serve(robot, fast.geo, q, _ZEROS[: len(q)], None, True, singular)
-        for i, lo, hi in checked:  # _to_q's comparison, inlined (the hot path: it saves 0.4 us per Puma call)
-            if not lo <= q[i] <= hi:
-                out_of_limits.append(i)
-                break
+        if singular is not None:
+            return None  # a free family or twins: the general path serves and merges them
+        if convert is not None:  # _to_q's formula
+            q = [remainder(v - off, TWO_PI) if rev else v - off for v, (off, rev) in zip(q, convert)]
+        for i, lo, hi in checked:  # _to_q's comparison, inlined (the hot path)
+            v = q[i]
+            if lo <= v <= hi:
+                continue
+            window = fast.shift[i]
+            if window is not None:  # _to_q's 2 pi shift
+                lo_i, hi_i = window
+                if v < lo_i:
+                    v += TWO_PI * math.ceil((lo_i - v) / TWO_PI - 1e-12)
+                elif v > hi_i:
+                    v -= TWO_PI * math.ceil((v - hi_i) / TWO_PI - 1e-12)
+                if lo <= v <= hi:
+                    if type(q) is not list:
+                        q = list(q)
+                    q[i] = v
+                    continue
+            out_of_limits.append(i)
+            break
         else:
-            if singular is not None:
-                check_dups = True
-            kept.append((q, branch, singular))
-    if check_dups:
-        kept = _remove_duplicates(kept)
+            kept.append((q, branch, None))
     result = IKSolutions._from_rows(robot, target, kept, fast.geo)
     if not kept:
         result.reason = reason or _limits_reason(len(candidates), out_of_limits, robot)
@@ -303,7 +323,9 @@ def solve(
         if fast and type(target) is np.ndarray and target.dtype == np.float64:
             rows = _fast_rows(target)
             if rows is not None:
-                return _solve_fast(robot, fast, target, rows)
+                result = _solve_fast(robot, fast, target, rows)
+                if result is not None:
+                    return result
     if geo.module is None:
         _geometry(robot)
     T = _fast_pose(target) if position is None else None

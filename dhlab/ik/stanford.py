@@ -51,7 +51,16 @@ from .wrist import (
     wrist_constants,
 )
 
-__all__ = ["Stanford6R", "StanfordConstants", "GEOMETRIES", "recognise", "prepare", "solve", "solve_batch"]
+__all__ = [
+    "Stanford6R",
+    "StanfordConstants",
+    "GEOMETRIES",
+    "recognise",
+    "prepare",
+    "solve",
+    "solve_rows",
+    "solve_batch",
+]
 
 
 @dataclass(frozen=True, slots=True)
@@ -105,10 +114,16 @@ def prepare(chain):
 
 def solve(consts, T):
     """All candidates (8: 4 with d3 > 0) for the pose T (4, 4) of frame 6."""
+    return solve_rows(consts, T.tolist())
+
+
+def solve_rows(consts, rows, wrap=False):
+    """:func:`solve` for T given as its 4 rows of floats (``T.tolist()``); with ``wrap=True``
+    the revolute angles come as :math:`\\operatorname{remainder}(\\theta_i, 2\\pi)` (d3 as it is)."""
     c, w = consts, consts.wrist
     arm, s, e, cb, sb, (b1, b2, b3) = c.arm, w.s, w.e, w.cb, w.sb, c.b
     ca1, sa1, ca2, sa2, c3, s3, ca3, sa3 = c.ca1, c.sa1, c.ca2, c.sa2, c.c3, c.s3, c.ca3, c.sa3
-    (r11, r12, r13, px), (r21, r22, r23, py), (r31, r32, r33, pz), _ = T.tolist()
+    (r11, r12, r13, px), (r21, r22, r23, py), (r31, r32, r33, pz), _ = rows
     sols, reason = rrp_solve(
         arm,
         px - (r11 * b1 + r12 * b2 + r13 * b3),
@@ -126,6 +141,9 @@ def solve(consts, T):
         for t4, t5, t6, wr, wsg in solve_wrist(M, s, e):
             text = note if wsg is None else (wsg if note is None else f"{note}; {wsg}")
             out.append(([t1, t2, d3, t4, t5, t6], {"shoulder": sh, "d3": sg, "wrist": wr}, text))
+    if wrap:
+        rem, two_pi = math.remainder, 2.0 * math.pi
+        out = [([rem(v, two_pi) if j != 2 else v for j, v in enumerate(q)], br, sg) for q, br, sg in out]
     return out, None
 
 
@@ -178,6 +196,7 @@ class Stanford6R:
     recognise = staticmethod(recognise)
     prepare = staticmethod(prepare)
     solve = staticmethod(solve)
+    solve_rows = staticmethod(solve_rows)
     solve_batch = staticmethod(solve_batch)
     residual = staticmethod(pose_residual)
 

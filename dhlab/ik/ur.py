@@ -64,7 +64,7 @@ from .planar import ROUNDING, annulus_batch, coincide, shoulder_slack_batch
 from .residual import pose_residual
 from .wrist import SINGULAR_SIN, WRIST_SINGULAR, tool_offset
 
-__all__ = ["UR6R", "URConstants", "GEOMETRIES", "recognise", "prepare", "solve", "solve_batch"]
+__all__ = ["UR6R", "URConstants", "GEOMETRIES", "recognise", "prepare", "solve", "solve_rows", "solve_batch"]
 
 SERVES_NEAR = True  # solve(consts, T, near=...) puts the free theta6 of a wrist singularity at near's
 FREE_JOINT = 5  # the joint a curved family leaves free, which solve(near=...) takes from near
@@ -225,10 +225,20 @@ def solve(consts, T, near=None):
     At the wrist singularity theta6 is free (a curved family: theta2..theta4 follow it);
     with ``near`` (full DH joint values) it takes near's theta6, else :func:`_singular_theta6`.
     """
+    return solve_rows(consts, T.tolist(), near=near)
+
+
+def solve_rows(consts, rows, wrap=False, near=None):
+    """:func:`solve` for T given as its 4 rows of floats (``T.tolist()``); with ``wrap=True``
+    every angle comes as :math:`\\operatorname{remainder}(\\theta_i, 2\\pi)` (the fast path of
+    :func:`dhlab.ik.solve`): theta1 once per shoulder, theta4 per candidate, theta6 where it
+    is chosen; theta2, theta3, theta5 and the regular theta6 are atan2 values (of
+    :math:`\\pm\\cos\\alpha`), inside [-pi, pi] already, where the remainder leaves them unchanged.
+    """
     c = consts
     sig1, e2, e3, D, tau, sa5, ca6, sa6 = c.sig1, c.e2, c.e3, c.D, c.tau, c.sa5, c.ca6, c.sa6
     d1, a2, a3, d5, kup, (b1, b2, b3), tol, links = c.d1, c.a2, c.a3, c.d5, c.kup, c.b, c.tol, c.links
-    (r11, r12, r13, px), (r21, r22, r23, py), (r31, r32, r33, pz), _ = T.tolist()
+    (r11, r12, r13, px), (r21, r22, r23, py), (r31, r32, r33, pz), _ = rows
     R = (r11, r12, r13, r21, r22, r23, r31, r32, r33)
     ox = px - (r11 * b1 + r12 * b2 + r13 * b3)
     oy = py - (r21 * b1 + r22 * b2 + r23 * b3)
@@ -251,7 +261,7 @@ def solve(consts, T, near=None):
     sumsq = a2 * a2 + a3 * a3
     outer, inner = abs(a2) + abs(a3), abs(abs(a2) - abs(a3))
     sh_slack = ROUNDING * (m + 2.0 * D * D / m) if m > 0.0 else 0.0  # planar.shoulder_slack
-    sqrt = math.sqrt
+    sqrt, remainder = math.sqrt, math.remainder
     out = []
     miss = None
     for sh in (1.0, -1.0):
@@ -260,6 +270,8 @@ def solve(consts, T, near=None):
         mm = sh * m
         t1 = phi - math.atan2(-sig1 * D, mm)
         c1, s1 = math.cos(t1), math.sin(t1)
+        q1 = remainder(t1, _TWO_PI) if wrap else t1
+        shoulder = _SHOULDER_NAMES[sh < 0.0]
         v1 = sig1 * (r11 * s1 - r21 * c1)
         v2 = sig1 * (r12 * s1 - r22 * c1)
         v3 = sig1 * (r13 * s1 - r23 * c1)
@@ -277,6 +289,8 @@ def solve(consts, T, near=None):
                 if near is None
                 else near[5]
             )
+            if wrap:
+                t6 = remainder(t6, _TWO_PI)
             wrists = ((t5, t6, "noflip"),)
             notes.append(
                 "wrist singular (sin theta5 = 0): axes 2, 3, 4 and 6 are parallel, theta6 is free "
@@ -324,10 +338,11 @@ def solve(consts, T, near=None):
                 t2 = math.atan2(A * p1y - B * p1x, A * p1x + B * p1y)
                 t3p = math.atan2(s3, c3)
                 allnotes = notes + [el_note] if el_note else notes
+                t4 = e2 * e3 * (phi4 - t2 - t3p)
                 out.append(
                     (
-                        [t1, t2, e2 * t3p, e2 * e3 * (phi4 - t2 - t3p), t5, t6],
-                        {"shoulder": ("right", "left")[sh < 0.0], "elbow": ("up", "down")[el < 0.0], "wrist": wr},
+                        [q1, t2, e2 * t3p, remainder(t4, _TWO_PI) if wrap else t4, t5, t6],
+                        _LABELS[shoulder, ("up", "down")[el < 0.0], wr],
                         "; ".join(allnotes) if allnotes else None,
                     )
                 )
@@ -345,6 +360,12 @@ def branches():
         for wr in ("noflip", "flip")
         for el in ("up", "down")
     ]
+
+
+# the labels dicts of solve_rows, built once and shared by all candidates (treat them as read-only)
+_LABELS = {(b["shoulder"], b["elbow"], b["wrist"]): b for b in branches()}
+_SHOULDER_NAMES = ("right", "left")
+_TWO_PI = 2.0 * math.pi
 
 
 def solve_batch(consts, T):
@@ -464,6 +485,7 @@ class UR6R:
     recognise = staticmethod(recognise)
     prepare = staticmethod(prepare)
     solve = staticmethod(solve)
+    solve_rows = staticmethod(solve_rows)
     solve_batch = staticmethod(solve_batch)
     solve_batch_marked = staticmethod(solve_batch_marked)
     residual = staticmethod(pose_residual)
