@@ -34,7 +34,9 @@ class alike: offsets, wrap to (-pi, pi], limits, duplicates, ordering.
 Optional capabilities (not part of the protocol; the pipeline looks for them):
 
 * ``solve_rows(consts, rows, wrap=False)``: ``solve`` taking ``T.tolist()``, for the fast path
-  of 6R arms (:class:`dhlab.ik.pipeline.FastPath`);
+  of 6R arms (:class:`dhlab.ik.pipeline.FastPath`); with ``wrap=True`` every angle (the value
+  of a revolute joint) comes as :math:`\\operatorname{remainder}(\\theta, 2\\pi)`, the value of a
+  prismatic joint as it is;
 * ``SERVES_NEAR = True`` with ``solve(consts, T, near=None)``: the class places the free joint of
   a curved singular family at ``near`` (:mod:`dhlab.ik.family`); with ``FREE_JOINT`` (its index)
   and ``FREE_FLAG`` (the words of its singular flag) the pipeline also finds the family's member

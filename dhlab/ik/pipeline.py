@@ -198,8 +198,9 @@ class FastPath:
     everything that depends only on the robot computed here once:
 
     * step 1 with the robot's ``base_inv`` and ``tool_inv`` (the same products as :func:`solve`);
-    * step 3 for a plain table (all revolute, no offsets) by the solver itself (``wrap=True``:
-      :math:`q_i = \\operatorname{remainder}(\\theta_i, 2\\pi)`), else by :func:`_to_q`'s formula;
+    * step 3 for a table without joint offsets by the solver itself (``wrap=True``: each
+      revolute :math:`q_i = \\operatorname{remainder}(\\theta_i, 2\\pi)`, each prismatic
+      :math:`q_i = d_i`), else by :func:`_to_q`'s formula;
       then the comparison with the limits of the joints a value can leave (``checked``, see
       :class:`JointTable`), and the ±2 pi shift only for a value outside them whose joint can
       shift back in (``shift``).
@@ -214,8 +215,8 @@ class FastPath:
         self.geo = geo
         self.solve_rows = geo.module.solve_rows
         self.consts = geo.consts
-        self.wrap = table.plain
-        self.convert = None if table.plain else tuple(zip(table.off, table.rev))
+        self.wrap = not any(table.off)
+        self.convert = None if self.wrap else tuple(zip(table.off, table.rev))
         self.checked = table.checked
         # joint i -> (lo, hi) when a 2 pi shift may bring its value inside the limits, else None
         self.shift = tuple((lo, hi) if sh else None for sh, lo, hi in zip(table.shifts, table.lo, table.hi))

@@ -545,7 +545,10 @@ def solve_rows(consts, rows, wrap=False):
     out, reason = _solve_rows(consts, rows)
     if wrap:
         rem, two_pi = math.remainder, 2.0 * math.pi
-        out = [([rem(v, two_pi) for v in q], branch, sing) for q, branch, sing in out]
+        if consts.case == PRISMATIC:  # d3 is no angle: it stays as it is
+            out = [([rem(v, two_pi) if j != 2 else v for j, v in enumerate(q)], br, sing) for q, br, sing in out]
+        else:
+            out = [([rem(v, two_pi) for v in q], branch, sing) for q, branch, sing in out]
     return out, reason
 
 

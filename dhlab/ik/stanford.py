@@ -133,18 +133,32 @@ def solve_rows(consts, rows, wrap=False):
     if not sols:
         return [], reason.replace("target point", "wrist centre")
     Rb = rotated_target((r11, r12, r13, r21, r22, r23, r31, r32, r33), cb, sb)
+    cos, sin, remainder = math.cos, math.sin, math.remainder
     out = []
+    last_t1 = None
     for t1, t2, d3, sh, sg, note in sols:
-        M = rotate_back(Rb, math.cos(t1), math.sin(t1), ca1, sa1)
-        M = rotate_back(M, math.cos(t2), math.sin(t2), ca2, sa2)
-        M = rotate_back(M, c3, s3, ca3, sa3)
+        if t1 != last_t1:  # the two signs of d3 share theta1, hence M1
+            M1 = rotate_back(Rb, cos(t1), sin(t1), ca1, sa1)
+            last_t1 = t1
+            q1 = remainder(t1, _TWO_PI) if wrap else t1
+        M = rotate_back(rotate_back(M1, cos(t2), sin(t2), ca2, sa2), c3, s3, ca3, sa3)
+        q2 = remainder(t2, _TWO_PI) if wrap else t2
         for t4, t5, t6, wr, wsg in solve_wrist(M, s, e):
             text = note if wsg is None else (wsg if note is None else f"{note}; {wsg}")
-            out.append(([t1, t2, d3, t4, t5, t6], {"shoulder": sh, "d3": sg, "wrist": wr}, text))
-    if wrap:
-        rem, two_pi = math.remainder, 2.0 * math.pi
-        out = [([rem(v, two_pi) if j != 2 else v for j, v in enumerate(q)], br, sg) for q, br, sg in out]
+            if wrap:  # theta5 = ±beta is inside [-pi, pi] already
+                t4, t6 = remainder(t4, _TWO_PI), remainder(t6, _TWO_PI)
+            out.append(([q1, q2, d3, t4, t5, t6], _LABELS[sh, sg, wr], text))
     return out, None
+
+
+def branches():
+    """Branch order of :func:`solve_batch`: the arm's (:func:`dhlab.ik.spherical_arm.rrp_branches`) x (noflip, flip)."""
+    return [{"shoulder": sh, "d3": sg, "wrist": wr} for sh, sg in rrp_branches() for wr in ("noflip", "flip")]
+
+
+# the labels dicts of solve_rows, built once and shared by all candidates (treat them as read-only)
+_LABELS = {(b["shoulder"], b["d3"], b["wrist"]): b for b in branches()}
+_TWO_PI = 2.0 * math.pi
 
 
 def solve_batch(consts, T):
@@ -182,8 +196,7 @@ def _solve_block(consts, T):
         valid[2 * k] = arm_ok[k]
         np.logical_and(arm_ok[k], ~singular, out=valid[2 * k + 1])
     nan_where_invalid(values, valid)
-    branches = [{"shoulder": sh, "d3": sg, "wrist": wr} for sh, sg in rrp_branches() for wr in ("noflip", "flip")]
-    return values.transpose(2, 0, 1), valid.T, branches
+    return values.transpose(2, 0, 1), valid.T, branches()
 
 
 class Stanford6R:
