@@ -89,6 +89,12 @@ __all__ = [
 
 NEAR = 1e-7  # relative size below which two distinct branches are flagged as close (both returned)
 _SHOULDERS = ("right", "left")
+_SHOULDER_NOTES = {  # arm_solve's flag for each kind of shoulder_distance
+    None: None,
+    "on axis": "the point is on axis 1: theta1 is free",
+    "coincide": "shoulder singular: the point is at distance |D| from axis 1, left and right coincide",
+    "close": "shoulder nearly singular: the point is close to distance |D| from axis 1, left and right are close",
+}
 _ELBOWS = ("up", "down")
 
 
@@ -241,12 +247,7 @@ def arm_solve(arm, px, py, pz, theta1=None):
             f"(the lateral offset D = d2 + cos(alpha2) d3 = {fmt(D, 'm')} keeps it at least "
             f"|D| from the axis)"
         )
-    shoulder_note = {
-        None: None,
-        "on axis": "the point is on axis 1: theta1 is free",
-        "coincide": "shoulder singular: the point is at distance |D| from axis 1, left and right coincide",
-        "close": "shoulder nearly singular: the point is close to distance |D| from axis 1, left and right are close",
-    }[kind]
+    shoulder_note = _SHOULDER_NOTES[kind]
     if theta1 is None or kind != "on axis":
         phi = math.atan2(py, px)
     else:  # so that theta1 = phi - atan2(-sigma D, 0) below is the caller's value (D is ~0)

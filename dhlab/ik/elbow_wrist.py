@@ -45,7 +45,6 @@ from .wrist import (
     WristConstants,
     rotate_back,
     rotate_back_batch,
-    rotated_target,
     rotated_target_batch,
     solve_wrist,
     solve_wrist_batch,
@@ -180,11 +179,11 @@ def solve_rows(consts, rows, wrap=False, theta1=None):
     :func:`dhlab.ik.wrist.solve_wrist` for the flagged representative.
     """
     c, w = consts, consts.wrist
-    arm, s, e, cb, sb, (b1, b2, b3) = c.arm, w.s, w.e, w.cb, w.sb, c.b
-    ca1, sa1, ca23, sa23, eps = c.ca1, c.sa1, c.ca23, c.sa23, c.eps
+    s, e, cb, sb = w.s, w.e, w.cb, w.sb
+    b1, b2, b3 = c.b
     (r11, r12, r13, px), (r21, r22, r23, py), (r31, r32, r33, pz), _ = rows
     sols, reason = arm_solve(
-        arm,
+        c.arm,
         px - (r11 * b1 + r12 * b2 + r13 * b3),
         py - (r21 * b1 + r22 * b2 + r23 * b3),
         pz - (r31 * b1 + r32 * b2 + r33 * b3),
@@ -192,31 +191,39 @@ def solve_rows(consts, rows, wrap=False, theta1=None):
     )
     if not sols:
         return [], reason.replace("target point", "wrist centre")
-    Rb = rotated_target((r11, r12, r13, r21, r22, r23, r31, r32, r33), cb, sb)
-    labels = _PAIRS
+    # R Rx(-beta) (dhlab.ik.wrist.rotated_target), inline
+    g12, g13 = cb * r12 - sb * r13, sb * r12 + cb * r13
+    g22, g23 = cb * r22 - sb * r23, sb * r22 + cb * r23
+    g32, g33 = cb * r32 - sb * r33, sb * r32 + cb * r33
+    ca1, sa1, ca23, sa23, eps = c.ca1, c.sa1, c.ca23, c.sa23, c.eps
     cos, sin, atan2, sqrt, remainder = math.cos, math.sin, math.atan2, math.sqrt, math.remainder
     out = []
     append = out.append
     last_t1 = None
     for t1, t2, t3, sh, el, sg in sols:
         if t1 != last_t1:
-            M1 = rotate_back(Rb, cos(t1), sin(t1), ca1, sa1)
-            n11, n12, n13, n21, n22, n23, n31, n32, n33 = M1
+            # M1 = (Rz(t1) Rx(alpha1))^T R Rx(-beta) (dhlab.ik.wrist.rotate_back), inline
+            c1, s1 = cos(t1), sin(t1)
+            n11, n12, n13 = c1 * r11 + s1 * r21, c1 * g12 + s1 * g22, c1 * g13 + s1 * g23
+            u1, u2, u3 = c1 * r21 - s1 * r11, c1 * g22 - s1 * g12, c1 * g23 - s1 * g13
+            n21, n22, n23 = ca1 * u1 + sa1 * r31, ca1 * u2 + sa1 * g32, ca1 * u3 + sa1 * g33
+            n31, n32, n33 = ca1 * r31 - sa1 * u1, ca1 * g32 - sa1 * u2, ca1 * g33 - sa1 * u3
             last_t1 = t1
             q1 = remainder(t1, _TWO_PI) if wrap else t1
         q3 = remainder(t3, _TWO_PI) if wrap else t3
         t23 = t2 + eps * t3
-        c, sn = cos(t23), sin(t23)
-        m11, m12, m13 = c * n11 + sn * n21, c * n12 + sn * n22, c * n13 + sn * n23
-        r21, r22, r23 = c * n21 - sn * n11, c * n22 - sn * n12, c * n23 - sn * n13
-        m21, m22, m23 = ca23 * r21 + sa23 * n31, ca23 * r22 + sa23 * n32, ca23 * r23 + sa23 * n33
-        m33 = ca23 * n33 - sa23 * r23
+        ct, st = cos(t23), sin(t23)
+        m11, m12, m13 = ct * n11 + st * n21, ct * n12 + st * n22, ct * n13 + st * n23
+        v21, v22, v23 = ct * n21 - st * n11, ct * n22 - st * n12, ct * n23 - st * n13
+        m21, m22, m23 = ca23 * v21 + sa23 * n31, ca23 * v22 + sa23 * n32, ca23 * v23 + sa23 * n33
+        m33 = ca23 * n33 - sa23 * v23
         sin_b = sqrt(m13 * m13 + m23 * m23)
-        if sin_b < WRIST_SINGULAR:  # wrist singular: one flagged representative
-            for t4, t5, t6, wr, wsg in solve_wrist(rotate_back(M1, c, sn, ca23, sa23), s, e):
+        if sin_b < WRIST_SINGULAR:
+            M1 = (n11, n12, n13, n21, n22, n23, n31, n32, n33)
+            for t4, t5, t6, wr, wsg in solve_wrist(rotate_back(M1, ct, st, ca23, sa23), s, e):
                 if wrap:
                     t4, t5, t6 = remainder(t4, _TWO_PI), remainder(t5, _TWO_PI), remainder(t6, _TWO_PI)
-                out.append(([q1, t2, q3, t4, t5, t6], _LABELS[sh, el, wr], wsg if sg is None else f"{sg}; {wsg}"))
+                append(([q1, t2, q3, t4, t5, t6], _LABELS[sh, el, wr], wsg if sg is None else f"{sg}; {wsg}"))
             continue
         beta = atan2(sin_b, m33)
         t4 = atan2(m23, m13)
@@ -224,12 +231,19 @@ def solve_rows(consts, rows, wrap=False, theta1=None):
             gamma = atan2(m21 - m12, m11 + m22) - t4
         else:
             gamma = t4 - atan2(-(m21 + m12), m22 - m11)
-        t6, flip4, flip6 = e * gamma, t4 + _PI, e * (gamma + _PI)
+        first, second = _PAIRS[sh, el]
         if wrap:
-            t6, flip4, flip6 = remainder(t6, _TWO_PI), remainder(flip4, _TWO_PI), remainder(flip6, _TWO_PI)
-        first, second = labels[sh, el]
-        append(([q1, t2, q3, t4, s * beta, t6], first, sg))
-        append(([q1, t2, q3, flip4, -s * beta, flip6], second, sg))
+            append(([q1, t2, q3, t4, s * beta, remainder(e * gamma, _TWO_PI)], first, sg))
+            append(
+                (
+                    [q1, t2, q3, remainder(t4 + _PI, _TWO_PI), -s * beta, remainder(e * (gamma + _PI), _TWO_PI)],
+                    second,
+                    sg,
+                )
+            )
+        else:
+            append(([q1, t2, q3, t4, s * beta, e * gamma], first, sg))
+            append(([q1, t2, q3, t4 + _PI, -s * beta, e * (gamma + _PI)], second, sg))
     return out, None
 
 

@@ -72,6 +72,7 @@ class JointTable:
         "any_shift",
         "joints",
         "checked",
+        "batch_checked",
     )
 
     def __init__(self, offsets, prismatic, limits):
@@ -100,6 +101,13 @@ class JointTable:
             (i, lo, hi)
             for i, rev, lo, hi in zip(range(len(self.off)), self.rev, self.lo_tol, self.hi_tol)
             if not (rev and lo <= -math.pi and hi >= math.pi)
+        )
+        # the joints ik_batch compares with the limits: all but the revolute ones whose limits hold
+        # [-pi, pi] with a margin (the batch wrap may leave an angle an ulp beyond ±pi)
+        self.batch_checked = tuple(
+            i
+            for i, rev, lo, hi in zip(range(len(self.off)), self.rev, self.lo, self.hi)
+            if not (rev and lo <= -math.pi - margin and hi >= math.pi + margin)
         )
 
 
@@ -563,17 +571,22 @@ def _to_q_batch(q, valid, table, limits):
         q -= np.array(table.off)
     # wrap revolute angles: q - 2 pi round(q / 2 pi), the same as math.remainder(q, 2 pi)
     cols = q if table.plain else q[..., rev]
-    wrapped = np.rint(cols * (1.0 / TWO_PI))
+    wrapped = np.multiply(cols, 1.0 / TWO_PI)
+    np.rint(wrapped, out=wrapped)
     wrapped *= TWO_PI
     np.subtract(cols, wrapped, out=cols)
     if not table.plain:
         q[..., rev] = cols
     if limits:
-        for j, (_rev_j, shifts, lo, hi) in enumerate(zip(table.rev, table.shifts, table.lo, table.hi)):
-            qj = qs[:, j]
-            if shifts:  # a 2 pi shift may bring it inside (see JointTable)
-                qj[...] = np.where(qj < lo, qj + TWO_PI * np.ceil((lo - qj) / TWO_PI - 1e-12), qj)
-                qj[...] = np.where(qj > hi, qj - TWO_PI * np.ceil((qj - hi) / TWO_PI - 1e-12), qj)
+        for j in table.batch_checked:  # the others hold every wrapped angle (NaN drops out below)
+            qj, lo, hi = qs[:, j], table.lo[j], table.hi[j]
+            if table.shifts[j]:  # a 2 pi shift may bring it inside (see JointTable)
+                low = qj < lo
+                if low.any():
+                    qj[low] += TWO_PI * np.ceil((lo - qj[low]) / TWO_PI - 1e-12)
+                high = qj > hi
+                if high.any():
+                    qj[high] -= TWO_PI * np.ceil((qj[high] - hi) / TWO_PI - 1e-12)
             vs &= qj >= lo - 1e-12
             vs &= qj <= hi + 1e-12  # (NaN compares False: missing branches drop out here too)
     # sum_j |q_j| is continuous across the wrap at ±pi, so two duplicates (every joint within
