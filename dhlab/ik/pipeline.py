@@ -174,19 +174,23 @@ def _fast_rows(target):
     # target to the general path, which checks it again)
     if not math.isfinite(r11 + r12 + r13 + px + r21 + r22 + r23 + py + r31 + r32 + r33 + pz):
         return None
-    if last != [0.0, 0.0, 0.0, 1.0] or abs(px) + abs(py) + abs(pz) > MAX_LENGTH:
+    if last != _LAST_ROW or abs(px) + abs(py) + abs(pz) > MAX_LENGTH:
         return None
-    # columns orthonormal and right-handed (x cross y = z)
-    if (
-        abs(r11 * r11 + r21 * r21 + r31 * r31 - 1.0) > 1e-6
-        or abs(r12 * r12 + r22 * r22 + r32 * r32 - 1.0) > 1e-6
-        or abs(r11 * r12 + r21 * r22 + r31 * r32) > 1e-6
-        or abs(r21 * r32 - r31 * r22 - r13) > 1e-6
-        or abs(r31 * r12 - r11 * r32 - r23) > 1e-6
-        or abs(r11 * r22 - r21 * r12 - r33) > 1e-6
+    # columns orthonormal and right-handed (x cross y = z), each within 1e-6 (NaN fails)
+    if not (
+        -1e-6 <= r11 * r11 + r21 * r21 + r31 * r31 - 1.0 <= 1e-6
+        and -1e-6 <= r12 * r12 + r22 * r22 + r32 * r32 - 1.0 <= 1e-6
+        and -1e-6 <= r11 * r12 + r21 * r22 + r31 * r32 <= 1e-6
+        and -1e-6 <= r21 * r32 - r31 * r22 - r13 <= 1e-6
+        and -1e-6 <= r31 * r12 - r11 * r32 - r23 <= 1e-6
+        and -1e-6 <= r11 * r22 - r21 * r12 - r33 <= 1e-6
     ):
         return None
     return rows
+
+
+_LAST_ROW = [0.0, 0.0, 0.0, 1.0]
+_FLOAT64 = np.dtype(np.float64)  # the dtype object of every native float64 array
 
 
 def _fast_pose(target):
@@ -329,7 +333,7 @@ def solve(
     geo = robot.geometry
     if position is None and near is None and limits is True:
         fast = geo.fast_path
-        if fast and type(target) is np.ndarray and target.dtype == np.float64:
+        if fast and type(target) is np.ndarray and target.dtype is _FLOAT64:
             rows = _fast_rows(target)
             if rows is not None:
                 result = _solve_fast(robot, fast, target, rows)

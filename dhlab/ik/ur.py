@@ -249,19 +249,17 @@ def solve_rows(consts, rows, wrap=False, near=None):
             f"out of reach: the wrist point o5 is {fmt(short, 'm')} too close to axis 1 "
             f"(the offset D = d2 + d3 + d4 = {fmt(D, 'm')} keeps it at least |D| from the axis)"
         )
-    sh_note = {
-        None: None,
-        "on axis": "o5 is on axis 1: theta1 is free",
-        "coincide": "shoulder singular: o5 is at distance |D| from axis 1, left and right coincide",
-        "close": "shoulder nearly singular: o5 is close to distance |D| from axis 1, left and right are close",
-    }[kind]
+    sh_note = _SHOULDER_NOTES[kind]
     phi = math.atan2(oy, ox)
     P = 2.0 * a2 * a3
     absP = abs(P)
     sumsq = a2 * a2 + a3 * a3
     outer, inner = abs(a2) + abs(a3), abs(abs(a2) - abs(a3))
     sh_slack = ROUNDING * (m + 2.0 * D * D / m) if m > 0.0 else 0.0  # planar.shoulder_slack
-    sqrt, remainder = math.sqrt, math.remainder
+    sqrt, remainder, cos, sin = math.sqrt, math.remainder, math.cos, math.sin
+    # products of constants, in the order _frame4 and the elbow step evaluate them
+    nsa5_sa6, nca6, sa6_sa5, ca6_sa5 = -sa5 * sa6, -ca6, sa6 * sa5, ca6 * sa5
+    a23, two_a2 = (a2 - a3) * (a2 + a3), 2.0 * a2
     out = []
     miss = None
     for sh in (1.0, -1.0):
@@ -299,9 +297,16 @@ def solve_rows(consts, rows, wrap=False, near=None):
         else:
             wrists = ((t5, math.atan2(-tau * w2, tau * v1), "noflip"), (-t5, math.atan2(tau * w2, -tau * v1), "flip"))
         for t5, t6, wr in wrists:
-            qx, qy, qz, xx, xy, xz = _frame4(
-                R, ox, oy, oz, math.cos(t5), math.sin(t5), math.cos(t6), math.sin(t6), d5, sa5, ca6, sa6
-            )
+            # _frame4 inline (the hot path; the same products in the same order)
+            c5, s5, c6, s6 = cos(t5), sin(t5), cos(t6), sin(t6)
+            z4a, z4b, z4c = sa5 * s6, sa5 * c6 * ca6, nsa5_sa6 * c6
+            x4a, x4b, x4c = c6 * c5, nca6 * s6 * c5 + sa6_sa5 * s5, sa6 * s6 * c5 + ca6_sa5 * s5
+            qx = ox - d5 * (r11 * z4a + r12 * z4b + r13 * z4c)
+            qy = oy - d5 * (r21 * z4a + r22 * z4b + r23 * z4c)
+            qz = oz - d5 * (r31 * z4a + r32 * z4b + r33 * z4c)
+            xx = r11 * x4a + r12 * x4b + r13 * x4c
+            xy = r21 * x4a + r22 * x4b + r23 * x4c
+            xz = r31 * x4a + r32 * x4b + r33 * x4c
             p1x = qx * c1 + qy * s1
             p1y = sig1 * (qz - d1)
             phi4 = math.atan2(sig1 * xz, xx * c1 + xy * s1)
@@ -330,20 +335,22 @@ def solve_rows(consts, rows, wrap=False, near=None):
                 if S3 <= NEAR * absP:
                     el_note = "elbow nearly singular: links 2 and 3 are close to aligned, elbow up and down are close"
             c3 = N / P
+            A = (rho2 + a23) / two_a2  # a2 + a3 c3
+            allnotes = notes + [el_note] if el_note else notes
+            note = "; ".join(allnotes) if allnotes else None
             for el in (1.0, -1.0):
                 if el < 0.0 and S3 == 0.0:
                     break
                 s3 = el * sh * kup * S3 / absP
-                A, B = (rho2 + (a2 - a3) * (a2 + a3)) / (2.0 * a2), a3 * s3  # A = a2 + a3 c3
+                B = a3 * s3
                 t2 = math.atan2(A * p1y - B * p1x, A * p1x + B * p1y)
                 t3p = math.atan2(s3, c3)
-                allnotes = notes + [el_note] if el_note else notes
                 t4 = e2 * e3 * (phi4 - t2 - t3p)
                 out.append(
                     (
                         [q1, t2, e2 * t3p, remainder(t4, _TWO_PI) if wrap else t4, t5, t6],
-                        _LABELS[shoulder, ("up", "down")[el < 0.0], wr],
-                        "; ".join(allnotes) if allnotes else None,
+                        _LABELS[shoulder, _ELBOW_NAMES[el < 0.0], wr],
+                        note,
                     )
                 )
     if not out:
@@ -365,6 +372,13 @@ def branches():
 # the labels dicts of solve_rows, built once and shared by all candidates (treat them as read-only)
 _LABELS = {(b["shoulder"], b["elbow"], b["wrist"]): b for b in branches()}
 _SHOULDER_NAMES = ("right", "left")
+_ELBOW_NAMES = ("up", "down")
+_SHOULDER_NOTES = {  # solve_rows's flag for each kind of shoulder_distance
+    None: None,
+    "on axis": "o5 is on axis 1: theta1 is free",
+    "coincide": "shoulder singular: o5 is at distance |D| from axis 1, left and right coincide",
+    "close": "shoulder nearly singular: o5 is close to distance |D| from axis 1, left and right are close",
+}
 _TWO_PI = 2.0 * math.pi
 
 
