@@ -536,7 +536,9 @@ def solve_batch(robot, T, *, limits=True):
             q = np.empty((N,) + values.shape[1:])
             valid = np.empty((N, values.shape[1]), dtype=bool)
         _to_q_batch(values, ok, table, limits)
-        q[start : start + len(Tb)] = values
+        block = q[start : start + len(Tb)]
+        block[...] = values
+        block[~ok] = np.nan  # where not valid (contiguous runs of n joints)
         valid[start : start + len(Tb)] = ok
     singular = np.zeros(valid.shape if valid is not None else (0, 0), dtype=bool)
     for i in np.concatenate(fewer).tolist() if fewer else ():
@@ -564,6 +566,7 @@ def _from_solve(robot, T, limits, q, valid, singular, branches):
 
 def _to_q_batch(q, valid, table, limits):
     """Steps 3 and 4 of :func:`solve` in place on a block: q (N, m, n) full joint values, valid (N, m).
+    The caller puts NaN where the result is not valid.
 
     Works on the (m, n, N) view ``q.transpose(1, 2, 0)``: when q is the transposed view of a
     structure-of-arrays block (the 6R solvers return one), every joint of every branch is a
@@ -584,13 +587,14 @@ def _to_q_batch(q, valid, table, limits):
     if limits:
         for j in table.batch_checked:  # the others hold every wrapped angle (NaN drops out below)
             qj, lo, hi = qs[:, j], table.lo[j], table.hi[j]
-            if table.shifts[j]:  # a 2 pi shift may bring it inside (see JointTable)
-                low = qj < lo
-                if low.any():
-                    qj[low] += TWO_PI * np.ceil((lo - qj[low]) / TWO_PI - 1e-12)
-                high = qj > hi
-                if high.any():
-                    qj[high] -= TWO_PI * np.ceil((qj[high] - hi) / TWO_PI - 1e-12)
+            if table.shifts[j]:  # a 2 pi shift may bring it inside (see JointTable), as in _to_q
+                k = np.empty_like(qj)
+                if lo > -math.pi - 1e-9:  # (else no wrapped angle is below lo)
+                    _shift_steps(np.subtract(lo, qj, out=k))
+                    np.add(qj, k, out=qj, where=qj < lo)
+                if hi < math.pi + 1e-9:  # (else none is above hi)
+                    _shift_steps(np.subtract(qj, hi, out=k))
+                    np.subtract(qj, k, out=qj, where=qj > hi)
             vs &= qj >= lo - 1e-12
             vs &= qj <= hi + 1e-12  # (NaN compares False: missing branches drop out here too)
     # sum_j |q_j| is continuous across the wrap at ±pi, so two duplicates (every joint within
@@ -617,5 +621,13 @@ def _to_q_batch(q, valid, table, limits):
                     d[..., rev] = np.minimum(d[..., rev], np.abs(d[..., rev] - TWO_PI))
                     vd[:, j] &= ~(vd[:, k] & np.all(d <= DUP_TOL, axis=-1))
             valid[rows] = vd
-    for k in range(m):  # NaN where not valid, one branch at a time (contiguous rows)
-        qs[k][:, np.flatnonzero(~vs[k])] = np.nan
+
+
+def _shift_steps(x):
+    """In place: :math:`2\\pi \\lceil x / 2\\pi - 10^{-12} \\rceil`, the 2 pi shift of :func:`_to_q`
+    for a value x (radians) beyond a limit."""
+    x /= TWO_PI
+    x -= 1e-12
+    np.ceil(x, out=x)
+    x *= TWO_PI
+    return x

@@ -418,7 +418,7 @@ def _solve_block(consts, T):
     k = 0
     for sh in (1.0, -1.0):
         mm = sh * m
-        t1 = phi - np.arctan2(np.full(N, -sig1 * D), mm)
+        t1 = phi - np.arctan2(-sig1 * D, mm)
         c1, s1 = np.cos(t1), np.sin(t1)
         v1 = sig1 * (r11 * s1 - r21 * c1)
         v2 = sig1 * (r12 * s1 - r22 * c1)
@@ -427,6 +427,7 @@ def _solve_block(consts, T):
         w3 = sa6 * v2 + ca6 * v3
         S5 = np.sqrt(v1 * v1 + w2 * w2)
         t5 = np.arctan2(S5, -tau * sa5 * w3)
+        c5, s5 = np.cos(t5), np.sin(t5)  # the flip's theta5 = -t5: cos(-t5) = c5, sin(-t5) = -s5 exactly
         singular = S5 < SINGULAR_SIN
         with np.errstate(divide="ignore"):
             wslack = np.where(singular, 0.0, ROUNDING * abs(d5) / S5)  # as in solve (the band goes there)
@@ -450,8 +451,8 @@ def _solve_block(consts, T):
                 ox,
                 oy,
                 oz,
-                np.cos(t5w),
-                np.sin(t5w),
+                c5,
+                s5 if wr > 0 else -s5,
                 np.cos(t6),
                 np.sin(t6),
                 d5,
