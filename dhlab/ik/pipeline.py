@@ -538,7 +538,7 @@ def solve_batch(robot, T, *, limits=True):
         _to_q_batch(values, ok, table, limits)
         block = q[start : start + len(Tb)]
         block[...] = values
-        block[~ok] = np.nan  # where not valid (contiguous runs of n joints)
+        block.reshape(-1, block.shape[-1])[np.flatnonzero(~ok.ravel())] = np.nan  # where not valid (rows of n)
         valid[start : start + len(Tb)] = ok
     singular = np.zeros(valid.shape if valid is not None else (0, 0), dtype=bool)
     for i in np.concatenate(fewer).tolist() if fewer else ():

@@ -427,10 +427,14 @@ def _solve_block(consts, T):
         w3 = sa6 * v2 + ca6 * v3
         S5 = np.sqrt(v1 * v1 + w2 * w2)
         t5 = np.arctan2(S5, -tau * sa5 * w3)
-        c5, s5 = np.cos(t5), np.sin(t5)  # the flip's theta5 = -t5: cos(-t5) = c5, sin(-t5) = -s5 exactly
+        c5, s5 = np.cos(t5), np.sin(t5)
         singular = S5 < SINGULAR_SIN
-        with np.errstate(divide="ignore"):
+        with np.errstate(divide="ignore", invalid="ignore"):
             wslack = np.where(singular, 0.0, ROUNDING * abs(d5) / S5)  # as in solve (the band goes there)
+            # theta6 = atan2(-tau w2, tau v1) (noflip) has cos = tau v1 / S5, sin = -tau w2 / S5
+            # (S5 = sqrt(v1^2 + w2^2)); the flip's theta6 (that + pi) has exactly their negatives
+            c6 = (tau * v1) / S5
+            s6 = (-tau * w2) / S5
         ok_sh = reach if sh > 0 else reach & ~one
         t6s = None
         if singular.any():  # the rare singular poses: same scalar choice of theta6
@@ -438,6 +442,12 @@ def _solve_block(consts, T):
             for i in np.flatnonzero(singular):
                 Ri = (r11[i], r12[i], r13[i], r21[i], r22[i], r23[i], r31[i], r32[i], r33[i])
                 t6s[i] = _singular_theta6(Ri, c1[i], s1[i], mm[i], sig1 * (oz[i] - d1), d5, links, sa5, ca6, sa6, sig1)
+            c6[singular], s6[singular] = np.cos(t6s[singular]), np.sin(t6s[singular])
+        # frame 4 (_frame4): z4 and x4 are linear in (c6, s6) at fixed c5 and s5 sign pairs, so the
+        # flip's (c6, s6, s5 negated, c5 the same) are the exact negatives of the noflip's
+        qx0, qy0, qz0, xx0, xy0, xz0 = _frame4(
+            (r11, r12, r13, r21, r22, r23, r31, r32, r33), 0.0, 0.0, 0.0, c5, s5, c6, s6, d5, sa5, ca6, sa6
+        )
         for wr in (1.0, -1.0):
             t5w = wr * t5
             t6 = np.arctan2(-wr * tau * w2, wr * tau * v1)
@@ -446,20 +456,9 @@ def _solve_block(consts, T):
             ok_w = ok_sh if wr > 0 else ok_sh & ~singular
             if wr > 0:
                 marked |= ok_sh & singular
-            qx, qy, qz, xx, xy, xz = _frame4(
-                (r11, r12, r13, r21, r22, r23, r31, r32, r33),
-                ox,
-                oy,
-                oz,
-                c5,
-                s5 if wr > 0 else -s5,
-                np.cos(t6),
-                np.sin(t6),
-                d5,
-                sa5,
-                ca6,
-                sa6,
-            )
+                qx, qy, qz, xx, xy, xz = ox + qx0, oy + qy0, oz + qz0, xx0, xy0, xz0
+            else:
+                qx, qy, qz, xx, xy, xz = ox - qx0, oy - qy0, oz - qz0, -xx0, -xy0, -xz0
             p1x = qx * c1 + qy * s1
             p1y = sig1 * (qz - d1)
             phi4 = np.arctan2(sig1 * xz, xx * c1 + xy * s1)
