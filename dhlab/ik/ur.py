@@ -275,9 +275,9 @@ def solve_rows(consts, rows, wrap=False, near=None):
         v3 = sig1 * (r13 * s1 - r23 * c1)
         w2 = ca6 * v2 - sa6 * v3
         w3 = sa6 * v2 + ca6 * v3
-        c5 = -tau * sa5 * w3
         S5 = math.sqrt(v1 * v1 + w2 * w2)
-        t5 = math.atan2(S5, c5)
+        t5 = math.atan2(S5, -tau * sa5 * w3)
+        c5, s5 = cos(t5), sin(t5)
         notes = [sh_note] if sh_note else []
         if sh_note and sh_note.startswith("o5 is on"):
             notes[0] += f"; theta1 = {fmt(t1)} rad chosen"
@@ -289,24 +289,32 @@ def solve_rows(consts, rows, wrap=False, near=None):
             )
             if wrap:
                 t6 = remainder(t6, _TWO_PI)
+            c6, s6 = cos(t6), sin(t6)
             wrists = ((t5, t6, "noflip"),)
             notes.append(
                 "wrist singular (sin theta5 = 0): axes 2, 3, 4 and 6 are parallel, theta6 is free "
                 f"(theta2..theta4 follow it); theta6 = {fmt(t6)} rad chosen"
             )
         else:
+            # theta6 = atan2(-tau w2, tau v1): cos, sin = (tau v1, -tau w2) / S5, and the flip's
+            # theta6 (+ pi, with theta5 -> -theta5) has exactly their negatives (as in the batch)
+            c6, s6 = (tau * v1) / S5, (-tau * w2) / S5
             wrists = ((t5, math.atan2(-tau * w2, tau * v1), "noflip"), (-t5, math.atan2(tau * w2, -tau * v1), "flip"))
+        # frame 4 (_frame4 inline, the batch's products in its order) of the noflip wrist: o4 = o5 - u,
+        # u = d5 z4, and x4; the flip's z4 and x4 (c6, s6, s5 negated) are exactly their negatives
+        z4a, z4b, z4c = sa5 * s6, sa5 * c6 * ca6, nsa5_sa6 * c6
+        x4a, x4b, x4c = c6 * c5, nca6 * s6 * c5 + sa6_sa5 * s5, sa6 * s6 * c5 + ca6_sa5 * s5
+        ux = d5 * (r11 * z4a + r12 * z4b + r13 * z4c)
+        uy = d5 * (r21 * z4a + r22 * z4b + r23 * z4c)
+        uz = d5 * (r31 * z4a + r32 * z4b + r33 * z4c)
+        x4x = r11 * x4a + r12 * x4b + r13 * x4c
+        x4y = r21 * x4a + r22 * x4b + r23 * x4c
+        x4z = r31 * x4a + r32 * x4b + r33 * x4c
         for t5, t6, wr in wrists:
-            # _frame4 inline (the hot path; the same products in the same order)
-            c5, s5, c6, s6 = cos(t5), sin(t5), cos(t6), sin(t6)
-            z4a, z4b, z4c = sa5 * s6, sa5 * c6 * ca6, nsa5_sa6 * c6
-            x4a, x4b, x4c = c6 * c5, nca6 * s6 * c5 + sa6_sa5 * s5, sa6 * s6 * c5 + ca6_sa5 * s5
-            qx = ox - d5 * (r11 * z4a + r12 * z4b + r13 * z4c)
-            qy = oy - d5 * (r21 * z4a + r22 * z4b + r23 * z4c)
-            qz = oz - d5 * (r31 * z4a + r32 * z4b + r33 * z4c)
-            xx = r11 * x4a + r12 * x4b + r13 * x4c
-            xy = r21 * x4a + r22 * x4b + r23 * x4c
-            xz = r31 * x4a + r32 * x4b + r33 * x4c
+            if wr == "noflip":
+                qx, qy, qz, xx, xy, xz = ox - ux, oy - uy, oz - uz, x4x, x4y, x4z
+            else:
+                qx, qy, qz, xx, xy, xz = ox + ux, oy + uy, oz + uz, -x4x, -x4y, -x4z
             p1x = qx * c1 + qy * s1
             p1y = sig1 * (qz - d1)
             phi4 = math.atan2(sig1 * xz, xx * c1 + xy * s1)
