@@ -115,6 +115,14 @@ def prepare(chain):
     return rrp_prepare(chain, 0.0)
 
 
+_SHOULDER_NOTES = {  # rrp_solve's flag for each kind of shoulder_distance
+    None: None,
+    "on axis": "the point is on axis 1: theta1 is free",
+    "coincide": "shoulder singular: the point is at distance |d2| from axis 1, left and right coincide",
+    "close": "shoulder nearly singular: the point is close to distance |d2| from axis 1, left and right are close",
+}
+
+
 def rrp_solve(c, px, py, pz):
     """All (theta1, theta2, d3) placing the point; ``(solutions, reason)``, each solution
     ``(theta1, theta2, d3, shoulder, sign, singular)``."""
@@ -125,12 +133,7 @@ def rrp_solve(c, px, py, pz):
             f"out of reach: the target point is {fmt(short, 'm')} too close to axis 1 "
             f"(the shoulder offset d2 = {fmt(d2, 'm')} keeps it at least |d2| from the axis)"
         )
-    note = {
-        None: None,
-        "on axis": "the point is on axis 1: theta1 is free",
-        "coincide": "shoulder singular: the point is at distance |d2| from axis 1, left and right coincide",
-        "close": "shoulder nearly singular: the point is close to distance |d2| from axis 1, left and right are close",
-    }[kind]
+    note = _SHOULDER_NOTES[kind]
     phi = math.atan2(py, px)
     z = -s1 * s2 * (pz - d1)
     out = []

@@ -49,6 +49,7 @@ from .wrist import (
     tool_offset,
     wrist_center_batch,
     wrist_constants,
+    wrist_pair,
 )
 
 __all__ = [
@@ -135,19 +136,51 @@ def solve_rows(consts, rows, wrap=False):
     Rb = rotated_target((r11, r12, r13, r21, r22, r23, r31, r32, r33), cb, sb)
     cos, sin, remainder = math.cos, math.sin, math.remainder
     out = []
+    append = out.append
     last_t1 = None
     for t1, t2, d3, sh, sg, note in sols:
         if t1 != last_t1:  # the two signs of d3 share theta1, hence M1
             M1 = rotate_back(Rb, cos(t1), sin(t1), ca1, sa1)
             last_t1 = t1
             q1 = remainder(t1, _TWO_PI) if wrap else t1
-        M = rotate_back(rotate_back(M1, cos(t2), sin(t2), ca2, sa2), c3, s3, ca3, sa3)
+        # M = (Rz(theta3) Rx(alpha3))^T (Rz(theta2) Rx(alpha2))^T M1: the two rotate_back steps
+        # inline (the same products), of the second only the 7 entries the wrist uses
+        n11, n12, n13, n21, n22, n23, n31, n32, n33 = M1
+        c, sn = cos(t2), sin(t2)
+        u1, u2, u3 = c * n21 - sn * n11, c * n22 - sn * n12, c * n23 - sn * n13
+        k11, k12, k13 = c * n11 + sn * n21, c * n12 + sn * n22, c * n13 + sn * n23
+        k21, k22, k23 = ca2 * u1 + sa2 * n31, ca2 * u2 + sa2 * n32, ca2 * u3 + sa2 * n33
+        k31, k32, k33 = ca2 * n31 - sa2 * u1, ca2 * n32 - sa2 * u2, ca2 * n33 - sa2 * u3
+        v1, v2, v3 = c3 * k21 - s3 * k11, c3 * k22 - s3 * k12, c3 * k23 - s3 * k13
+        m = (
+            c3 * k11 + s3 * k21,
+            c3 * k12 + s3 * k22,
+            c3 * k13 + s3 * k23,
+            ca3 * v1 + sa3 * k31,
+            ca3 * v2 + sa3 * k32,
+            ca3 * v3 + sa3 * k33,
+            ca3 * k33 - sa3 * v3,
+        )
         q2 = remainder(t2, _TWO_PI) if wrap else t2
-        for t4, t5, t6, wr, wsg in solve_wrist(M, s, e):
-            text = note if wsg is None else (wsg if note is None else f"{note}; {wsg}")
-            if wrap:  # theta5 = ±beta is inside [-pi, pi] already
-                t4, t6 = remainder(t4, _TWO_PI), remainder(t6, _TWO_PI)
-            out.append(([q1, q2, d3, t4, t5, t6], _LABELS[sh, sg, wr], text))
+        pair = wrist_pair(*m, s, e)
+        if pair is None:  # wrist singular: the flagged representative of solve_wrist
+            M = rotate_back(rotate_back(M1, c, sn, ca2, sa2), c3, s3, ca3, sa3)
+            for t4, t5, t6, wr, wsg in solve_wrist(M, s, e):
+                if wrap:  # theta5 = ±beta is inside [-pi, pi] already
+                    t4, t6 = remainder(t4, _TWO_PI), remainder(t6, _TWO_PI)
+                append(([q1, q2, d3, t4, t5, t6], _LABELS[sh, sg, wr], wsg if note is None else f"{note}; {wsg}"))
+            continue
+        t4, t5, t6, f4, f5, f6 = pair
+        if wrap:
+            t4, t6, f4, f6 = (
+                remainder(t4, _TWO_PI),
+                remainder(t6, _TWO_PI),
+                remainder(f4, _TWO_PI),
+                remainder(f6, _TWO_PI),
+            )
+        noflip, flip = _PAIRS[sh, sg]
+        append(([q1, q2, d3, t4, t5, t6], noflip, note))
+        append(([q1, q2, d3, f4, f5, f6], flip, note))
     return out, None
 
 
@@ -158,6 +191,7 @@ def branches():
 
 # the labels dicts of solve_rows, built once and shared by all candidates (treat them as read-only)
 _LABELS = {(b["shoulder"], b["d3"], b["wrist"]): b for b in branches()}
+_PAIRS = {(sh, sg): (_LABELS[sh, sg, "noflip"], _LABELS[sh, sg, "flip"]) for sh, sg in rrp_branches()}
 _TWO_PI = 2.0 * math.pi
 
 

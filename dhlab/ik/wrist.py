@@ -79,6 +79,7 @@ __all__ = [
     "rotated_target_batch",
     "solve_wrist",
     "solve_wrist_batch",
+    "wrist_pair",
 ]
 
 WRIST_SINGULAR = 1e-10  # |sin theta5| below this: the wrist is singular (one flagged representative)
@@ -207,6 +208,27 @@ def solve_wrist(m, s, e):
         gamma = t4 - diff
     # noflip: beta in (0, pi), the principal ZYZ set (Corke 2023, 3rd ed., sec. 7.2, inverse kinematics, configuration "n")
     return [(t4, s * beta, e * gamma, "noflip", None), (t4 + _PI, -s * beta, e * (gamma + _PI), "flip", None)]
+
+
+def wrist_pair(m11, m12, m13, m21, m22, m23, m33, s, e):
+    """:func:`solve_wrist`'s two solutions from the 7 entries of M it uses, as
+    ``(theta4, theta5, theta6, flip4, flip5, flip6)`` (noflip first), or None at a wrist
+    singularity (:math:`|\\sin\\theta_5| <` ``WRIST_SINGULAR``), where :func:`solve_wrist` gives
+    the flagged representative. The same operations as :func:`solve_wrist`, without its list.
+
+    >>> [round(v, 12) for v in wrist_pair(0.0, 0.0, 1.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0)]
+    [0.0, 1.570796326795, 0.0, 3.14159265359, -1.570796326795, 3.14159265359]
+    """
+    sb = math.sqrt(m13 * m13 + m23 * m23)
+    if sb < WRIST_SINGULAR:
+        return None
+    beta = math.atan2(sb, m33)
+    t4 = math.atan2(m23, m13)
+    if m33 >= 0.0:
+        gamma = math.atan2(m21 - m12, m11 + m22) - t4
+    else:
+        gamma = t4 - math.atan2(-(m21 + m12), m22 - m11)
+    return t4, s * beta, e * gamma, t4 + _PI, -s * beta, e * (gamma + _PI)
 
 
 def wrist_center_batch(T, b):
