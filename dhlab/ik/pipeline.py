@@ -518,11 +518,7 @@ def solve_batch(robot, T, *, limits=True):
     q = valid = branches = None
     fewer = []  # poses that may be singular
     for start in range(0, max(N, 1), BLOCK):
-        Tb = check_targets(T[start : start + BLOCK], start, N)
-        if geo.base_inv is not None:
-            Tb = geo.base_inv @ Tb
-        if geo.tool_inv is not None:
-            Tb = Tb @ geo.tool_inv
+        Tb = _chain_targets(geo, check_targets(T[start : start + BLOCK], start, N))
         marked = getattr(geo.module, "solve_batch_marked", None)
         if marked is not None:  # the class marks its singular poses (others may lack a branch out of reach)
             values, ok, branches, singular_poses = marked(geo.consts, Tb)
@@ -544,6 +540,17 @@ def solve_batch(robot, T, *, limits=True):
     for i in np.concatenate(fewer).tolist() if fewer else ():
         _from_solve(robot, T[i], limits, q[i], valid[i], singular[i], branches)
     return IKBatch(q, valid, branches, singular)
+
+
+def _chain_targets(geo, T):
+    """Step 1 on a block T (N, 4, 4): :math:`B^{-1} T E^{-1}` as one matrix product per factor
+    over the whole block (a (4, 4N) and a (4N, 4) BLAS product), the sums of :func:`solve`'s
+    ``base_inv @ T @ tool_inv``."""
+    if geo.base_inv is not None:
+        T = np.tensordot(T, geo.base_inv, axes=([1], [1])).transpose(0, 2, 1)  # sum_j B_ij T_jk
+    if geo.tool_inv is not None:
+        T = (np.ascontiguousarray(T).reshape(-1, 4) @ geo.tool_inv).reshape(-1, 4, 4)
+    return T
 
 
 def _from_solve(robot, T, limits, q, valid, singular, branches):
