@@ -152,14 +152,17 @@ FREE_JOINT = 0  # the joint a curved family leaves free, which solve(near=...) t
 FREE_FLAG = "theta1 is free"  # the words of the singular flag that mark that family
 
 
-def solve_rows(consts, rows, wrap=False, theta1=None):
+def solve_rows(consts, rows, wrap=False, theta1=None, offsets=None):
     """:func:`solve` for T given as its 4 rows of floats (``T.tolist()``, as the caller already has them).
 
     With ``wrap=True`` the angles come wrapped to [-pi, pi] as
     :math:`\\operatorname{remainder}(\\theta_i, 2\\pi)` (step 3 of :func:`dhlab.ik.solve` for a
     robot without joint offsets), each shared value once: theta1 per shoulder, theta3 per arm
     solution. theta2 and theta4 (atan2) and theta5 (:math:`\\pm\\beta`, :math:`\\beta \\in [0, \\pi]`)
-    are inside already, and the remainder leaves them unchanged.
+    are inside already, and the remainder leaves them unchanged. With ``wrap=True`` and
+    ``offsets`` (the 6 joint offsets) they come as the joint variables
+    :math:`q_i = \\operatorname{remainder}(\\theta_i - o_i, 2\\pi)`, the formula of step 3
+    (:func:`dhlab.ik.pipeline._to_q`), again each shared value once.
 
     Per shoulder (theta1) :math:`M_1 = (R_z(\\theta_1) R_x(\\alpha_1))^T R\\, R_x(-\\beta)`
     (:func:`dhlab.ik.wrist.rotate_back`); per arm solution the wrist matrix
@@ -197,6 +200,7 @@ def solve_rows(consts, rows, wrap=False, theta1=None):
     g32, g33 = cb * r32 - sb * r33, sb * r32 + cb * r33
     ca1, sa1, ca23, sa23, eps = c.ca1, c.sa1, c.ca23, c.sa23, c.eps
     cos, sin, atan2, sqrt, remainder = math.cos, math.sin, math.atan2, math.sqrt, math.remainder
+    o1, o2, o3, o4, o5, o6 = _NO_OFFSETS if offsets is None or not wrap else offsets
     out = []
     append = out.append
     last_t1 = None
@@ -209,8 +213,9 @@ def solve_rows(consts, rows, wrap=False, theta1=None):
             n21, n22, n23 = ca1 * u1 + sa1 * r31, ca1 * u2 + sa1 * g32, ca1 * u3 + sa1 * g33
             n31, n32, n33 = ca1 * r31 - sa1 * u1, ca1 * g32 - sa1 * u2, ca1 * g33 - sa1 * u3
             last_t1 = t1
-            q1 = remainder(t1, _TWO_PI) if wrap else t1
-        q3 = remainder(t3, _TWO_PI) if wrap else t3
+            q1 = remainder(t1 - o1, _TWO_PI) if wrap else t1
+        q2 = t2 if o2 == 0.0 else remainder(t2 - o2, _TWO_PI)
+        q3 = remainder(t3 - o3, _TWO_PI) if wrap else t3
         t23 = t2 + eps * t3
         ct, st = cos(t23), sin(t23)
         m11, m12, m13 = ct * n11 + st * n21, ct * n12 + st * n22, ct * n13 + st * n23
@@ -222,8 +227,8 @@ def solve_rows(consts, rows, wrap=False, theta1=None):
             M1 = (n11, n12, n13, n21, n22, n23, n31, n32, n33)
             for t4, t5, t6, wr, wsg in solve_wrist(rotate_back(M1, ct, st, ca23, sa23), s, e):
                 if wrap:
-                    t4, t5, t6 = remainder(t4, _TWO_PI), remainder(t5, _TWO_PI), remainder(t6, _TWO_PI)
-                append(([q1, t2, q3, t4, t5, t6], _LABELS[sh, el, wr], wsg if sg is None else f"{sg}; {wsg}"))
+                    t4, t5, t6 = remainder(t4 - o4, _TWO_PI), remainder(t5 - o5, _TWO_PI), remainder(t6 - o6, _TWO_PI)
+                append(([q1, q2, q3, t4, t5, t6], _LABELS[sh, el, wr], wsg if sg is None else f"{sg}; {wsg}"))
             continue
         beta = atan2(sin_b, m33)
         t4 = atan2(m23, m13)
@@ -232,7 +237,36 @@ def solve_rows(consts, rows, wrap=False, theta1=None):
         else:
             gamma = t4 - atan2(-(m21 + m12), m22 - m11)
         first, second = _PAIRS[sh, el]
-        if wrap:
+        if offsets is not None and wrap:  # (the values of _to_q: remainder(value - offset, 2 pi))
+            append(
+                (
+                    [
+                        q1,
+                        q2,
+                        q3,
+                        remainder(t4 - o4, _TWO_PI),
+                        remainder(s * beta - o5, _TWO_PI),
+                        remainder(e * gamma - o6, _TWO_PI),
+                    ],
+                    first,
+                    sg,
+                )
+            )
+            append(
+                (
+                    [
+                        q1,
+                        q2,
+                        q3,
+                        remainder(t4 + _PI - o4, _TWO_PI),
+                        remainder(-s * beta - o5, _TWO_PI),
+                        remainder(e * (gamma + _PI) - o6, _TWO_PI),
+                    ],
+                    second,
+                    sg,
+                )
+            )
+        elif wrap:
             append(([q1, t2, q3, t4, s * beta, remainder(e * gamma, _TWO_PI)], first, sg))
             append(
                 (
@@ -258,6 +292,7 @@ _LABELS = {(b["shoulder"], b["elbow"], b["wrist"]): b for b in branches()}
 _PAIRS = {(sh, el): (_LABELS[sh, el, "noflip"], _LABELS[sh, el, "flip"]) for sh, el in arm_branches()}
 _PI = math.pi
 _TWO_PI = 2.0 * math.pi
+_NO_OFFSETS = (0.0,) * 6
 
 
 def solve_batch(consts, T):
@@ -320,6 +355,7 @@ class ElbowWrist6R:
     SERVES_NEAR = SERVES_NEAR
     FREE_JOINT = FREE_JOINT
     FREE_FLAG = FREE_FLAG
+    ROWS_TAKE_OFFSETS = True  # solve_rows(..., wrap=True, offsets=...) returns the joint variables
     recognise = staticmethod(recognise)
     prepare = staticmethod(prepare)
     solve = staticmethod(solve)

@@ -36,7 +36,9 @@ Optional capabilities (not part of the protocol; the pipeline looks for them):
 * ``solve_rows(consts, rows, wrap=False)``: ``solve`` taking ``T.tolist()``, for the fast path
   of 6R arms (:class:`dhlab.ik.pipeline.FastPath`); with ``wrap=True`` every angle (the value
   of a revolute joint) comes as :math:`\\operatorname{remainder}(\\theta, 2\\pi)`, the value of a
-  prismatic joint as it is;
+  prismatic joint as it is; a class with ``ROWS_TAKE_OFFSETS = True`` also takes
+  ``offsets=`` (the n joint offsets) and then, with ``wrap=True``, returns the joint variables
+  :math:`\\operatorname{remainder}(\\theta - o, 2\\pi)` (:func:`dhlab.ik.pipeline._to_q`'s formula);
 * ``SERVES_NEAR = True`` with ``solve(consts, T, near=None)``: the class places the free joint of
   a curved singular family at ``near`` (:mod:`dhlab.ik.family`); with ``FREE_JOINT`` (its index)
   and ``FREE_FLAG`` (the words of its singular flag) the pipeline also finds the family's member

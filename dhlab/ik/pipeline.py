@@ -19,6 +19,7 @@ when the representative is outside the limits.
 
 from __future__ import annotations
 
+import functools
 import math
 from math import remainder
 from operator import le
@@ -212,7 +213,8 @@ class FastPath:
     * step 1 with the robot's ``base_inv`` and ``tool_inv`` (the same products as :func:`solve`);
     * step 3 for a table without joint offsets by the solver itself (``wrap=True``: each
       revolute :math:`q_i = \\operatorname{remainder}(\\theta_i, 2\\pi)`, each prismatic
-      :math:`q_i = d_i`), else by :func:`_to_q`'s formula;
+      :math:`q_i = d_i`), and with offsets too by a solver that takes them
+      (``ROWS_TAKE_OFFSETS``), else by :func:`_to_q`'s formula;
       then the comparison with the limits of the joints a value can leave (``checked``, see
       :class:`JointTable`), and the ±2 pi shift only for a value outside them whose joint can
       shift back in (``shift``).
@@ -227,7 +229,9 @@ class FastPath:
         self.geo = geo
         self.solve_rows = geo.module.solve_rows
         self.consts = geo.consts
-        self.wrap = not any(table.off)
+        self.wrap = not any(table.off) or getattr(geo.module, "ROWS_TAKE_OFFSETS", False)
+        if any(table.off) and self.wrap:  # the solver subtracts the offsets itself
+            self.solve_rows = functools.partial(geo.module.solve_rows, offsets=table.off)
         self.convert = None if self.wrap else tuple(zip(table.off, table.rev))
         self.checked = table.checked
         # joint i -> (lo, hi) when a 2 pi shift may bring its value inside the limits, else None
@@ -249,10 +253,10 @@ def _solve_fast(robot, fast, target, rows):
     :func:`_to_q`), so the same results; a value inside
     :math:`[lo_i - 10^{-12}, hi_i + 10^{-12}]` is kept as it is, which is what the shift
     rule gives there too."""
-    if fast.base_inv is not None or fast.tool_inv is not None:
-        Tc = target if fast.base_inv is None else fast.base_inv @ target
+    if fast.base_inv is not None or fast.tool_inv is not None:  # step 1 as solve() does it
+        Tc = target if fast.base_inv is None else fast.base_inv.dot(target)
         if fast.tool_inv is not None:
-            Tc = Tc @ fast.tool_inv
+            Tc = Tc.dot(fast.tool_inv)
         rows = Tc.tolist()
     candidates, reason = fast.solve_rows(fast.consts, rows, fast.wrap)
     checked, convert = fast.checked, fast.convert
@@ -348,16 +352,16 @@ def solve(
         T, orientation_given = parse_target(target, position, orientation, rpy, zyz, quat, coords)
     if near is not None:
         near = robot.check_q(near, name="near").tolist()
-    Tc = T
+    Tc = T  # (ndarray.dot: the same BLAS product as @, at less overhead for a 4x4)
     if geo.base_inv is not None:
-        Tc = geo.base_inv @ Tc
+        Tc = geo.base_inv.dot(Tc)
     if geo.tool_inv is not None:
         if geo.controls != "pose" and target is None and not orientation_given and np.any(geo.tool[:3, 3] != 0.0):
             raise ValueError(
                 f"{robot.name}: its tool has an offset {geo.tool[:3, 3].tolist()} m, so the tool "
                 "position depends on the orientation; give a full 4x4 target pose"
             )
-        Tc = Tc @ geo.tool_inv
+        Tc = Tc.dot(geo.tool_inv)
     candidates, reason = geo.module.solve(geo.consts, Tc)
     if near is not None and getattr(geo.module, "SERVES_NEAR", False) and any(c[2] for c in candidates):
         candidates = _near_members(geo, Tc, near, candidates)
