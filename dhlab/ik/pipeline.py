@@ -588,12 +588,13 @@ def _to_q_batch(q, valid, table, limits):
     if any(table.off):
         q -= np.array(table.off)
     # wrap revolute angles: q - 2 pi round(q / 2 pi), the same as math.remainder(q, 2 pi)
-    cols = q if table.plain else q[..., rev]
+    every = all(table.rev)
+    cols = q if every else q[..., rev]
     wrapped = np.multiply(cols, 1.0 / TWO_PI)
     np.rint(wrapped, out=wrapped)
     wrapped *= TWO_PI
     np.subtract(cols, wrapped, out=cols)
-    if not table.plain:
+    if not every:
         q[..., rev] = cols
     if limits:
         for j in table.batch_checked:  # the others hold every wrapped angle (NaN drops out below)
