@@ -195,3 +195,21 @@ def test_fast_path_gives_the_general_paths_results_bit_for_bit(name):
         shifted += int(any(np.any(np.abs(s.q) > math.pi) for s in fast))
     if name in ("shifted", "obt", "puma560_mdh"):
         assert shifted > 0  # the 2 pi shift was exercised
+
+
+@pytest.mark.parametrize("a3", [0.0, 0.0203], ids=["stanford-6R", "spherical-wrist-6R"])
+def test_fast_path_leaves_a_prismatic_value_beyond_pi_as_it_is(a3):
+    """The solver wraps the angles on the fast path (wrap=True), never a prismatic joint's d:
+    a stroke of 3.5..5 m (d3 > pi) comes back as it was, for the textbook Stanford arm and for
+    roboticstoolbox's (a3 = 0.0203 m, the general spherical-wrist class)."""
+    stanford = dhlab.load_robot("stanford_arm")
+    a, limits = stanford.a.copy(), stanford.limits.copy()
+    a[2], limits[2] = a3, (3.5, 5.0)
+    arm = Robot.from_dh(
+        a, stanford.alpha, stanford.d, stanford.theta, types="RRPRRR", limits=limits, tool=stanford.tool
+    )
+    assert arm.geometry.fast_path
+    q = np.array([0.3, -0.5, 4.2, 0.4, 0.6, -0.3])
+    sols = arm.ik(arm.fk(q))
+    assert any(np.abs(s.q - q).max() < 1e-9 for s in sols)
+    assert all(3.5 - 1e-12 <= s.q[2] <= 5.0 + 1e-12 for s in sols)
