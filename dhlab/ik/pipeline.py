@@ -19,7 +19,9 @@ when the representative is outside the limits.
 
 from __future__ import annotations
 
+import functools
 import math
+from math import remainder
 from operator import le
 
 import numpy as np
@@ -35,7 +37,6 @@ __all__ = ["solve", "solve_batch"]
 PI = math.pi
 TWO_PI = 2.0 * math.pi
 DUP_TOL = 1e-9
-_ZEROS = (0.0,) * 6
 
 
 def _geometry(robot):
@@ -79,6 +80,7 @@ class JointTable:
         "any_shift",
         "joints",
         "checked",
+        "batch_checked",
     )
 
     def __init__(self, offsets, prismatic, limits):
@@ -107,6 +109,13 @@ class JointTable:
             (i, lo, hi)
             for i, rev, lo, hi in zip(range(len(self.off)), self.rev, self.lo_tol, self.hi_tol)
             if not (rev and lo <= -math.pi and hi >= math.pi)
+        )
+        # the joints ik_batch compares with the limits: all but the revolute ones whose limits hold
+        # [-pi, pi] with a margin (the batch wrap may leave an angle an ulp beyond ±pi)
+        self.batch_checked = tuple(
+            i
+            for i, rev, lo, hi in zip(range(len(self.off)), self.rev, self.lo, self.hi)
+            if not (rev and lo <= -math.pi - margin and hi >= math.pi + margin)
         )
 
 
@@ -173,19 +182,23 @@ def _fast_rows(target):
     # target to the general path, which checks it again)
     if not math.isfinite(r11 + r12 + r13 + px + r21 + r22 + r23 + py + r31 + r32 + r33 + pz):
         return None
-    if last != [0.0, 0.0, 0.0, 1.0] or abs(px) + abs(py) + abs(pz) > MAX_LENGTH:
+    if last != _LAST_ROW or abs(px) + abs(py) + abs(pz) > MAX_LENGTH:
         return None
-    # columns orthonormal and right-handed (x cross y = z)
-    if (
-        abs(r11 * r11 + r21 * r21 + r31 * r31 - 1.0) > 1e-6
-        or abs(r12 * r12 + r22 * r22 + r32 * r32 - 1.0) > 1e-6
-        or abs(r11 * r12 + r21 * r22 + r31 * r32) > 1e-6
-        or abs(r21 * r32 - r31 * r22 - r13) > 1e-6
-        or abs(r31 * r12 - r11 * r32 - r23) > 1e-6
-        or abs(r11 * r22 - r21 * r12 - r33) > 1e-6
+    # columns orthonormal and right-handed (x cross y = z), each within 1e-6 (NaN fails)
+    if not (
+        -1e-6 <= r11 * r11 + r21 * r21 + r31 * r31 - 1.0 <= 1e-6
+        and -1e-6 <= r12 * r12 + r22 * r22 + r32 * r32 - 1.0 <= 1e-6
+        and -1e-6 <= r11 * r12 + r21 * r22 + r31 * r32 <= 1e-6
+        and -1e-6 <= r21 * r32 - r31 * r22 - r13 <= 1e-6
+        and -1e-6 <= r31 * r12 - r11 * r32 - r23 <= 1e-6
+        and -1e-6 <= r11 * r22 - r21 * r12 - r33 <= 1e-6
     ):
         return None
     return rows
+
+
+_LAST_ROW = [0.0, 0.0, 0.0, 1.0]
+_FLOAT64 = np.dtype(np.float64)  # the dtype object of every native float64 array
 
 
 def _fast_pose(target):
@@ -199,76 +212,100 @@ class FastPath:
     """What the fast path of :func:`solve` needs (built once, held by the robot's
     :class:`~dhlab.ik.classify.Geometry` as ``geometry.fast_path``).
 
-    It applies to a robot whose class solver takes the target's rows and wraps the angles
-    itself (``solve_rows(consts, rows, wrap=True)``, see
-    :func:`dhlab.ik.elbow_wrist.solve_rows`), with no base or tool transform, and whose step 3
-    is that plain wrap :math:`q_i = \\operatorname{remainder}(\\theta_i, 2\\pi)` followed by a
-    comparison with the limits (see :class:`JointTable`), for a float64 (4, 4) target with
-    ``limits=True`` and no ``near``.
+    It applies to a robot whose class solver takes the target's rows
+    (``solve_rows(consts, rows, wrap)``, see :func:`dhlab.ik.elbow_wrist.solve_rows`), for a
+    float64 (4, 4) target with ``limits=True`` and no ``near``, and does steps 1-3 with
+    everything that depends only on the robot computed here once:
+
+    * step 1 with the robot's ``base_inv`` and ``tool_inv`` (the same products as :func:`solve`);
+    * step 3 for a table without joint offsets by the solver itself (``wrap=True``: each
+      revolute :math:`q_i = \\operatorname{remainder}(\\theta_i, 2\\pi)`, each prismatic
+      :math:`q_i = d_i`), and with offsets too by a solver that takes them
+      (``ROWS_TAKE_OFFSETS``), else by :func:`_to_q`'s formula;
+      then the comparison with the limits of the joints a value can leave (``checked``, see
+      :class:`JointTable`), and the ±2 pi shift only for a value outside them whose joint can
+      shift back in (``shift``).
+
+    A target whose candidates include a singular one (a free family to serve, duplicates to
+    merge) goes to the general path of :func:`solve`, which handles those.
 
     >>> import dhlab
     >>> fast = dhlab.load_robot("puma560").geometry.fast_path
-    >>> type(fast).__name__, fast.curved, fast.solve_rows.__module__
-    ('FastPath', True, 'dhlab.ik.elbow_wrist')
+    >>> type(fast).__name__, fast.solve_rows.__module__
+    ('FastPath', 'dhlab.ik.elbow_wrist')
     """
 
-    __slots__ = ("geo", "solve_rows", "consts", "checked", "curved")
+    __slots__ = ("geo", "solve_rows", "consts", "wrap", "convert", "checked", "shift", "base_inv", "tool_inv")
 
     def __init__(self, geo, table):
         self.geo = geo
         self.solve_rows = geo.module.solve_rows
         self.consts = geo.consts
+        self.wrap = not any(table.off) or getattr(geo.module, "ROWS_TAKE_OFFSETS", False)
+        if any(table.off) and self.wrap:  # the solver subtracts the offsets itself
+            self.solve_rows = functools.partial(geo.module.solve_rows, offsets=table.off)
+        self.convert = None if self.wrap else tuple(zip(table.off, table.rev))
         self.checked = table.checked
-        self.curved = getattr(geo.module, "FREE_JOINT", None) is not None
+        # joint i -> (lo, hi) when a 2 pi shift may bring its value inside the limits, else None
+        self.shift = tuple((lo, hi) if sh else None for sh, lo, hi in zip(table.shifts, table.lo, table.hi))
+        self.base_inv = geo.base_inv
+        self.tool_inv = geo.tool_inv
 
 
 def fast_path(geo):
     """The :class:`FastPath` of a geometry, or False when it does not apply.
 
-    The Puma 560 qualifies; the PincherX 100 (joint offsets) and the Stanford arm (no ``solve_rows``)
-    do not:
+    Every class with a ``solve_rows`` qualifies (the Puma 560, the Stanford arm); the
+    planar 2R has none:
 
     >>> import dhlab
-    >>> [bool(fast_path(dhlab.load_robot(n).geometry)) for n in ("puma560", "pincherx_100", "stanford_arm")]
-    [True, False, False]
+    >>> [bool(fast_path(dhlab.load_robot(n).geometry)) for n in ("puma560", "stanford_arm", "planar_2r")]
+    [True, True, False]
     """
-    table = geo.joint_table
-    usable = (
-        geo.name != "none"
-        and geo.module is not None
-        and hasattr(geo.module, "solve_rows")
-        and geo.base_inv is None
-        and geo.tool_inv is None
-        and table.plain
-        and not table.any_shift
-    )
-    return FastPath(geo, table) if usable else False
+    usable = geo.name != "none" and geo.module is not None and hasattr(geo.module, "solve_rows")
+    return FastPath(geo, geo.joint_table) if usable else False
 
 
 def _solve_fast(robot, fast, target, rows):
-    """:func:`solve` for the common case (see :class:`FastPath`): steps 2-4 with
-    :math:`q_i = \\operatorname{remainder}(\\theta_i, 2\\pi)` (done by the solver) and
-    :math:`lo_i - 10^{-12} \\le q_i \\le hi_i + 10^{-12}` for the joints whose limits do not
-    hold all of [-pi, pi] (the others always pass). The same results as the general path."""
-    candidates, reason = fast.solve_rows(fast.consts, rows, True)
-    if fast.curved and any(c[2] for c in candidates):
-        candidates = _curved_members(fast.geo, target, None, candidates)
-    checked = fast.checked
+    """:func:`solve` for the common case (see :class:`FastPath`), or None for a target with a
+    singular candidate (then the general path decides). Steps 1-3 as :func:`solve` does them
+    (the same products, the same wrap, the same comparisons and 2 pi shifts as
+    :func:`_to_q`), so the same results; a value inside
+    :math:`[lo_i - 10^{-12}, hi_i + 10^{-12}]` is kept as it is, which is what the shift
+    rule gives there too."""
+    if fast.base_inv is not None or fast.tool_inv is not None:  # step 1 as solve() does it
+        Tc = target if fast.base_inv is None else fast.base_inv.dot(target)
+        if fast.tool_inv is not None:
+            Tc = Tc.dot(fast.tool_inv)
+        rows = Tc.tolist()
+    candidates, reason = fast.solve_rows(fast.consts, rows, fast.wrap)
+    checked, convert = fast.checked, fast.convert
     kept, out_of_limits = [], []
-    check_dups = False
     for q, branch, singular in candidates:
-        if singular is not None:  # a free family: a member inside the limits (see dhlab.ik.family)
-            q, singular = serve(robot, fast.geo, q, _ZEROS[: len(q)], None, True, singular)
-        for i, lo, hi in checked:  # _to_q's comparison, inlined (the hot path: it saves 0.4 us per Puma call)
-            if not lo <= q[i] <= hi:
-                out_of_limits.append(i)
-                break
+        if singular is not None:
+            return None  # a free family or twins: the general path serves and merges them
+        if convert is not None:  # _to_q's formula
+            q = [remainder(v - off, TWO_PI) if rev else v - off for v, (off, rev) in zip(q, convert)]
+        for i, lo, hi in checked:  # _to_q's comparison, inlined (the hot path)
+            v = q[i]
+            if lo <= v <= hi:
+                continue
+            window = fast.shift[i]
+            if window is not None:  # _to_q's 2 pi shift
+                lo_i, hi_i = window
+                if v < lo_i:
+                    v += TWO_PI * math.ceil((lo_i - v) / TWO_PI - 1e-12)
+                elif v > hi_i:
+                    v -= TWO_PI * math.ceil((v - hi_i) / TWO_PI - 1e-12)
+                if lo <= v <= hi:
+                    if type(q) is not list:
+                        q = list(q)
+                    q[i] = v
+                    continue
+            out_of_limits.append(i)
+            break
         else:
-            if singular is not None:
-                check_dups = True
-            kept.append((q, branch, singular))
-    if check_dups:
-        kept = _remove_duplicates(kept)
+            kept.append((q, branch, None))
     result = IKSolutions._from_rows(robot, target, kept, fast.geo)
     if not kept:
         result.reason = reason or _limits_reason(len(candidates), out_of_limits, robot)
@@ -320,10 +357,12 @@ def solve(
     geo = robot.geometry
     if position is None and near is None and limits is True:
         fast = geo.fast_path
-        if fast and type(target) is np.ndarray and target.dtype == np.float64:
+        if fast and type(target) is np.ndarray and target.dtype is _FLOAT64:
             rows = _fast_rows(target)
             if rows is not None:
-                return _solve_fast(robot, fast, target, rows)
+                result = _solve_fast(robot, fast, target, rows)
+                if result is not None:
+                    return result
     if geo.module is None:
         _geometry(robot)
     T = _fast_pose(target) if position is None else None
@@ -333,16 +372,16 @@ def solve(
         T, orientation_given = parse_target(target, position, orientation, rpy, zyz, quat, coords)
     if near is not None:
         near = robot.check_q(near, name="near").tolist()
-    Tc = T
+    Tc = T  # (ndarray.dot: the same BLAS product as @, at less overhead for a 4x4)
     if geo.base_inv is not None:
-        Tc = geo.base_inv @ Tc
+        Tc = geo.base_inv.dot(Tc)
     if geo.tool_inv is not None:
         if geo.controls != "pose" and target is None and not orientation_given and np.any(geo.tool[:3, 3] != 0.0):
             raise ValueError(
                 f"{robot.name}: its tool has an offset {geo.tool[:3, 3].tolist()} m, so the tool "
                 "position depends on the orientation; give a full 4x4 target pose"
             )
-        Tc = Tc @ geo.tool_inv
+        Tc = Tc.dot(geo.tool_inv)
     candidates, reason = geo.module.solve(geo.consts, Tc)
     if near is not None and getattr(geo.module, "SERVES_NEAR", False) and any(c[2] for c in candidates):
         candidates = _near_members(geo, Tc, near, candidates)
@@ -516,11 +555,7 @@ def solve_batch(robot, T, *, limits=True):
     q = valid = branches = None
     fewer = []  # poses that may be singular
     for start in range(0, max(N, 1), BLOCK):
-        Tb = check_targets(T[start : start + BLOCK], start, N)
-        if geo.base_inv is not None:
-            Tb = geo.base_inv @ Tb
-        if geo.tool_inv is not None:
-            Tb = Tb @ geo.tool_inv
+        Tb = _chain_targets(geo, check_targets(T[start : start + BLOCK], start, N))
         marked = getattr(geo.module, "solve_batch_marked", None)
         if marked is not None:  # the class marks its singular poses (others may lack a branch out of reach)
             values, ok, branches, singular_poses = marked(geo.consts, Tb)
@@ -534,12 +569,25 @@ def solve_batch(robot, T, *, limits=True):
             q = np.empty((N,) + values.shape[1:])
             valid = np.empty((N, values.shape[1]), dtype=bool)
         _to_q_batch(values, ok, table, limits)
-        q[start : start + len(Tb)] = values
+        block = q[start : start + len(Tb)]
+        block[...] = values
+        block.reshape(-1, block.shape[-1])[np.flatnonzero(~ok.ravel())] = np.nan  # where not valid (rows of n)
         valid[start : start + len(Tb)] = ok
     singular = np.zeros(valid.shape if valid is not None else (0, 0), dtype=bool)
     for i in np.concatenate(fewer).tolist() if fewer else ():
         _from_solve(robot, T[i], limits, q[i], valid[i], singular[i], branches)
     return IKBatch(q, valid, branches, singular)
+
+
+def _chain_targets(geo, T):
+    """Step 1 on a block T (N, 4, 4): :math:`B^{-1} T E^{-1}` as one matrix product per factor
+    over the whole block (a (4, 4N) and a (4N, 4) BLAS product), the sums of :func:`solve`'s
+    ``base_inv @ T @ tool_inv``."""
+    if geo.base_inv is not None:
+        T = np.tensordot(T, geo.base_inv, axes=([1], [1])).transpose(0, 2, 1)  # sum_j B_ij T_jk
+    if geo.tool_inv is not None:
+        T = (np.ascontiguousarray(T).reshape(-1, 4) @ geo.tool_inv).reshape(-1, 4, 4)
+    return T
 
 
 def _from_solve(robot, T, limits, q, valid, singular, branches):
@@ -562,6 +610,7 @@ def _from_solve(robot, T, limits, q, valid, singular, branches):
 
 def _to_q_batch(q, valid, table, limits):
     """Steps 3 and 4 of :func:`solve` in place on a block: q (N, m, n) full joint values, valid (N, m).
+    The caller puts NaN where the result is not valid.
 
     Works on the (m, n, N) view ``q.transpose(1, 2, 0)``: when q is the transposed view of a
     structure-of-arrays block (the 6R solvers return one), every joint of every branch is a
@@ -572,18 +621,25 @@ def _to_q_batch(q, valid, table, limits):
     if any(table.off):
         q -= np.array(table.off)
     # wrap revolute angles: q - 2 pi round(q / 2 pi), the same as math.remainder(q, 2 pi)
-    cols = q if table.plain else q[..., rev]
-    wrapped = np.rint(cols * (1.0 / TWO_PI))
+    every = all(table.rev)
+    cols = q if every else q[..., rev]
+    wrapped = np.multiply(cols, 1.0 / TWO_PI)
+    np.rint(wrapped, out=wrapped)
     wrapped *= TWO_PI
     np.subtract(cols, wrapped, out=cols)
-    if not table.plain:
+    if not every:
         q[..., rev] = cols
     if limits:
-        for j, (_rev_j, shifts, lo, hi) in enumerate(zip(table.rev, table.shifts, table.lo, table.hi)):
-            qj = qs[:, j]
-            if shifts:  # a 2 pi shift may bring it inside (see JointTable)
-                qj[...] = np.where(qj < lo, qj + TWO_PI * np.ceil((lo - qj) / TWO_PI - 1e-12), qj)
-                qj[...] = np.where(qj > hi, qj - TWO_PI * np.ceil((qj - hi) / TWO_PI - 1e-12), qj)
+        for j in table.batch_checked:  # the others hold every wrapped angle (NaN drops out below)
+            qj, lo, hi = qs[:, j], table.lo[j], table.hi[j]
+            if table.shifts[j]:  # a 2 pi shift may bring it inside (see JointTable), as in _to_q
+                k = np.empty_like(qj)
+                if lo > -math.pi - 1e-9:  # (else no wrapped angle is below lo)
+                    _shift_steps(np.subtract(lo, qj, out=k))
+                    np.add(qj, k, out=qj, where=qj < lo)
+                if hi < math.pi + 1e-9:  # (else none is above hi)
+                    _shift_steps(np.subtract(qj, hi, out=k))
+                    np.subtract(qj, k, out=qj, where=qj > hi)
             vs &= qj >= lo - 1e-12
             vs &= qj <= hi + 1e-12  # (NaN compares False: missing branches drop out here too)
     # sum_j |q_j| is continuous across the wrap at ±pi, so two duplicates (every joint within
@@ -610,5 +666,13 @@ def _to_q_batch(q, valid, table, limits):
                     d[..., rev] = np.minimum(d[..., rev], np.abs(d[..., rev] - TWO_PI))
                     vd[:, j] &= ~(vd[:, k] & np.all(d <= DUP_TOL, axis=-1))
             valid[rows] = vd
-    for k in range(m):  # NaN where not valid, one branch at a time (contiguous rows)
-        qs[k][:, np.flatnonzero(~vs[k])] = np.nan
+
+
+def _shift_steps(x):
+    """In place: :math:`2\\pi \\lceil x / 2\\pi - 10^{-12} \\rceil`, the 2 pi shift of :func:`_to_q`
+    for a value x (radians) beyond a limit."""
+    x /= TWO_PI
+    x -= 1e-12
+    np.ceil(x, out=x)
+    x *= TWO_PI
+    return x

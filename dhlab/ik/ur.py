@@ -64,7 +64,7 @@ from .planar import ROUNDING, annulus_batch, coincide, shoulder_slack_batch
 from .residual import pose_residual
 from .wrist import SINGULAR_SIN, WRIST_SINGULAR, tool_offset
 
-__all__ = ["UR6R", "URConstants", "GEOMETRIES", "recognise", "prepare", "solve", "solve_batch"]
+__all__ = ["UR6R", "URConstants", "GEOMETRIES", "recognise", "prepare", "solve", "solve_rows", "solve_batch"]
 
 SERVES_NEAR = True  # solve(consts, T, near=...) puts the free theta6 of a wrist singularity at near's
 FREE_JOINT = 5  # the joint a curved family leaves free, which solve(near=...) takes from near
@@ -262,10 +262,20 @@ def solve(consts, T, near=None):
     >>> len(cands), reason, all(np.allclose(arm.fk(values), T, atol=1e-9) for values, _, _ in cands)
     (8, None, True)
     """
+    return solve_rows(consts, T.tolist(), near=near)
+
+
+def solve_rows(consts, rows, wrap=False, near=None):
+    """:func:`solve` for T given as its 4 rows of floats (``T.tolist()``); with ``wrap=True``
+    every angle comes as :math:`\\operatorname{remainder}(\\theta_i, 2\\pi)` (the fast path of
+    :func:`dhlab.ik.solve`): theta1 once per shoulder, theta4 per candidate, theta6 where it
+    is chosen; theta2, theta3, theta5 and the regular theta6 are atan2 values (of
+    :math:`\\pm\\cos\\alpha`), inside [-pi, pi] already, where the remainder leaves them unchanged.
+    """
     c = consts
     sig1, e2, e3, D, tau, sa5, ca6, sa6 = c.sig1, c.e2, c.e3, c.D, c.tau, c.sa5, c.ca6, c.sa6
     d1, a2, a3, d5, kup, (b1, b2, b3), tol, links = c.d1, c.a2, c.a3, c.d5, c.kup, c.b, c.tol, c.links
-    (r11, r12, r13, px), (r21, r22, r23, py), (r31, r32, r33, pz), _ = T.tolist()
+    (r11, r12, r13, px), (r21, r22, r23, py), (r31, r32, r33, pz), _ = rows
     R = (r11, r12, r13, r21, r22, r23, r31, r32, r33)
     ox = px - (r11 * b1 + r12 * b2 + r13 * b3)
     oy = py - (r21 * b1 + r22 * b2 + r23 * b3)
@@ -276,19 +286,17 @@ def solve(consts, T, near=None):
             f"out of reach: the wrist point o5 is {fmt(short, 'm')} too close to axis 1 "
             f"(the offset D = d2 + d3 + d4 = {fmt(D, 'm')} keeps it at least |D| from the axis)"
         )
-    sh_note = {
-        None: None,
-        "on axis": "o5 is on axis 1: theta1 is free",
-        "coincide": "shoulder singular: o5 is at distance |D| from axis 1, left and right coincide",
-        "close": "shoulder nearly singular: o5 is close to distance |D| from axis 1, left and right are close",
-    }[kind]
+    sh_note = _SHOULDER_NOTES[kind]
     phi = math.atan2(oy, ox)
     P = 2.0 * a2 * a3
     absP = abs(P)
     sumsq = a2 * a2 + a3 * a3
     outer, inner = abs(a2) + abs(a3), abs(abs(a2) - abs(a3))
     sh_slack = ROUNDING * (m + 2.0 * D * D / m) if m > 0.0 else 0.0  # planar.shoulder_slack
-    sqrt = math.sqrt
+    sqrt, remainder, cos, sin = math.sqrt, math.remainder, math.cos, math.sin
+    # products of constants, in the order _frame4 and the elbow step evaluate them
+    nsa5_sa6, nca6, sa6_sa5, ca6_sa5 = -sa5 * sa6, -ca6, sa6 * sa5, ca6 * sa5
+    a23, two_a2 = (a2 - a3) * (a2 + a3), 2.0 * a2
     out = []
     miss = None
     for sh in (1.0, -1.0):
@@ -297,14 +305,16 @@ def solve(consts, T, near=None):
         mm = sh * m
         t1 = phi - math.atan2(-sig1 * D, mm)
         c1, s1 = math.cos(t1), math.sin(t1)
+        q1 = remainder(t1, _TWO_PI) if wrap else t1
+        shoulder = _SHOULDER_NAMES[sh < 0.0]
         v1 = sig1 * (r11 * s1 - r21 * c1)
         v2 = sig1 * (r12 * s1 - r22 * c1)
         v3 = sig1 * (r13 * s1 - r23 * c1)
         w2 = ca6 * v2 - sa6 * v3
         w3 = sa6 * v2 + ca6 * v3
-        c5 = -tau * sa5 * w3
         S5 = math.sqrt(v1 * v1 + w2 * w2)
-        t5 = math.atan2(S5, c5)
+        t5 = math.atan2(S5, -tau * sa5 * w3)
+        c5, s5 = cos(t5), sin(t5)
         notes = [sh_note] if sh_note else []
         if sh_note and sh_note.startswith("o5 is on"):
             notes[0] += f"; theta1 = {fmt(t1)} rad chosen"
@@ -314,17 +324,34 @@ def solve(consts, T, near=None):
                 if near is None
                 else near[5]
             )
+            if wrap:
+                t6 = remainder(t6, _TWO_PI)
+            c6, s6 = cos(t6), sin(t6)
             wrists = ((t5, t6, "noflip"),)
             notes.append(
                 "wrist singular (sin theta5 = 0): axes 2, 3, 4 and 6 are parallel, theta6 is free "
                 f"(theta2..theta4 follow it); theta6 = {fmt(t6)} rad chosen"
             )
         else:
+            # theta6 = atan2(-tau w2, tau v1): cos, sin = (tau v1, -tau w2) / S5, and the flip's
+            # theta6 (+ pi, with theta5 -> -theta5) has exactly their negatives (as in the batch)
+            c6, s6 = (tau * v1) / S5, (-tau * w2) / S5
             wrists = ((t5, math.atan2(-tau * w2, tau * v1), "noflip"), (-t5, math.atan2(tau * w2, -tau * v1), "flip"))
+        # frame 4 (_frame4 inline, the batch's products in its order) of the noflip wrist: o4 = o5 - u,
+        # u = d5 z4, and x4; the flip's z4 and x4 (c6, s6, s5 negated) are exactly their negatives
+        z4a, z4b, z4c = sa5 * s6, sa5 * c6 * ca6, nsa5_sa6 * c6
+        x4a, x4b, x4c = c6 * c5, nca6 * s6 * c5 + sa6_sa5 * s5, sa6 * s6 * c5 + ca6_sa5 * s5
+        ux = d5 * (r11 * z4a + r12 * z4b + r13 * z4c)
+        uy = d5 * (r21 * z4a + r22 * z4b + r23 * z4c)
+        uz = d5 * (r31 * z4a + r32 * z4b + r33 * z4c)
+        x4x = r11 * x4a + r12 * x4b + r13 * x4c
+        x4y = r21 * x4a + r22 * x4b + r23 * x4c
+        x4z = r31 * x4a + r32 * x4b + r33 * x4c
         for t5, t6, wr in wrists:
-            qx, qy, qz, xx, xy, xz = _frame4(
-                R, ox, oy, oz, math.cos(t5), math.sin(t5), math.cos(t6), math.sin(t6), d5, sa5, ca6, sa6
-            )
+            if wr == "noflip":
+                qx, qy, qz, xx, xy, xz = ox - ux, oy - uy, oz - uz, x4x, x4y, x4z
+            else:
+                qx, qy, qz, xx, xy, xz = ox + ux, oy + uy, oz + uz, -x4x, -x4y, -x4z
             p1x = qx * c1 + qy * s1
             p1y = sig1 * (qz - d1)
             phi4 = math.atan2(sig1 * xz, xx * c1 + xy * s1)
@@ -353,19 +380,22 @@ def solve(consts, T, near=None):
                 if S3 <= NEAR * absP:
                     el_note = "elbow nearly singular: links 2 and 3 are close to aligned, elbow up and down are close"
             c3 = N / P
+            A = (rho2 + a23) / two_a2  # a2 + a3 c3
+            allnotes = notes + [el_note] if el_note else notes
+            note = "; ".join(allnotes) if allnotes else None
             for el in (1.0, -1.0):
                 if el < 0.0 and S3 == 0.0:
                     break
                 s3 = el * sh * kup * S3 / absP
-                A, B = (rho2 + (a2 - a3) * (a2 + a3)) / (2.0 * a2), a3 * s3  # A = a2 + a3 c3
+                B = a3 * s3
                 t2 = math.atan2(A * p1y - B * p1x, A * p1x + B * p1y)
                 t3p = math.atan2(s3, c3)
-                allnotes = notes + [el_note] if el_note else notes
+                t4 = e2 * e3 * (phi4 - t2 - t3p)
                 out.append(
                     (
-                        [t1, t2, e2 * t3p, e2 * e3 * (phi4 - t2 - t3p), t5, t6],
-                        {"shoulder": ("right", "left")[sh < 0.0], "elbow": ("up", "down")[el < 0.0], "wrist": wr},
-                        "; ".join(allnotes) if allnotes else None,
+                        [q1, t2, e2 * t3p, remainder(t4, _TWO_PI) if wrap else t4, t5, t6],
+                        _LABELS[shoulder, _ELBOW_NAMES[el < 0.0], wr],
+                        note,
                     )
                 )
     if not out:
@@ -386,6 +416,19 @@ def branches():
         for wr in ("noflip", "flip")
         for el in ("up", "down")
     ]
+
+
+# the labels dicts of solve_rows, built once and shared by all candidates (treat them as read-only)
+_LABELS = {(b["shoulder"], b["elbow"], b["wrist"]): b for b in branches()}
+_SHOULDER_NAMES = ("right", "left")
+_ELBOW_NAMES = ("up", "down")
+_SHOULDER_NOTES = {  # solve_rows's flag for each kind of shoulder_distance
+    None: None,
+    "on axis": "o5 is on axis 1: theta1 is free",
+    "coincide": "shoulder singular: o5 is at distance |D| from axis 1, left and right coincide",
+    "close": "shoulder nearly singular: o5 is close to distance |D| from axis 1, left and right are close",
+}
+_TWO_PI = 2.0 * math.pi
 
 
 def solve_batch(consts, T):
@@ -447,7 +490,7 @@ def _solve_block(consts, T):
     k = 0
     for sh in (1.0, -1.0):
         mm = sh * m
-        t1 = phi - np.arctan2(np.full(N, -sig1 * D), mm)
+        t1 = phi - np.arctan2(-sig1 * D, mm)
         c1, s1 = np.cos(t1), np.sin(t1)
         v1 = sig1 * (r11 * s1 - r21 * c1)
         v2 = sig1 * (r12 * s1 - r22 * c1)
@@ -456,9 +499,14 @@ def _solve_block(consts, T):
         w3 = sa6 * v2 + ca6 * v3
         S5 = np.sqrt(v1 * v1 + w2 * w2)
         t5 = np.arctan2(S5, -tau * sa5 * w3)
+        c5, s5 = np.cos(t5), np.sin(t5)
         singular = S5 < SINGULAR_SIN
-        with np.errstate(divide="ignore"):
+        with np.errstate(divide="ignore", invalid="ignore"):
             wslack = np.where(singular, 0.0, ROUNDING * abs(d5) / S5)  # as in solve (the band goes there)
+            # theta6 = atan2(-tau w2, tau v1) (noflip) has cos = tau v1 / S5, sin = -tau w2 / S5
+            # (S5 = sqrt(v1^2 + w2^2)); the flip's theta6 (that + pi) has exactly their negatives
+            c6 = (tau * v1) / S5
+            s6 = (-tau * w2) / S5
         ok_sh = reach if sh > 0 else reach & ~one
         t6s = None
         if singular.any():  # the rare singular poses: same scalar choice of theta6
@@ -466,6 +514,12 @@ def _solve_block(consts, T):
             for i in np.flatnonzero(singular):
                 Ri = (r11[i], r12[i], r13[i], r21[i], r22[i], r23[i], r31[i], r32[i], r33[i])
                 t6s[i] = _singular_theta6(Ri, c1[i], s1[i], mm[i], sig1 * (oz[i] - d1), d5, links, sa5, ca6, sa6, sig1)
+            c6[singular], s6[singular] = np.cos(t6s[singular]), np.sin(t6s[singular])
+        # frame 4 (_frame4): z4 and x4 are linear in (c6, s6) at fixed c5 and s5 sign pairs, so the
+        # flip's (c6, s6, s5 negated, c5 the same) are the exact negatives of the noflip's
+        qx0, qy0, qz0, xx0, xy0, xz0 = _frame4(
+            (r11, r12, r13, r21, r22, r23, r31, r32, r33), 0.0, 0.0, 0.0, c5, s5, c6, s6, d5, sa5, ca6, sa6
+        )
         for wr in (1.0, -1.0):
             t5w = wr * t5
             t6 = np.arctan2(-wr * tau * w2, wr * tau * v1)
@@ -474,20 +528,9 @@ def _solve_block(consts, T):
             ok_w = ok_sh if wr > 0 else ok_sh & ~singular
             if wr > 0:
                 marked |= ok_sh & singular
-            qx, qy, qz, xx, xy, xz = _frame4(
-                (r11, r12, r13, r21, r22, r23, r31, r32, r33),
-                ox,
-                oy,
-                oz,
-                np.cos(t5w),
-                np.sin(t5w),
-                np.cos(t6),
-                np.sin(t6),
-                d5,
-                sa5,
-                ca6,
-                sa6,
-            )
+                qx, qy, qz, xx, xy, xz = ox + qx0, oy + qy0, oz + qz0, xx0, xy0, xz0
+            else:
+                qx, qy, qz, xx, xy, xz = ox - qx0, oy - qy0, oz - qz0, -xx0, -xy0, -xz0
             p1x = qx * c1 + qy * s1
             p1y = sig1 * (qz - d1)
             phi4 = np.arctan2(sig1 * xz, xx * c1 + xy * s1)
@@ -534,6 +577,7 @@ class UR6R:
     recognise = staticmethod(recognise)
     prepare = staticmethod(prepare)
     solve = staticmethod(solve)
+    solve_rows = staticmethod(solve_rows)
     solve_batch = staticmethod(solve_batch)
     solve_batch_marked = staticmethod(solve_batch_marked)
     residual = staticmethod(pose_residual)
