@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["BLOCK", "split_pose", "nan_where_invalid", "in_blocks"]
+__all__ = ["BLOCK", "split_pose", "nan_where_invalid", "in_blocks", "redo_scalar"]
 
 BLOCK = 4096  # poses per block: the working arrays of a block stay in cache
 
@@ -44,3 +44,31 @@ def in_blocks(block_solver, consts, T, block=BLOCK):
     parts = [block_solver(consts, T[i : i + block]) for i in range(0, T.shape[0], block)]
     # (values, valid, branches) or (values, valid, branches, marked): branches are shared by all blocks
     return tuple(parts[0][k] if k == 2 else np.concatenate([p[k] for p in parts]) for k in range(len(parts[0])))
+
+
+def redo_scalar(solve, consts, T, values, valid, redo, labels, coincide=1e-6):
+    """Solve the poses ``redo`` (N,) of a batch with the scalar ``solve`` instead, in place, and
+    return the (N,) mask of those the pipeline must take from :func:`dhlab.ik.solve` itself.
+
+    values (N, m, n) and valid (N, m) are the batch result; each scalar candidate goes into the slot
+    of its branch labels (``labels``, the class's ``branches``), the first one where twins share a
+    label. A pose is marked when a candidate is flagged singular, has no free slot of its label, or
+    two candidates are within ``coincide`` rad in every joint (modulo 2 pi): there the scalar
+    pipeline flags or merges solutions, which the batch pipeline does not.
+    """
+    slot = {tuple(sorted(b.items())): i for i, b in enumerate(labels)}
+    marked = np.zeros(len(T), dtype=bool)
+    for n in np.flatnonzero(redo).tolist():
+        values[n], valid[n] = np.nan, False
+        cands = solve(consts, T[n])[0]
+        for q, branch, sing in cands:
+            i = slot.get(tuple(sorted(branch.items())))
+            marked[n] |= sing is not None or i is None or bool(valid[n, i])
+            if i is not None and not valid[n, i]:
+                values[n, i] = q
+                valid[n, i] = True
+        if len(cands) > 1:
+            v = np.array([c[0] for c in cands])
+            gap = np.abs(np.remainder(v[:, None, :] - v[None, :, :] + np.pi, 2 * np.pi) - np.pi).max(axis=2)
+            marked[n] |= bool((gap[np.triu_indices(len(v), 1)] < coincide).any())
+    return marked

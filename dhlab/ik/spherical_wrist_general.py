@@ -90,7 +90,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..poe import common_normal, poe_from_dh
-from .batching import BLOCK, nan_where_invalid, split_pose
+from .batching import BLOCK, nan_where_invalid, redo_scalar, split_pose
 from .chain import deg, fmt
 from .geometry import Controls, Rules
 from .residual import pose_residual
@@ -122,6 +122,7 @@ __all__ = [
     "solve",
     "solve_rows",
     "solve_batch",
+    "solve_batch_marked",
     "branches",
 ]
 
@@ -602,33 +603,32 @@ def branches(consts):
 
 
 def solve_batch(consts, T):
-    """:func:`solve` for T (N, 4, 4): (values (N, 8, 6), valid (N, 8), branches).
+    """:func:`solve` for T (N, 4, 4): (values (N, 8, 6), valid (N, 8), branches); see :func:`solve_batch_marked`."""
+    return solve_batch_marked(consts, T)[:3]
+
+
+def solve_batch_marked(consts, T):
+    """:func:`solve_batch` and an (N,) mask of the poses the pipeline must take from :func:`solve`.
 
     Vectorised in blocks of :data:`~dhlab.ik.batching.BLOCK` poses (:func:`_block`); the poses where the scalar path takes a
     special step (a singular or edge pose, a double root, a doubtful quartic root) are solved by
-    the scalar :func:`solve` instead, so both paths give the same solutions in the same slots.
+    the scalar :func:`solve` instead, so both paths give the same solutions in the same slots, and
+    marked when one is flagged or two coincide (:func:`dhlab.ik.batching.redo_scalar`). A pose
+    with fewer than 8 solutions (a quartic with 2 real roots, a branch out of reach) stays on the
+    batch path.
     """
     T = np.asarray(T, dtype=float)
     labels = branches(consts)
-    values, valid, redo = [], [], []
-    for start in range(0, len(T), BLOCK):
+    N = len(T)
+    values = np.full((N, len(labels), 6), np.nan)
+    valid = np.zeros((N, len(labels)), dtype=bool)
+    redo = np.zeros(N, dtype=bool)
+    for start in range(0, N, BLOCK):
         v, ok, again = _block(consts, T[start : start + BLOCK])
-        values.append(v)
-        valid.append(ok)
-        redo.append(np.flatnonzero(again) + start)
-    if not values:
-        return np.full((0, len(labels), 6), np.nan), np.zeros((0, len(labels)), dtype=bool), labels
-    values, valid = np.concatenate(values), np.concatenate(valid)
-    slot = {tuple(sorted(b.items())): i for i, b in enumerate(labels)}
-    for n in np.concatenate(redo):
-        values[n] = np.nan
-        valid[n] = False
-        for q, branch, _ in solve(consts, T[n])[0]:
-            i = slot.get(tuple(sorted(branch.items())))
-            if i is not None and not valid[n, i]:
-                values[n, i] = q
-                valid[n, i] = True
-    return values, valid, labels
+        values[start : start + len(v)], valid[start : start + len(v)] = v, ok
+        redo[start : start + len(v)] = again
+    marked = redo_scalar(solve, consts, T, values, valid, redo, labels)
+    return values, valid, labels, marked
 
 
 # ------------------------------------------------------------------------ batch twins of the arm steps
@@ -856,6 +856,7 @@ class SphericalWrist6R:
     solve = staticmethod(solve)
     solve_rows = staticmethod(solve_rows)
     solve_batch = staticmethod(solve_batch)
+    solve_batch_marked = staticmethod(solve_batch_marked)
     residual = staticmethod(pose_residual)
 
 

@@ -76,7 +76,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..poe import common_normal, poe_from_dh
-from .batching import BLOCK, nan_where_invalid, split_pose
+from .batching import BLOCK, nan_where_invalid, redo_scalar, split_pose
 from .chain import deg, fmt
 from .geometry import Controls, Rules
 from .residual import pose_residual
@@ -442,7 +442,6 @@ def solve_batch_marked(consts, T):
     """
     T = np.asarray(T, dtype=float)
     labels = branches(consts)
-    slot = {tuple(sorted(b.items())): i for i, b in enumerate(labels)}
     N = len(T)
     values = np.full((N, len(labels), 6), np.nan)
     valid = np.zeros((N, len(labels)), dtype=bool)
@@ -451,20 +450,7 @@ def solve_batch_marked(consts, T):
         v, ok, again = _block(consts, T[start : start + BLOCK])
         values[start : start + len(v)], valid[start : start + len(v)] = v, ok
         redo[start : start + len(v)] = again
-    marked = np.zeros(N, dtype=bool)
-    for n in np.flatnonzero(redo):
-        values[n], valid[n] = np.nan, False
-        cands = solve(consts, T[n])[0]
-        for q, branch, sing in cands:
-            i = slot.get(tuple(sorted(branch.items())))
-            marked[n] |= sing is not None or i is None or valid[n, i]
-            if i is not None and not valid[n, i]:
-                values[n, i] = q
-                valid[n, i] = True
-        if len(cands) > 1:
-            v = np.array([c[0] for c in cands])
-            gap = np.abs(np.remainder(v[:, None, :] - v[None, :, :] + math.pi, 2 * math.pi) - math.pi).max(axis=2)
-            marked[n] |= bool((gap[np.triu_indices(len(v), 1)] < COINCIDE).any())
+    marked = redo_scalar(solve, consts, T, values, valid, redo, labels, COINCIDE)
     return values, valid, labels, marked
 
 
