@@ -661,6 +661,85 @@ def quartic_roots_batch(c4, c3, c2, c1, c0):
     return roots
 
 
+NEAR_DOUBLE = (
+    1e-6  # the batch quartic: two roots within this (relative) of each other, the pose goes to the scalar path
+)
+
+
+def real_quartic_roots_batch(c4, c3, c2, c1, c0):
+    """The real roots of N quartics in real arithmetic: ``(x (4, N), real (4, N), near (N,))``.
+
+    The steps of :func:`quartic_roots` (depressed quartic, Ferrari's resolvent cubic, two
+    quadratics, two Newton steps per root), with the resolvent's largest real root (positive when
+    :math:`q \ne 0`: the cubic is :math:`-q^2/8 < 0` at 0) by Cardano or the trigonometric form,
+    so every step stays real and no complex array is built (numpy's complex square roots cost
+    ten times the real ones). ``real`` marks the real roots (a quadratic with a discriminant
+    >= 0); ``near`` marks the quartics with two roots within ``NEAR_DOUBLE`` of each other
+    (relative), a real or a complex pair, where the scalar :func:`quartic_roots` decides whether
+    a root is real: the batch solvers send those poses to the scalar path. ``c4`` nonzero.
+    """
+    c4 = np.asarray(c4, dtype=float)
+    b, c, d, e = (np.asarray(v, dtype=float) / c4 for v in (c3, c2, c1, c0))
+    bb = b * b
+    p = c - 0.375 * bb
+    q = d - 0.5 * b * c + 0.125 * bb * b
+    r = e - 0.25 * b * d + bb * c / 16.0 - 3.0 * bb * bb / 256.0
+    size = 1.0 + np.abs(p) + np.sqrt(np.abs(r))
+    biquadratic = np.abs(q) <= 1e-14 * size * np.sqrt(size)
+    # resolvent m^3 + A m^2 + B m + C (A = p, B = p^2/4 - r, C = -q^2/8), m = z - A/3: z^3 + P z + Q
+    A, B, C = p, 0.25 * p * p - r, -0.125 * q * q
+    P = B - A * A / 3.0
+    Q = A * (2.0 * A * A / 27.0 - B / 3.0) + C
+    D = 0.25 * Q * Q + P * P * P / 27.0
+    one = D > 0.0
+    u = np.cbrt(-0.5 * Q - np.copysign(np.sqrt(np.where(one, D, 0.0)), Q))  # Cardano, the larger cube
+    u = np.where(u == 0.0, 1.0, u)
+    z_one = np.where(one & (np.abs(P) + np.abs(Q) > 0.0), u - P / (3.0 * u), 0.0)
+    Pn = np.where(one, -1.0, np.minimum(P, 0.0))
+    rad = np.sqrt(-Pn / 3.0)
+    arg = np.clip(
+        np.where(one, 0.0, 1.5 * Q / np.where(Pn == 0.0, -1.0, Pn) / np.where(rad == 0.0, 1.0, rad)), -1.0, 1.0
+    )
+    z = np.where(one, z_one, 2.0 * rad * np.cos(np.arccos(arg) / 3.0))
+    m = z - A / 3.0
+    for _ in range(2):  # Newton polish of the resolvent root, as in the scalar version
+        f = ((m + A) * m + B) * m + C
+        df = (3.0 * m + 2.0 * A) * m + B
+        m = np.where(df == 0.0, m, m - f / np.where(df == 0.0, 1.0, df))
+    m = np.where(biquadratic, 1.0, m)
+    near = ~biquadratic & (m <= 1e-300)
+    m = np.maximum(m, 1e-300)
+    s = np.sqrt(2.0 * m)
+    x = np.empty((4,) + c4.shape)
+    real = np.empty((4,) + c4.shape, dtype=bool)
+    shift = -0.25 * b
+    for i, sign in enumerate((1.0, -1.0)):
+        bq = -sign * s
+        cq = 0.5 * p + m + sign * q / (2.0 * s)
+        disc = bq * bq - 4.0 * cq
+        half = 0.5 * np.sqrt(np.abs(disc))
+        near |= half <= NEAR_DOUBLE * (1.0 + np.abs(shift - 0.5 * bq))
+        x[2 * i], x[2 * i + 1] = shift - 0.5 * bq + half, shift - 0.5 * bq - half
+        real[2 * i] = real[2 * i + 1] = disc >= 0.0
+    if biquadratic.any():  # y^4 + p y^2 + r = 0: y^2 = (-p +- sqrt(p^2 - 4 r)) / 2
+        dq = p * p - 4.0 * r
+        rq = 0.5 * np.sqrt(np.abs(dq))
+        nb = biquadratic & (rq <= NEAR_DOUBLE * (1.0 + np.abs(p)))
+        for i, zq in enumerate((-0.5 * p + rq, -0.5 * p - rq)):
+            y = np.sqrt(np.abs(zq))
+            nb |= biquadratic & (y <= NEAR_DOUBLE * (1.0 + np.abs(shift)))
+            ok = (dq >= 0.0) & (zq >= 0.0)
+            for k, ys in enumerate((y, -y)):
+                x[2 * i + k] = np.where(biquadratic, shift + ys, x[2 * i + k])
+                real[2 * i + k] = np.where(biquadratic, ok, real[2 * i + k])
+        near = np.where(biquadratic, nb, near)
+    for _ in range(2):  # Newton polish on the quartic itself
+        f = (((x + b) * x + c) * x + d) * x + e
+        df = ((4.0 * x + 3.0 * b) * x + 2.0 * c) * x + d
+        x = np.where(df == 0.0, x, x - f / np.where(df == 0.0, 1.0, df))
+    return x, real, near
+
+
 def _two_sinusoids_batch(first, second):
     """:func:`_two_sinusoids` for N instances (coefficients floats or (N,) arrays).
 
@@ -708,9 +787,9 @@ def _two_sinusoids_batch(first, second):
     q1, q2 = cp * h1 + sp * h2, -sp * h1 + cp * h2
     coeffs = (A11 - 2 * q1 + K, 4 * q2 - 4 * A12, -2 * A11 + 4 * A22 + 2 * K, 4 * A12 + 4 * q2, A11 + 2 * q1 + K)
     coeffs = (np.where(degenerate, 1.0, coeffs[0]),) + coeffs[1:]
-    tau = quartic_roots_batch(*coeffs)
-    ok = (np.abs(tau.imag) <= REAL_ROOT_TOL * (1.0 + np.abs(tau.real))) & ~degenerate
-    t = phi + 2.0 * np.arctan(tau.real)
+    tau, real, near = real_quartic_roots_batch(*coeffs)
+    ok = real & ~degenerate
+    t = phi + 2.0 * np.arctan(tau)
     c, s = np.cos(t), np.sin(t)
     cu, su = mu[0] + n11 * c + n12 * s, mu[1] + n21 * c + n22 * s
     gap = np.abs(np.hypot(cu, su) - 1.0)
@@ -728,5 +807,5 @@ def _two_sinusoids_batch(first, second):
         dj = np.where(step, dj, 1.0)
         t1 = np.where(step, t1 - (F1 * J22 - F2 * J12) / dj, t1)
         t2 = np.where(step, t2 - (J11 * F2 - J21 * F1) / dj, t2)
-    doubtful = ok & ((np.abs(tau.imag) > 1e-12 * (1.0 + np.abs(tau.real))) | (gap > 1e-9))
+    doubtful = (ok & (gap > 1e-9)) | (near & ~degenerate)  # (a near-double root: the scalar path decides)
     return t1, t2, ok, doubtful, degenerate

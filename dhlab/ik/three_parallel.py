@@ -76,7 +76,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..poe import common_normal, poe_from_dh
-from .batching import BLOCK, nan_where_invalid, redo_scalar, split_pose
+from .batching import in_blocks, nan_where_invalid, redo_scalar, split_pose
 from .chain import deg, fmt
 from .geometry import Controls, Rules
 from .residual import pose_residual
@@ -440,18 +440,14 @@ def solve_batch_marked(consts, T):
     :func:`solve` instead, every candidate in the slot of its branch labels, and marked when one is
     flagged or two coincide (within ``COINCIDE`` rad), where the scalar pipeline flags or merges them.
     """
-    T = np.asarray(T, dtype=float)
+    return in_blocks(_marked_block, consts, T)
+
+
+def _marked_block(consts, T):
+    """:func:`solve_batch_marked` on one block: :func:`_block`, then its poses to redo by :func:`solve`."""
+    values, valid, redo = _block(consts, T)
     labels = branches(consts)
-    N = len(T)
-    values = np.full((N, len(labels), 6), np.nan)
-    valid = np.zeros((N, len(labels)), dtype=bool)
-    redo = np.zeros(N, dtype=bool)
-    for start in range(0, N, BLOCK):
-        v, ok, again = _block(consts, T[start : start + BLOCK])
-        values[start : start + len(v)], valid[start : start + len(v)] = v, ok
-        redo[start : start + len(v)] = again
-    marked = redo_scalar(solve, consts, T, values, valid, redo, labels, COINCIDE)
-    return values, valid, labels, marked
+    return values, valid, labels, redo_scalar(solve, consts, T, values, valid, redo, labels, COINCIDE)
 
 
 # ------------------------------------------------------------------------ batch twins of the steps
