@@ -222,3 +222,28 @@ def test_quartic_roots_batch_is_the_scalar_closed_form_on_arrays():
     for i in range(500):
         ours = np.array(quartic_roots(*C[:, i]))
         assert max(np.abs(B[:, i] - r).min() for r in ours) < 1e-10 * max(1.0, np.abs(ours).max())
+
+
+def test_real_quartic_roots_batch_finds_the_real_roots_of_the_scalar_closed_form():
+    from dhlab.ik.subproblems import REAL_ROOT_TOL, real_quartic_roots_batch
+
+    rng = np.random.default_rng(11)
+    C = rng.normal(size=(5, 600))
+    C[3, :60] = 0.0  # biquadratic ones (q = 0 after depressing)
+    C[1, :60] = 0.0
+    roots = rng.normal(size=(2, 60))  # double roots: (x - a)^2 (x - b)(x - c) -> near
+    for i in range(60):
+        a, b2 = roots[:, i]
+        C[:, 60 + i] = np.poly([a, a, b2, b2 + 1.0])
+    C[:, 120:180] = np.array([np.poly(r) for r in rng.normal(size=(60, 4))]).T  # four real roots
+    x, real, near = real_quartic_roots_batch(*C)
+    assert x.shape == real.shape == (4, 600) and near.shape == (600,)
+    assert near[60:120].all()  # every double root is left to the scalar path
+    assert not near[120:180].any() and real[:, 120:180].all()
+    assert (~near).sum() >= 500
+    for i in np.flatnonzero(~near):
+        ours = np.array(quartic_roots(*C[:, i]))
+        want = np.sort(ours.real[np.abs(ours.imag) <= REAL_ROOT_TOL * (1.0 + np.abs(ours.real))])
+        got = np.sort(x[real[:, i], i])
+        assert len(got) == len(want), i
+        assert np.allclose(got, want, rtol=1e-10, atol=1e-10)

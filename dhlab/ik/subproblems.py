@@ -671,12 +671,13 @@ def real_quartic_roots_batch(c4, c3, c2, c1, c0):
 
     The steps of :func:`quartic_roots` (depressed quartic, Ferrari's resolvent cubic, two
     quadratics, two Newton steps per root), with the resolvent's largest real root (positive when
-    :math:`q \ne 0`: the cubic is :math:`-q^2/8 < 0` at 0) by Cardano or the trigonometric form,
+    :math:`q \\ne 0`: the cubic is :math:`-q^2/8 < 0` at 0) by Cardano or the trigonometric form,
     so every step stays real and no complex array is built (numpy's complex square roots cost
     ten times the real ones). ``real`` marks the real roots (a quadratic with a discriminant
     >= 0); ``near`` marks the quartics with two roots within ``NEAR_DOUBLE`` of each other
-    (relative), a real or a complex pair, where the scalar :func:`quartic_roots` decides whether
-    a root is real: the batch solvers send those poses to the scalar path. ``c4`` nonzero.
+    (relative): a real or a complex pair of one quadratic, or two real roots of the two. There
+    the scalar :func:`quartic_roots` decides whether a root is real, and the batch solvers send
+    those poses to the scalar path. ``c4`` nonzero.
     """
     c4 = np.asarray(c4, dtype=float)
     b, c, d, e = (np.asarray(v, dtype=float) / c4 for v in (c3, c2, c1, c0))
@@ -737,6 +738,8 @@ def real_quartic_roots_batch(c4, c3, c2, c1, c0):
         f = (((x + b) * x + c) * x + d) * x + e
         df = ((4.0 * x + 3.0 * b) * x + 2.0 * c) * x + d
         x = np.where(df == 0.0, x, x - f / np.where(df == 0.0, 1.0, df))
+    for i, j in ((0, 2), (0, 3), (1, 2), (1, 3)):  # a double real root may have one copy in each quadratic
+        near |= real[i] & real[j] & (np.abs(x[i] - x[j]) <= 2.0 * NEAR_DOUBLE * (1.0 + np.abs(x[i])))
     return x, real, near
 
 
