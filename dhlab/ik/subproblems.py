@@ -377,6 +377,83 @@ def quartic_roots(c4, c3, c2, c1, c0):
 
 
 # --------------------------------------------------------------------- SP5
+def _quartic_real(c4, c3, c2, c1, c0):
+    """:func:`quartic_roots` in real arithmetic (the hot path of SP5 and SP6): four (re, im) pairs.
+
+    The same steps with the resolvent's largest real root (see :func:`real_quartic_roots_batch`):
+    a quadratic with a negative discriminant gives the complex pair :math:`re \\pm i\\, im`
+    (:math:`im > 0`, not polished), the real roots take the two Newton steps on the quartic.
+    """
+    b, c, d, e = c3 / c4, c2 / c4, c1 / c4, c0 / c4
+    bb = b * b
+    p = c - 0.375 * bb
+    q = d - 0.5 * b * c + 0.125 * bb * b
+    r = e - 0.25 * b * d + bb * c / 16.0 - 3.0 * bb * bb / 256.0
+    size = 1.0 + abs(p) + math.sqrt(abs(r))
+    shift = -0.25 * b
+    if abs(q) <= 1e-14 * size * math.sqrt(size):  # biquadratic: y^2 = (-p +- sqrt(p^2 - 4 r)) / 2
+        dq = p * p - 4.0 * r
+        pairs = []
+        if dq >= 0.0:
+            root = math.sqrt(dq)
+            for z in (0.5 * (-p + root), 0.5 * (-p - root)):
+                if z >= 0.0:
+                    y = math.sqrt(z)
+                    pairs += [(shift + y, 0.0), (shift - y, 0.0)]
+                else:
+                    y = math.sqrt(-z)
+                    pairs += [(shift, y), (shift, y)]
+        else:  # z = (-p +- i sqrt(-dq)) / 2, a conjugate pair: y = +-sqrt(z), +-conj(sqrt(z))
+            y = cmath.sqrt(complex(-0.5 * p, 0.5 * math.sqrt(-dq)))
+            pairs = [(shift + y.real, abs(y.imag)), (shift - y.real, abs(y.imag))] * 2
+    else:
+        # resolvent m^3 + A m^2 + B m + C, its largest real root (> 0 since C = -q^2/8 < 0)
+        A, B, C = p, 0.25 * p * p - r, -0.125 * q * q
+        P = B - A * A / 3.0
+        Q = A * (2.0 * A * A / 27.0 - B / 3.0) + C
+        D = 0.25 * Q * Q + P * P * P / 27.0
+        if D > 0.0:
+            u = -0.5 * Q - math.copysign(math.sqrt(D), Q)
+            u = math.copysign(abs(u) ** (1.0 / 3.0), u)
+            z = u - P / (3.0 * u) if u != 0.0 else 0.0
+        elif P < 0.0:
+            rad = math.sqrt(-P / 3.0)
+            z = 2.0 * rad * math.cos(math.acos(max(-1.0, min(1.0, 1.5 * Q / P / rad))) / 3.0)
+        else:
+            z = 0.0
+        m = z - A / 3.0
+        for _ in range(2):  # Newton polish of the resolvent root
+            f = ((m + A) * m + B) * m + C
+            df = (3.0 * m + 2.0 * A) * m + B
+            if df == 0.0:
+                break
+            m -= f / df
+        m = max(m, 1e-300)
+        s = math.sqrt(2.0 * m)
+        pairs = []
+        for sign in (1.0, -1.0):
+            bq = -sign * s
+            disc = bq * bq - 4.0 * (0.5 * p + m + sign * q / (2.0 * s))
+            mid = shift - 0.5 * bq
+            if disc >= 0.0:
+                half = 0.5 * math.sqrt(disc)
+                pairs += [(mid + half, 0.0), (mid - half, 0.0)]
+            else:
+                half = 0.5 * math.sqrt(-disc)
+                pairs += [(mid, half), (mid, half)]
+    out = []
+    for x, im in pairs:
+        if im == 0.0:
+            for _ in range(2):  # Newton polish on the quartic itself
+                f = (((x + b) * x + c) * x + d) * x + e
+                df = ((4.0 * x + 3.0 * b) * x + 2.0 * c) * x + d
+                if df == 0.0:
+                    break
+                x -= f / df
+        out.append((x, im))
+    return out
+
+
 def _sinusoid_terms(k, p, v):
     """(constant, cos, sin) coefficients of :math:`v \\cdot R(k, \\theta) p`."""
     kp = _dot(k, p)
@@ -445,10 +522,10 @@ def _two_sinusoids(first, second, name):
     # tan-half-angle tau: c = (1 - tau^2)/(1 + tau^2), s = 2 tau/(1 + tau^2), times (1 + tau^2)^2
     coeffs = (A11 - 2 * q1 + K, 4 * q2 - 4 * A12, -2 * A11 + 4 * A22 + 2 * K, 4 * A12 + 4 * q2, A11 + 2 * q1 + K)
     out = []
-    for tau in quartic_roots(*coeffs):
-        if abs(tau.imag) > REAL_ROOT_TOL * (1.0 + abs(tau.real)):
+    for tau, im in _quartic_real(*coeffs):
+        if im > REAL_ROOT_TOL * (1.0 + abs(tau)):
             continue
-        t = phi + 2.0 * math.atan(tau.real)
+        t = phi + 2.0 * math.atan(tau)
         c, s = math.cos(t), math.sin(t)
         cu, su = m[0] + n11 * c + n12 * s, m[1] + n21 * c + n22 * s
         gap = abs(math.hypot(cu, su) - 1.0)
@@ -467,7 +544,7 @@ def _two_sinusoids(first, second, name):
                 break  # a double root: Newton would not help
             t1 -= (F1 * J22 - F2 * J12) / det
             t2 -= (J11 * F2 - J21 * F1) / det
-        doubtful = abs(tau.imag) > 1e-12 * (1.0 + abs(tau.real)) or gap > 1e-9
+        doubtful = im > 1e-12 * (1.0 + abs(tau)) or gap > 1e-9
         out.append((t1, t2, doubtful))
     return out
 

@@ -70,8 +70,10 @@ True
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -93,6 +95,7 @@ from .subproblems import (
     _sp4_coefficients,
     _sp6,
     _sub,
+    _two_sinusoids,
     _two_sinusoids_batch,
     sinusoid,
 )
@@ -148,6 +151,7 @@ class ThreeParallelArm:
     a_mid: float  # |p23 + R3 p34|^2 with the elbow at right angles: the middle of the planar arm's reach
     offsets: tuple  # DH theta offsets: DH value = POE angle + offset
     tol: float  # acceptance tolerance (metres)
+    fast: tuple = ()  # the scalar path's constants (:class:`_Fast`)
 
 
 def recognise(chain):
@@ -207,7 +211,7 @@ def prepare(chain):
     e6 = np.cross(h6, np.eye(3)[int(np.argmin(np.abs(h6)))])
     along = h2 @ (p[1] + p[2])
     perp = [v - (h2 @ v) * h2 for v in (p[1], p[2])]
-    return ThreeParallelArm(
+    consts = ThreeParallelArm(
         case=case,
         h=tuple(_t(H[:, i]) for i in range(6)),
         p01=_t(r[:, 0]),
@@ -227,6 +231,53 @@ def prepare(chain):
         a_mid=float(along**2 + perp[0] @ perp[0] + perp[1] @ perp[1]),
         offsets=_t(chain.theta),
         tol=ACCEPT * chain.scale,
+    )
+    return dataclasses.replace(consts, fast=_fast_constants(consts))
+
+
+def _parts(h, x):
+    """The 9 floats (a, b, c) of :math:`R(h, \\theta) x = a + \\cos\\theta\\, b + \\sin\\theta\\, c` (Rodrigues):
+    :math:`a = (h \\cdot x) h`, :math:`b = x - a`, :math:`c = h \\times x`, for a constant x."""
+    hx = _dot(h, x)
+    a = (hx * h[0], hx * h[1], hx * h[2])
+    return a + _sub(x, a) + _cross(h, x)
+
+
+class _Fast(NamedTuple):
+    """Constants of the scalar path (:func:`_rest`, :func:`_first_pairs`): the Rodrigues parts
+    (:func:`_parts`) of the constant vectors its steps rotate, and the parts of subproblem 6 that
+    do not depend on the target."""
+
+    h1h2: tuple  # R(h1, q1) h2
+    h5h2: tuple  # R(h5, q5) h2
+    h5e: tuple  # R(h5, q5) e
+    h5p56: tuple  # R(h5, q5) p56
+    h3p34: tuple  # R(h3, q3) p34
+    h2xe: tuple  # h2 x e
+    e_perp: tuple  # e - (h2 . e) h2 (= e, as e is perpendicular to h2)
+    second: tuple  # axis 5's sinusoids of (b) and (a), moved to the right side: SP6's second angle
+    first: tuple  # (u0, uc, us): h2 . R(-h1, q1) x = u0 . x + cos q1 uc . x + sin q1 us . x
+    aligned: bool  # |h5 . h6 -+ h5 . h2| <= ALIGNED for a sign: axis 6 may line up with axes 2-4
+
+
+def _fast_constants(k):
+    """The :class:`_Fast` constants of a :class:`ThreeParallelArm`."""
+    h1, h2, h3, h5, h6 = k.h[0], k.h[1], k.h[2], k.h[4], k.h[5]
+    e = k.e
+    z = _sinusoid_terms(h5, _neg(k.p56), h2)
+    u = _sinusoid_terms(h5, _neg(h6), h2)
+    kh = _dot(h1, h2)
+    return _Fast(
+        _parts(h1, h2),
+        _parts(h5, h2),
+        _parts(h5, e),
+        _parts(h5, k.p56),
+        _parts(h3, k.p34),
+        _cross(h2, e),
+        _sub(e, tuple(_dot(h2, e) * v for v in h2)),
+        ((k.d1 - z[0], -z[1], -z[2]), (-u[0], -u[1], -u[2])),
+        ((kh * h1[0], kh * h1[1], kh * h1[2]), _sub(h2, tuple(kh * v for v in h1)), _cross(h1, h2)),
+        any(abs(_dot(h5, h6) - sg * _dot(h5, h2)) <= ALIGNED for sg in (1.0, -1.0)),
     )
 
 
@@ -297,11 +348,22 @@ def _first_pairs(k, w, v6):
             for q5, s in zip(q5s, "+-")
         ], None
     if k.case == GENERAL:
+        u0, uc, us = k.fast.first  # the sinusoids of theta1 in (b) and (a), from their constant parts
+        first = (
+            (_dot(u0, w), _dot(uc, w), _dot(us, w)),
+            (_dot(u0, v6), _dot(uc, v6), _dot(us, v6)),
+        )
         try:
-            pairs = _sp6((h2, h2, h2, h2), (_neg(h1), h5, _neg(h1), h5), (w, _neg(k.p56), v6, _neg(h6)), k.d1, 0.0)
+            found = _two_sinusoids(first, k.fast.second, "sp6")
+            if any(f[2] for f in found):  # a near-double root: subproblem 6 checks its equations
+                found = _sp6((h2, h2, h2, h2), (_neg(h1), h5, _neg(h1), h5), (w, _neg(k.p56), v6, _neg(h6)), k.d1, 0.0)
+            else:
+                found = [f[:2] for f in found]
         except ValueError:
             return [], "a degenerate pose: subproblem 6 has a continuum of (theta1, theta5); no isolated solution"
-        pairs = [(q1, q5, None) for q1, q5 in pairs] + _aligned_pairs(k, w, v6, pairs)
+        pairs = [(q1, q5, None) for q1, q5 in found]
+        if k.fast.aligned:  # axis 6 can line up with axes 2-4 (the h5, h6 part of the condition holds)
+            pairs += _aligned_pairs(k, w, v6, found)
         pairs.sort(key=lambda s: math.remainder(s[0], 2 * math.pi))
         return [(q1, q5, {"arm": str(i + 1)}, note) for i, (q1, q5, note) in enumerate(pairs)], None
     out = []
@@ -353,32 +415,89 @@ def _free_theta6(k, q1, q5, w, R06):
 
 
 def _rest(k, q1, q5, w, R06, labels, note, out):
-    """theta6, theta14, theta3, theta2, theta4 for one (theta1, theta5) pair (steps 2-4)."""
-    h1, h2, h3, h5, h6 = k.h[0], k.h[1], k.h[2], k.h[4], k.h[5]
+    """theta6, theta14, theta3, theta2, theta4 for one (theta1, theta5) pair (steps 2-4).
+
+    Written out on floats (the hot path): each rotation of a constant vector from its Rodrigues
+    parts (:class:`_Fast`), the others by Rodrigues' formula about the constant axis."""
+    f = k.fast
+    h1, h2, h6 = k.h[0], k.h[1], k.h[5]
     c1, s1, c5, s5 = math.cos(q1), math.sin(q1), math.cos(q5), math.sin(q5)
-    v = _mtv(R06, _rotate(h1, c1, s1, h2))
+    r11, r12, r13, r21, r22, r23, r31, r32, r33 = R06
+    # v = R06^T R(h1, q1) h2
+    a = f.h1h2
+    x0, x1, x2 = a[0] + c1 * a[3] + s1 * a[6], a[1] + c1 * a[4] + s1 * a[7], a[2] + c1 * a[5] + s1 * a[8]
+    v = (r11 * x0 + r21 * x1 + r31 * x2, r12 * x0 + r22 * x1 + r32 * x2, r13 * x0 + r23 * x1 + r33 * x2)
     if note == _THETA6_FREE or _on_axis(h6, v):
         q6 = _free_theta6(k, q1, q5, w, R06)
         note = note if note == _THETA6_FREE else "; ".join(s for s in (note, _THETA6_FREE) if s)
-    else:
-        q6 = _sp1(v, _rotate(h5, c5, -s5, h2), h6)
-    e = k.e
-    R14e = _rotate(h1, c1, -s1, _mv(R06, _rotate(h6, math.cos(q6), -math.sin(q6), _rotate(h5, c5, -s5, e))))
-    q14 = _sp1(e, R14e, h2)
-    b = _add(k.p45, _rotate(h5, c5, s5, k.p56))
-    y = _sub(_sub(_rotate(h1, c1, -s1, w), k.p12), _rotate(h2, math.cos(q14), math.sin(q14), b))
+    else:  # SP1: v -> R(h5, -q5) h2 about h6
+        a = f.h5h2
+        p0, p1, p2 = a[0] + c5 * a[3] - s5 * a[6], a[1] + c5 * a[4] - s5 * a[7], a[2] + c5 * a[5] - s5 * a[8]
+        kv = h6[0] * v[0] + h6[1] * v[1] + h6[2] * v[2]
+        q6 = math.atan2(
+            p0 * (h6[1] * v[2] - h6[2] * v[1])
+            + p1 * (h6[2] * v[0] - h6[0] * v[2])
+            + p2 * (h6[0] * v[1] - h6[1] * v[0]),
+            p0 * (v[0] - kv * h6[0]) + p1 * (v[1] - kv * h6[1]) + p2 * (v[2] - kv * h6[2]),
+        )
+    # R14e = R(h1, -q1) R06 R(h6, -q6) R(h5, -q5) e; theta14 by SP1 (e -> R14e about h2)
+    a = f.h5e
+    x0, x1, x2 = a[0] + c5 * a[3] - s5 * a[6], a[1] + c5 * a[4] - s5 * a[7], a[2] + c5 * a[5] - s5 * a[8]
+    c6, s6 = math.cos(q6), -math.sin(q6)
+    kx, u = h6[0] * x0 + h6[1] * x1 + h6[2] * x2, 1.0 - c6
+    x0, x1, x2 = (
+        c6 * x0 + s6 * (h6[1] * x2 - h6[2] * x1) + u * kx * h6[0],
+        c6 * x1 + s6 * (h6[2] * x0 - h6[0] * x2) + u * kx * h6[1],
+        c6 * x2 + s6 * (h6[0] * x1 - h6[1] * x0) + u * kx * h6[2],
+    )
+    x0, x1, x2 = r11 * x0 + r12 * x1 + r13 * x2, r21 * x0 + r22 * x1 + r23 * x2, r31 * x0 + r32 * x1 + r33 * x2
+    kx, u, ms1 = h1[0] * x0 + h1[1] * x1 + h1[2] * x2, 1.0 - c1, -s1
+    x0, x1, x2 = (
+        c1 * x0 + ms1 * (h1[1] * x2 - h1[2] * x1) + u * kx * h1[0],
+        c1 * x1 + ms1 * (h1[2] * x0 - h1[0] * x2) + u * kx * h1[1],
+        c1 * x2 + ms1 * (h1[0] * x1 - h1[1] * x0) + u * kx * h1[2],
+    )
+    a, ep = f.h2xe, f.e_perp
+    q14 = math.atan2(x0 * a[0] + x1 * a[1] + x2 * a[2], x0 * ep[0] + x1 * ep[1] + x2 * ep[2])
+    # y = R(h1, -q1) w - p12 - R(h2, q14) (p45 + R(h5, q5) p56)
+    a, p45 = f.h5p56, k.p45
+    b0 = p45[0] + a[0] + c5 * a[3] + s5 * a[6]
+    b1 = p45[1] + a[1] + c5 * a[4] + s5 * a[7]
+    b2 = p45[2] + a[2] + c5 * a[5] + s5 * a[8]
+    c14, s14 = math.cos(q14), math.sin(q14)
+    kx, u = h2[0] * b0 + h2[1] * b1 + h2[2] * b2, 1.0 - c14
+    b0, b1, b2 = (
+        c14 * b0 + s14 * (h2[1] * b2 - h2[2] * b1) + u * kx * h2[0],
+        c14 * b1 + s14 * (h2[2] * b0 - h2[0] * b2) + u * kx * h2[1],
+        c14 * b2 + s14 * (h2[0] * b1 - h2[1] * b0) + u * kx * h2[2],
+    )
+    w0, w1, w2 = w
+    kx, u = h1[0] * w0 + h1[1] * w1 + h1[2] * w2, 1.0 - c1
+    p12 = k.p12
+    y0 = c1 * w0 + ms1 * (h1[1] * w2 - h1[2] * w1) + u * kx * h1[0] - p12[0] - b0
+    y1 = c1 * w1 + ms1 * (h1[2] * w0 - h1[0] * w2) + u * kx * h1[1] - p12[1] - b1
+    y2 = c1 * w2 + ms1 * (h1[0] * w1 - h1[1] * w0) + u * kx * h1[2] - p12[2] - b2
     A, B, C0 = k.sp3
-    yy = _dot(y, y)
+    yy = y0 * y0 + y1 * y1 + y2 * y2
     q3s, exact = sinusoid(A, B, C0 - 0.5 * yy)  # SP3: |p23 + R3 p34| = |y|
     if not exact:  # out of the planar arm's reach unless within the tolerance (then flagged and checked)
-        if not q3s or abs(_norm(_add(k.p23, _turn(h3, q3s[0], k.p34))) - math.sqrt(yy)) > k.tol:
+        if not q3s or abs(_norm(_add(k.p23, _turn(k.h[2], q3s[0], k.p34))) - math.sqrt(yy)) > k.tol:
             return
     if not (exact and len(q3s) == 2):
         note = "; ".join(s for s in (note, _EDGE) if s)
-    for q3, sign in zip(q3s, "+-"):
-        q2 = _sp1(_add(k.p23, _turn(h3, q3, k.p34)), y, h2)
-        q4 = k.s4 * (q14 - q2 - k.s3 * q3)
-        out.append(((q1, q2, q3, q4, q5, q6), dict(labels, elbow=sign), note))
+    a, p23 = f.h3p34, k.p23
+    s3, s4 = k.s3, k.s4
+    for q3, sign in zip(q3s, "+-"):  # theta2 by SP1: p23 + R(h3, q3) p34 -> y about h2
+        c3, sn3 = math.cos(q3), math.sin(q3)
+        x0 = p23[0] + a[0] + c3 * a[3] + sn3 * a[6]
+        x1 = p23[1] + a[1] + c3 * a[4] + sn3 * a[7]
+        x2 = p23[2] + a[2] + c3 * a[5] + sn3 * a[8]
+        kx = h2[0] * x0 + h2[1] * x1 + h2[2] * x2
+        q2 = math.atan2(
+            y0 * (h2[1] * x2 - h2[2] * x1) + y1 * (h2[2] * x0 - h2[0] * x2) + y2 * (h2[0] * x1 - h2[1] * x0),
+            y0 * (x0 - kx * h2[0]) + y1 * (x1 - kx * h2[1]) + y2 * (x2 - kx * h2[2]),
+        )
+        out.append(((q1, q2, q3, s4 * (q14 - q2 - s3 * q3), q5, q6), dict(labels, elbow=sign), note))
 
 
 def solve(consts, T):
