@@ -492,15 +492,15 @@ def _two_sinusoids(first, second, name):
         det = det1
     m11, m12, m21, m22 = M
     # (cos, sin) of the dependent angle = m + N (cos, sin) of the free one, with M^-1 = adj(M) / det
-    m = ((m22 * rhs0[0] - m12 * rhs0[1]) / det, (-m21 * rhs0[0] + m11 * rhs0[1]) / det)
+    m0, m1 = (m22 * rhs0[0] - m12 * rhs0[1]) / det, (-m21 * rhs0[0] + m11 * rhs0[1]) / det
     n11 = (m22 * rhs[0] - m12 * rhs[2]) / det
     n12 = (m22 * rhs[1] - m12 * rhs[3]) / det
     n21 = (-m21 * rhs[0] + m11 * rhs[2]) / det
     n22 = (-m21 * rhs[1] + m11 * rhs[3]) / det
     # |m + N x|^2 = 1 on the unit circle x = (cos t, sin t): x'Gx + 2 g.x + K = 0
     G11, G12, G22 = n11 * n11 + n21 * n21, n11 * n12 + n21 * n22, n12 * n12 + n22 * n22
-    h1, h2 = n11 * m[0] + n21 * m[1], n12 * m[0] + n22 * m[1]
-    K = m[0] * m[0] + m[1] * m[1] - 1.0
+    h1, h2 = n11 * m0 + n21 * m1, n12 * m0 + n22 * m1
+    K = m0 * m0 + m1 * m1 - 1.0
     # pick the shift phi (t = phi + t') whose t' = pi is farthest from a root: the leading coefficient
     lead, phi = G11 - 2.0 * h1 + K, 0.0
     for value, shift in (
@@ -527,14 +527,19 @@ def _two_sinusoids(first, second, name):
             continue
         t = phi + 2.0 * math.atan(tau)
         c, s = math.cos(t), math.sin(t)
-        cu, su = m[0] + n11 * c + n12 * s, m[1] + n21 * c + n22 * s
-        gap = abs(math.hypot(cu, su) - 1.0)
+        cu, su = m0 + n11 * c + n12 * s, m1 + n21 * c + n22 * s
+        norm = math.hypot(cu, su)
+        gap = abs(norm - 1.0)
         if gap > 1e-6:  # a complex pair's real part, not a root: no solution
             continue
         other = math.atan2(su, cu)
-        t1, t2 = (t, other) if free_first else (other, t)
-        for _ in range(NEWTON_STEPS):  # polish: Newton steps on the two original equations in (t1, t2)
-            c1, s1, c2, s2 = math.cos(t1), math.sin(t1), math.cos(t2), math.sin(t2)
+        if free_first:  # (the cos and sin of both angles for the first Newton step: c, s and (cu, su) / |(cu, su)|)
+            t1, t2, c1, s1, c2, s2 = t, other, c, s, cu / norm, su / norm
+        else:
+            t1, t2, c1, s1, c2, s2 = other, t, cu / norm, su / norm, c, s
+        for step in range(NEWTON_STEPS):  # polish: Newton steps on the two original equations in (t1, t2)
+            if step:
+                c1, s1, c2, s2 = math.cos(t1), math.sin(t1), math.cos(t2), math.sin(t2)
             F1 = a0 + a1 * c1 + a2 * s1 - (g0 + g1 * c2 + g2 * s2)
             F2 = b0 + b1 * c1 + b2 * s1 - (e0 + e1 * c2 + e2 * s2)
             J11, J12 = a2 * c1 - a1 * s1, g1 * s2 - g2 * c2

@@ -73,6 +73,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass
+from operator import add
 from typing import NamedTuple
 
 import numpy as np
@@ -511,7 +512,18 @@ def solve_rows(consts, rows, wrap=False):
     k = consts
     (r11, r12, r13, px), (r21, r22, r23, py), (r31, r32, r33, pz), _ = rows
     p = (px, py, pz)
-    R06 = _mmt((r11, r12, r13, r21, r22, r23, r31, r32, r33), k.R6T)  # R R_6T^T
+    t11, t12, t13, t21, t22, t23, t31, t32, t33 = k.R6T
+    R06 = (  # R R_6T^T
+        r11 * t11 + r12 * t12 + r13 * t13,
+        r11 * t21 + r12 * t22 + r13 * t23,
+        r11 * t31 + r12 * t32 + r13 * t33,
+        r21 * t11 + r22 * t12 + r23 * t13,
+        r21 * t21 + r22 * t22 + r23 * t23,
+        r21 * t31 + r22 * t32 + r23 * t33,
+        r31 * t11 + r32 * t12 + r33 * t13,
+        r31 * t21 + r32 * t22 + r33 * t23,
+        r31 * t31 + r32 * t32 + r33 * t33,
+    )
     w = _sub(_sub(p, k.p01), _mv(R06, k.p6T))
     v6 = _mv(R06, k.h[5])
     pairs, reason = _first_pairs(k, w, v6)
@@ -520,12 +532,12 @@ def solve_rows(consts, rows, wrap=False):
         _rest(k, q1, q5, w, R06, labels, note, raw)
     off = k.offsets
     out = []
-    rem, two_pi = math.remainder, 2.0 * math.pi
+    rem, two_pis = math.remainder, (2.0 * math.pi,) * 6
     for q, labels, note in raw:
         if note is not None and not _reaches(k, q, R06, p):
             continue  # a least-squares step that does not reach the target
-        values = [qi + oi for qi, oi in zip(q, off)]
-        out.append(([rem(v, two_pi) for v in values] if wrap else values, labels, note))
+        values = list(map(add, q, off)) if any(off) else list(q)
+        out.append((list(map(rem, values, two_pis)) if wrap else values, labels, note))
     if out:
         return out, None
     return (
