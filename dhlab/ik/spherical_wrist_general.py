@@ -645,6 +645,45 @@ def _sinusoid_b(A, B, C):
     return phi + half, phi - half, (gap > 0.0) & ~near, near
 
 
+def _sinusoid_cs_b(A, B, C):
+    """:func:`_sinusoid_b` with the cosines and sines of its two roots: (plus, minus, (cos plus,
+    sin plus, cos minus, sin minus), ok, near), without trigonometric calls: with
+    :math:`\\phi = \\operatorname{atan2}(B, A)`, :math:`h = \\operatorname{atan2}(r, C)`, :math:`r = \\sqrt{\\rho^2 - C^2}`,
+    :math:`\\cos(\\phi \\pm h) = (A C \\mp B r) / \\rho^2` and :math:`\\sin(\\phi \\pm h) = (B C \\pm A r) / \\rho^2`."""
+    phi = np.arctan2(B, A)
+    rho2 = A * A + B * B
+    rho = np.sqrt(rho2)
+    gap = (rho - np.abs(C)) * (rho + np.abs(C))
+    root = np.sqrt(np.maximum(gap, 0.0))
+    half = np.arctan2(root, C)
+    near = (np.abs(gap) <= NEAR_EDGE * rho * rho) | (rho == 0.0) | ((gap > 0.0) & (half == 0.0))
+    inv = 1.0 / np.where(rho2 > 0.0, rho2, 1.0)
+    ac, bc, ar, br = A * C * inv, B * C * inv, A * root * inv, B * root * inv
+    return phi + half, phi - half, (ac - br, bc + ar, ac + br, bc - ar), (gap > 0.0) & ~near, near
+
+
+def _sp1_yx_b(p1, p2, k):
+    """:func:`_sp1_b` as the (y, x) of its atan2 (angle = atan2(y, x))."""
+    return _dot(p2, _cross(k, p1)), _dot(p2, _axpy(-_dot(k, p1), k, p1))
+
+
+def _angle_cs(y, x):
+    """atan2(y, x) and its cosine and sine, x / r and y / r (1 and 0 at the origin, as atan2(0, 0) = 0)."""
+    r = np.sqrt(x * x + y * y)
+    zero = r == 0.0
+    r = np.where(zero, 1.0, r)
+    return np.arctan2(y, x), np.where(zero, 1.0, x / r), y / r
+
+
+def _turn_parts(parts, c, s):
+    """:math:`R(h, \\theta) x = a + \\cos\\theta\\, b + \\sin\\theta\\, c` from the 9 floats (a, b, c) of a constant x."""
+    return (
+        parts[0] + c * parts[3] + s * parts[6],
+        parts[1] + c * parts[4] + s * parts[7],
+        parts[2] + c * parts[5] + s * parts[8],
+    )
+
+
 def _sp1_b(p1, p2, k):
     """SP1 on arrays: the angle turning p1 towards p2 about the unit k (floats)."""
     return np.arctan2(_dot(p2, _cross(k, p1)), _dot(p2, _axpy(-_dot(k, p1), k, p1)))
@@ -767,15 +806,22 @@ def _arms_general(k, pc):
     (h1, h2, h3), (o1, o2, o3) = k.h[:3], k.o
     k1 = _neg(h1)
     p0, p1 = _sub(o1, o2), _sub(pc, o1)
-    t1, t3, ok, doubtful, degenerate = _two_sinusoids_batch(_sp5_terms(p0, p1, k1, h2), k.sp5_w)
+    t1, t3, (c1, s1, c3, s3), ok, doubtful, degenerate = _two_sinusoids_batch(_sp5_terms(p0, p1, k1, h2), k.sp5_w)
     redo = degenerate | doubtful.any(axis=0)
-    u = _add(p0, _rotate(k1, np.cos(t1), np.sin(t1), p1))
-    w = _add(_sub(o3, o2), _rotate(h3, np.cos(t3), np.sin(t3), _sub(k.c0, o3)))
+    u = _add(p0, _rotate(k1, c1, s1, p1))
+    w = _add(_sub(o3, o2), _rotate(h3, c3, s3, _sub(k.c0, o3)))
     t2 = _sp1_b(w, u, h2)
-    key = np.where(ok, np.remainder(t1 + math.pi, 2 * math.pi), np.inf)  # sort by theta1 in (-pi, pi]
-    order = np.argsort(key, axis=0, kind="stable")
+    order = _theta1_order(t1, ok)
     t1, t2, t3, ok = (np.take_along_axis(v, order, axis=0) for v in (t1, t2, t3, ok))
     return [(t1[a], t2[a], t3[a], ok[a]) for a in range(4)], redo
+
+
+def _theta1_order(t1, ok):
+    """The slot order of the 4 roots (4, N) of a batch quartic: by theta1 wrapped to (-pi, pi], as
+    the scalar path sorts them (``math.remainder``), the roots that are no solution last."""
+    x = t1 + math.pi
+    key = np.where(ok, x - (2 * math.pi) * np.floor(x / (2 * math.pi)), np.inf)
+    return np.argsort(key, axis=0, kind="stable")
 
 
 def _block(k, T):

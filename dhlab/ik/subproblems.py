@@ -825,26 +825,50 @@ def real_quartic_roots_batch(c4, c3, c2, c1, c0):
     return x, real, near
 
 
+_PHI = (0.0, 0.5 * math.pi, math.pi, -0.5 * math.pi)  # the shifts of _two_sinusoids, with their cos and sin
+_PHI_A, _COS_PHI, _SIN_PHI = (
+    np.array(_PHI),
+    np.array([math.cos(v) for v in _PHI]),
+    np.array([math.sin(v) for v in _PHI]),
+)
+STEP_LIMIT = 1e-3  # a Newton step larger than this (rad): the batch leaves the root to the scalar path
+
+
+def _hypot(x, y):
+    return np.sqrt(x * x + y * y) if isinstance(x, np.ndarray) or isinstance(y, np.ndarray) else math.hypot(x, y)
+
+
 def _two_sinusoids_batch(first, second):
     """:func:`_two_sinusoids` for N instances (coefficients floats or (N,) arrays).
 
-    Returns ``(t, t2, ok, doubtful, degenerate)``: angles (4, N), ``ok`` (4, N) where the root is a
-    solution, ``doubtful`` (4, N) where the scalar version would check its equation, and
-    ``degenerate`` (N,) where the scalar version raises. Same steps and the same choices.
+    Returns ``(t, t2, cs, ok, doubtful, degenerate)``: angles (4, N), ``cs`` their cosines and sines
+    ``(cos t, sin t, cos t2, sin t2)`` (4, N) each, ``ok`` (4, N) where the root is a solution,
+    ``doubtful`` (4, N) where the scalar version would check its equation (or the Newton step
+    exceeds ``STEP_LIMIT``), and ``degenerate`` (N,) where the scalar version raises. Same steps
+    and the same choices; the cosines and sines come without trigonometric calls (numpy's cost
+    forty multiplications each): those of the root from its tangent half-angle, those of the
+    dependent angle from the point on the circle, and after the Newton step by the rotation
+    through the step (its Taylor series, exact to rounding below ``STEP_LIMIT``).
     """
     (a0, a1, a2), (b0, b1, b2) = first
     (g0, g1, g2), (e0, e1, e2) = second
     shape = np.broadcast(a0, a1, a2, b0, b1, b2, g0, g1, g2, e0, e1, e2).shape
     det2, det1 = g1 * e2 - g2 * e1, a1 * b2 - a2 * b1
-    scale2 = np.hypot(g1, g2) * np.hypot(e1, e2)
-    scale1 = np.hypot(a1, a2) * np.hypot(b1, b2)
+    scale2 = _hypot(g1, g2) * _hypot(e1, e2)
+    scale1 = _hypot(a1, a2) * _hypot(b1, b2)
     free_first = np.abs(det2) * np.maximum(scale1, 1e-300) >= np.abs(det1) * np.maximum(scale2, 1e-300)
-    degenerate = np.where(
-        free_first,
+    free_first = np.broadcast_to(free_first, shape)
+    if free_first.all():  # (the common case, one branch for the whole block: no picks)
+        pick = lambda x, y: x  # noqa: E731
+    elif not free_first.any():
+        pick = lambda x, y: y  # noqa: E731
+    else:
+        pick = lambda x, y: np.where(free_first, x, y)  # noqa: E731
+    degenerate = pick(
         (scale2 == 0.0) | (np.abs(det2) <= 1e-12 * scale2),
         (scale1 == 0.0) | (np.abs(det1) <= 1e-12 * scale1),
     )
-    pick = lambda x, y: np.where(free_first, x, y)  # noqa: E731
+    degenerate = np.broadcast_to(degenerate, shape)
     m11, m12, m21, m22 = pick(g1, a1), pick(g2, a2), pick(e1, b1), pick(e2, b2)
     r0, r1 = pick(a0 - g0, g0 - a0), pick(b0 - e0, e0 - b0)
     s11, s12, s21, s22 = pick(a1, g1), pick(a2, g2), pick(b1, e1), pick(b2, e2)
@@ -855,17 +879,13 @@ def _two_sinusoids_batch(first, second):
     G11, G12, G22 = n11 * n11 + n21 * n21, n11 * n12 + n21 * n22, n12 * n12 + n22 * n22
     h1, h2 = n11 * mu[0] + n21 * mu[1], n12 * mu[0] + n22 * mu[1]
     K = mu[0] * mu[0] + mu[1] * mu[1] - 1.0
-    lead, phi = G11 - 2.0 * h1 + K, np.zeros(shape)
-    for value, shift in (
-        (G22 - 2.0 * h2 + K, 0.5 * math.pi),
-        (G11 + 2.0 * h1 + K, math.pi),
-        (G22 + 2.0 * h2 + K, -0.5 * math.pi),
-    ):
+    lead, which = G11 - 2.0 * h1 + K, np.zeros(shape, dtype=np.intp)
+    for value, index in ((G22 - 2.0 * h2 + K, 1), (G11 + 2.0 * h1 + K, 2), (G22 + 2.0 * h2 + K, 3)):
         better = np.abs(value) > np.abs(lead)
-        lead, phi = np.where(better, value, lead), np.where(better, shift, phi)
+        lead, which = np.where(better, value, lead), np.where(better, index, which)
+    phi, cp, sp = np.take(_PHI_A, which), np.take(_COS_PHI, which), np.take(_SIN_PHI, which)
     size = np.abs(G11) + np.abs(G12) + np.abs(G22) + np.abs(h1) + np.abs(h2) + np.abs(K)
     degenerate = degenerate | (np.abs(lead) <= 1e-14 * size)
-    cp, sp = np.cos(phi), np.sin(phi)
     A11 = cp * cp * G11 + 2 * cp * sp * G12 + sp * sp * G22
     A22 = sp * sp * G11 - 2 * cp * sp * G12 + cp * cp * G22
     A12 = cp * sp * (G22 - G11) + (cp * cp - sp * sp) * G12
@@ -875,14 +895,22 @@ def _two_sinusoids_batch(first, second):
     tau, real, near = real_quartic_roots_batch(*coeffs)
     ok = real & ~degenerate
     t = phi + 2.0 * np.arctan(tau)
-    c, s = np.cos(t), np.sin(t)
+    inv = 1.0 / (1.0 + tau * tau)  # cos and sin of 2 atan(tau), then turned by phi
+    ct, st = (1.0 - tau * tau) * inv, 2.0 * tau * inv
+    c, s = cp * ct - sp * st, sp * ct + cp * st
     cu, su = mu[0] + n11 * c + n12 * s, mu[1] + n21 * c + n22 * s
-    gap = np.abs(np.hypot(cu, su) - 1.0)
+    norm = np.sqrt(cu * cu + su * su)
+    gap = np.abs(norm - 1.0)
     ok &= gap <= 1e-6
     other = np.arctan2(su, cu)
-    t1, t2 = np.where(free_first, t, other), np.where(free_first, other, t)
-    for _ in range(NEWTON_STEPS):
-        c1, s1, c2, s2 = np.cos(t1), np.sin(t1), np.cos(t2), np.sin(t2)
+    norm = np.where(norm > 0.0, norm, 1.0)
+    cu, su = cu / norm, su / norm
+    t1, t2 = pick(t, other), pick(other, t)
+    c1, s1, c2, s2 = pick(c, cu), pick(s, su), pick(cu, c), pick(su, s)
+    big = np.zeros(t1.shape, dtype=bool)
+    for k in range(NEWTON_STEPS):
+        if k:
+            c1, s1, c2, s2 = np.cos(t1), np.sin(t1), np.cos(t2), np.sin(t2)
         F1 = a0 + a1 * c1 + a2 * s1 - (g0 + g1 * c2 + g2 * s2)
         F2 = b0 + b1 * c1 + b2 * s1 - (e0 + e1 * c2 + e2 * s2)
         J11, J12 = a2 * c1 - a1 * s1, g1 * s2 - g2 * c2
@@ -890,7 +918,14 @@ def _two_sinusoids_batch(first, second):
         dj = J11 * J22 - J12 * J21
         step = np.abs(dj) > 1e-12 * (J11 * J11 + J12 * J12 + J21 * J21 + J22 * J22)
         dj = np.where(step, dj, 1.0)
-        t1 = np.where(step, t1 - (F1 * J22 - F2 * J12) / dj, t1)
-        t2 = np.where(step, t2 - (J11 * F2 - J21 * F1) / dj, t2)
-    doubtful = (ok & (gap > 1e-9)) | (near & ~degenerate)  # (a near-double root: the scalar path decides)
-    return t1, t2, ok, doubtful, degenerate
+        d1 = np.where(step, (F1 * J22 - F2 * J12) / dj, 0.0)
+        d2 = np.where(step, (J11 * F2 - J21 * F1) / dj, 0.0)
+        t1, t2 = t1 - d1, t2 - d2
+    for d, (c_, s_) in ((d1, (c1, s1)), (d2, (c2, s2))):  # cos and sin after the last step: turned by -d
+        big |= np.abs(d) > STEP_LIMIT
+        dd = d * d
+        cd = 1.0 - dd * (0.5 - dd / 24.0)
+        sd = d * (1.0 - dd * (1.0 / 6.0 - dd / 120.0))
+        c_[...], s_[...] = c_ * cd + s_ * sd, s_ * cd - c_ * sd
+    doubtful = (ok & ((gap > 1e-9) | big)) | (near & ~degenerate)  # (a near-double root: the scalar path decides)
+    return t1, t2, (c1, s1, c2, s2), ok, doubtful, degenerate

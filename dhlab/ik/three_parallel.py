@@ -83,7 +83,15 @@ from .batching import in_blocks, nan_where_invalid, redo_scalar, split_pose
 from .chain import deg, fmt
 from .geometry import Controls, Rules
 from .residual import pose_residual
-from .spherical_wrist_general import NEAR_EDGE, _sinusoid_b, _sp1_b
+from .spherical_wrist_general import (
+    NEAR_EDGE,
+    _angle_cs,
+    _sinusoid_cs_b,
+    _sp1_b,
+    _sp1_yx_b,
+    _theta1_order,
+    _turn_parts,
+)
 from .subproblems import (
     _add,
     _cross,
@@ -600,28 +608,32 @@ def _first_pairs_b(k, w, v6):
         x, y = _sinusoid_terms(n1, w, h2), _sinusoid_terms(n1, v6, h2)
         z, u = _sinusoid_terms(h5, _neg(k.p56), h2), _sinusoid_terms(h5, _neg(h6), h2)
         second = ((k.d1 - z[0], -z[1], -z[2]), (-u[0], -u[1], -u[2]))
-        t1, t5, ok, doubtful, degenerate = _two_sinusoids_batch((x, y), second)
+        t1, t5, (c1, s1, c5, s5), ok, doubtful, degenerate = _two_sinusoids_batch((x, y), second)
         redo |= degenerate | doubtful.any(axis=0)
-        key = np.where(ok, np.remainder(t1 + math.pi, 2 * math.pi), np.inf)  # sort by theta1 in (-pi, pi]
-        order = np.argsort(key, axis=0, kind="stable")
-        t1, t5, ok = (np.take_along_axis(a, order, axis=0) for a in (t1, t5, ok))
-        return [(t1[a], t5[a], ok[a]) for a in range(4)], redo
+        order = _theta1_order(t1, ok)
+        t1, t5, c1, s1, c5, s5, ok = (np.take_along_axis(a, order, axis=0) for a in (t1, t5, c1, s1, c5, s5, ok))
+        return [(t1[a], t5[a], ok[a], (c1[a], s1[a], c5[a], s5[a])) for a in range(4)], redo
     A, B, C = _sp4_coefficients(h2, w, n1, k.d1 + _dot(h2, k.p56))
-    q1p, q1m, ok1, near1 = _sinusoid_b(A, B, C)
+    q1p, q1m, (c1p, s1p, c1m, s1m), ok1, near1 = _sinusoid_cs_b(A, B, C)
     redo |= near1
     out = []
-    for q1 in (q1p, q1m):
-        A5, B5, C5 = _sp4_coefficients(h2, h6, h5, _dot(h2, _rotate(h1, np.cos(q1), -np.sin(q1), v6)))
-        q5p, q5m, ok5, near5 = _sinusoid_b(A5, B5, C5)
+    for q1, c1, s1 in ((q1p, c1p, s1p), (q1m, c1m, s1m)):
+        A5, B5, C5 = _sp4_coefficients(h2, h6, h5, _dot(h2, _rotate(h1, c1, -s1, v6)))
+        q5p, q5m, (c5p, s5p, c5m, s5m), ok5, near5 = _sinusoid_cs_b(A5, B5, C5)
         redo |= ok1 & near5
-        out += [(q1, q5p, ok1 & ok5), (q1, q5m, ok1 & ok5)]
+        out += [(q1, q5p, ok1 & ok5, (c1, s1, c5p, s5p)), (q1, q5m, ok1 & ok5, (c1, s1, c5m, s5m))]
     return out, redo
 
 
 def _block(k, T):
-    """One vectorised block: (values (N, 8, 6), valid (N, 8), redo (N,)) for T (N, 4, 4); see :func:`solve_batch_marked`."""
+    """One vectorised block: (values (N, 8, 6), valid (N, 8), redo (N,)) for T (N, 4, 4); see :func:`solve_batch_marked`.
+
+    The cosines and sines of the angles come without trigonometric calls (from the quartic, the
+    atan2 inputs of subproblem 1 and the roots of subproblem 3), and the constant vectors turn by
+    their Rodrigues parts (:class:`_Fast`)."""
     R, p = split_pose(T)
-    h1, h2, h3, h5, h6 = k.h[0], k.h[1], k.h[2], k.h[4], k.h[5]
+    h1, h2, h6 = k.h[0], k.h[1], k.h[5]
+    f = k.fast
     Rt = tuple(R[i, j] for i in range(3) for j in range(3))
     R06 = _mmt(Rt, k.R6T)
     w = _sub(_sub((p[0], p[1], p[2]), k.p01), _mv(R06, k.p6T))
@@ -632,23 +644,25 @@ def _block(k, T):
     valid = np.empty((8, N), dtype=bool)
     A3, B3, C30 = k.sp3
     off = k.offsets
-    for a, (q1, q5, ok) in enumerate(pairs):
-        c1, s1, c5, s5 = np.cos(q1), np.sin(q1), np.cos(q5), np.sin(q5)
-        v = _mtv(R06, _rotate(h1, c1, s1, h2))
+    for a, (q1, q5, ok, (c1, s1, c5, s5)) in enumerate(pairs):
+        v = _mtv(R06, _turn_parts(f.h1h2, c1, s1))
         redo |= ok & (_cross_norm(h6, v) <= NEAR_EDGE)  # theta6 (nearly) free
-        q6 = _sp1_b(v, _rotate(h5, c5, -s5, h2), h6)
-        R14e = _rotate(h1, c1, -s1, _mv(R06, _rotate(h6, np.cos(q6), -np.sin(q6), _rotate(h5, c5, -s5, k.e))))
-        q14 = _sp1_b(k.e, R14e, h2)
-        b = _add(k.p45, _rotate(h5, c5, s5, k.p56))
-        y = _sub(_sub(_rotate(h1, c1, -s1, w), k.p12), _rotate(h2, np.cos(q14), np.sin(q14), b))
-        q3p, q3m, ok3, near3 = _sinusoid_b(A3, B3, C30 - 0.5 * _dot(y, y))
+        q6, c6, s6 = _angle_cs(*_sp1_yx_b(v, _turn_parts(f.h5h2, c5, -s5), h6))
+        R14e = _rotate(h1, c1, -s1, _mv(R06, _rotate(h6, c6, -s6, _turn_parts(f.h5e, c5, -s5))))
+        q14, c14, s14 = _angle_cs(*_sp1_yx_b(k.e, R14e, h2))
+        b = _add(k.p45, _turn_parts(f.h5p56, c5, s5))
+        y = _sub(_sub(_rotate(h1, c1, -s1, w), k.p12), _rotate(h2, c14, s14, b))
+        q3p, q3m, (c3p, s3p, c3m, s3m), ok3, near3 = _sinusoid_cs_b(A3, B3, C30 - 0.5 * _dot(y, y))
         redo |= ok & near3
-        for e, q3 in enumerate((q3p, q3m)):
-            q2 = _sp1_b(_add(k.p23, _rotate(h3, np.cos(q3), np.sin(q3), k.p34)), y, h2)
+        for e, (q3, c3, s3) in enumerate(((q3p, c3p, s3p), (q3m, c3m, s3m))):
+            q2 = _sp1_b(_add(k.p23, _turn_parts(f.h3p34, c3, s3)), y, h2)
             q4 = k.s4 * (q14 - q2 - k.s3 * q3)
             i = 2 * a + e
             for j, qj in enumerate((q1, q2, q3, q4, q5, q6)):
-                values[i, j] = qj + off[j]
+                if off[j]:
+                    np.add(qj, off[j], out=values[i, j])
+                else:
+                    values[i, j] = qj
             valid[i] = ok & ok3
     nan_where_invalid(values, valid)
     return values.transpose(2, 0, 1), valid.T, redo
