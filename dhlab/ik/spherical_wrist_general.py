@@ -810,10 +810,12 @@ def _arms_general(k, pc):
     redo = degenerate | doubtful.any(axis=0)
     u = _add(p0, _rotate(k1, c1, s1, p1))
     w = _add(_sub(o3, o2), _rotate(h3, c3, s3, _sub(k.c0, o3)))
-    t2 = _sp1_b(w, u, h2)
+    t2, c2, s2 = _angle_cs(*_sp1_yx_b(w, u, h2))
     order = _theta1_order(t1, ok)
-    t1, t2, t3, ok = (np.take_along_axis(v, order, axis=0) for v in (t1, t2, t3, ok))
-    return [(t1[a], t2[a], t3[a], ok[a]) for a in range(4)], redo
+    t1, t2, t3, ok, c1, s1, c2, s2, c3, s3 = (
+        np.take_along_axis(v, order, axis=0) for v in (t1, t2, t3, ok, c1, s1, c2, s2, c3, s3)
+    )
+    return [(t1[a], t2[a], t3[a], ok[a], (c1[a], s1[a], c2[a], s2[a], c3[a], s3[a])) for a in range(4)], redo
 
 
 def _theta1_order(t1, ok):
@@ -822,6 +824,18 @@ def _theta1_order(t1, ok):
     x = t1 + math.pi
     key = np.where(ok, x - (2 * math.pi) * np.floor(x / (2 * math.pi)), np.inf)
     return np.argsort(key, axis=0, kind="stable")
+
+
+def _offset_cs(cs, off):
+    """(cos, sin) of q_i + off_i for i = 1..3 from those of q_i (cs: c1, s1, c2, s2, c3, s3) and the constant offsets."""
+    out = []
+    for i in range(3):
+        c, s = cs[2 * i], cs[2 * i + 1]
+        if off[i]:
+            co, so = math.cos(off[i]), math.sin(off[i])
+            c, s = c * co - s * so, s * co + c * so
+        out += [c, s]
+    return out
 
 
 def _block(k, T):
@@ -855,14 +869,14 @@ def _block(k, T):
     ca4, sa4, ca5, sa5 = k.wrist
     values = np.empty((8, 6, N))  # structure of arrays: values[slot, joint] is a contiguous (N,) row
     valid = np.empty((8, N), dtype=bool)
-    for a, (q1, q2, q3, ok) in enumerate(arms):
+    for a, (q1, q2, q3, ok, *cs) in enumerate(arms):
         th1, th2, th3 = q1 + off[0], q2 + off[1], q3 + off[2]
-        M2 = rotate_back(rotate_back(Rb, np.cos(th1), np.sin(th1), ca1, sa1), np.cos(th2), np.sin(th2), ca2, sa2)
-        W = (
-            rotate_back(M2, k.c3, k.s3, ca3, sa3)
-            if k.case == PRISMATIC
-            else rotate_back(M2, np.cos(th3), np.sin(th3), ca3, sa3)
-        )
+        if cs:  # the cosines and sines of the POE angles came with them: turned by the offsets
+            c1, s1, c2, s2, c3, s3 = _offset_cs(cs[0], off)
+        else:
+            c1, s1, c2, s2, c3, s3 = np.cos(th1), np.sin(th1), np.cos(th2), np.sin(th2), np.cos(th3), np.sin(th3)
+        M2 = rotate_back(rotate_back(Rb, c1, s1, ca1, sa1), c2, s2, ca2, sa2)
+        W = rotate_back(M2, k.c3, k.s3, ca3, sa3) if k.case == PRISMATIC else rotate_back(M2, c3, s3, ca3, sa3)
         w11, w12, w13, w21, w22, w23, w31, w32, w33 = W
         c5 = (ca4 * ca5 - w33) / (sa4 * sa5)
         y = -(ca4 * sa5 * c5 + sa4 * ca5)
