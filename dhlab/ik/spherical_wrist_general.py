@@ -108,6 +108,7 @@ from .subproblems import (
     _sp5,
     _sp5_terms,
     _sub,
+    _two_sinusoids,
     _two_sinusoids_batch,
     sinusoid,
 )
@@ -156,6 +157,7 @@ class WristArm:
     offsets: tuple  # DH offsets: full joint value = POE angle + offset
     sp5_w: tuple  # subproblem 5's terms of w = (o3 - o2) + R(h3, q3)(c0 - o3), constant (general case only)
     tol: float  # acceptance tolerance for the wrist centre (metres)
+    sp5_fast: tuple = None  # general case: o1 - o2, o3 - o2 and the Rodrigues parts (a, b, c) of R(h3, q3)(c0 - o3)
 
 
 def _wrist_rules(chain):
@@ -306,7 +308,16 @@ def prepare(chain):
         offsets,
         _sp5_terms(_sub(o[2], o[1]), _sub(c0, o[2]), H[2], H[1]) if case == GENERAL else None,
         ACCEPT * scale,
+        (_sub(o[0], o[1]), _sub(o[2], o[1]), _parts(H[2], _sub(c0, o[2]))) if case == GENERAL else None,
     )
+
+
+def _parts(h, x):
+    """The 9 floats (a, b, c) of :math:`R(h, \\theta) x = a + \\cos\\theta\\, b + \\sin\\theta\\, c` (Rodrigues):
+    :math:`a = (h \\cdot x) h`, :math:`b = x - a`, :math:`c = h \\times x`, for a constant x."""
+    hx = _dot(h, x)
+    a = (hx * h[0], hx * h[1], hx * h[2])
+    return a + _sub(x, a) + _cross(h, x)
 
 
 # ------------------------------------------------------------------------ the arm
@@ -467,18 +478,44 @@ def _arm_parallel_12(k, pc):
 
 
 def _arm_general(k, pc):
-    (h1, h2, h3), (o1, o2, o3) = k.h[:3], k.o
+    (h1, h2, h3), (o1, _, o3) = k.h[:3], k.o
     if _axis1_free(k, pc):
         return [
             s[:3] + ({"arm": "1" if s[3]["elbow"] == "+" else "2"}, s[4])
             for s in _last_two(k, pc, -k.offsets[0], {}, _ON_AXIS1)
         ]
+    p0, p2, parts = k.sp5_fast
+    p1 = _sub(pc, o1)
+    k1 = (-h1[0], -h1[1], -h1[2])
     try:
-        sols = _sp5(_sub(o1, o2), _sub(pc, o1), _sub(o3, o2), _sub(k.c0, o3), (-h1[0], -h1[1], -h1[2]), h2, h3, k.sp5_w)
+        pairs = _two_sinusoids(_sp5_terms(p0, p1, k1, h2), k.sp5_w, "sp5")
+        if any(d for _, _, d in pairs):  # a near-double root: subproblem 5 checks its equation
+            sols = _sp5(p0, p1, p2, _sub(k.c0, o3), k1, h2, h3, k.sp5_w)
+        else:
+            sols = [(t1, _sp5_theta2(p0, p1, p2, parts, k1, h2, t1, t3), t3) for t1, t3, _ in pairs]
     except ValueError:  # a degenerate instance of this target: no isolated solutions
         return []
     sols.sort(key=lambda s: math.remainder(s[0], 2 * math.pi))
     return [(q1, q2, q3, {"arm": str(i + 1)}, None) for i, (q1, q2, q3) in enumerate(sols)]
+
+
+def _sp5_theta2(p0, p1, p2, parts, k1, h2, t1, t3):
+    """Subproblem 5's theta2 (:func:`dhlab.ik.subproblems._sp5`) written out: SP1 turning
+    :math:`w = p_2 + R(h_3, t_3) p_3` (from its Rodrigues parts) onto :math:`u = p_0 + R(k_1, t_1) p_1` about h2."""
+    c, s = math.cos(t1), math.sin(t1)
+    kp, v = k1[0] * p1[0] + k1[1] * p1[1] + k1[2] * p1[2], 1.0 - c
+    u0 = p0[0] + c * p1[0] + s * (k1[1] * p1[2] - k1[2] * p1[1]) + v * kp * k1[0]
+    u1 = p0[1] + c * p1[1] + s * (k1[2] * p1[0] - k1[0] * p1[2]) + v * kp * k1[1]
+    u2 = p0[2] + c * p1[2] + s * (k1[0] * p1[1] - k1[1] * p1[0]) + v * kp * k1[2]
+    c, s = math.cos(t3), math.sin(t3)
+    w0 = p2[0] + parts[0] + c * parts[3] + s * parts[6]
+    w1 = p2[1] + parts[1] + c * parts[4] + s * parts[7]
+    w2 = p2[2] + parts[2] + c * parts[5] + s * parts[8]
+    kw = h2[0] * w0 + h2[1] * w1 + h2[2] * w2
+    return math.atan2(
+        u0 * (h2[1] * w2 - h2[2] * w1) + u1 * (h2[2] * w0 - h2[0] * w2) + u2 * (h2[0] * w1 - h2[1] * w0),
+        u0 * (w0 - kw * h2[0]) + u1 * (w1 - kw * h2[1]) + u2 * (w2 - kw * h2[2]),
+    )
 
 
 _ARM = {

@@ -86,6 +86,7 @@ from .residual import pose_residual
 from .spherical_wrist_general import (
     NEAR_EDGE,
     _angle_cs,
+    _parts,
     _sinusoid_cs_b,
     _sp1_b,
     _sp1_yx_b,
@@ -242,14 +243,6 @@ def prepare(chain):
         tol=ACCEPT * chain.scale,
     )
     return dataclasses.replace(consts, fast=_fast_constants(consts))
-
-
-def _parts(h, x):
-    """The 9 floats (a, b, c) of :math:`R(h, \\theta) x = a + \\cos\\theta\\, b + \\sin\\theta\\, c` (Rodrigues):
-    :math:`a = (h \\cdot x) h`, :math:`b = x - a`, :math:`c = h \\times x`, for a constant x."""
-    hx = _dot(h, x)
-    a = (hx * h[0], hx * h[1], hx * h[2])
-    return a + _sub(x, a) + _cross(h, x)
 
 
 class _Fast(NamedTuple):
