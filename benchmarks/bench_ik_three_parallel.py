@@ -1,7 +1,7 @@
 """Speed of the three-parallel-6R class (dhlab.ik.three_parallel).
 
 Per arm: median microseconds of one ``robot.ik`` call (all solutions, ``limits=True``), poses per
-second of ``robot.ik_batch`` (which runs the scalar solver pose by pose: not vectorised), the
+second of ``robot.ik_batch`` (vectorised; the few poses near a tangent or a double root through the scalar solver), the
 worst FK residual (position in m, rotation in rad) of every returned solution, and, when the
 optional ``ik_geo`` package imports, ik-geo's median microseconds per ``get_ik`` call measured in
 this run on the same targets. The Puma 560's ``robot.ik`` median is printed first, as a yardstick

@@ -65,8 +65,8 @@ angle, in (-pi, pi]). For an R-R-P arm, ``d3`` is ``+`` or ``-`` (the root of th
 otherwise, as in :mod:`dhlab.ik.wrist`: the two wrist solutions have the same
 :math:`\\cos\\theta_5`, so they differ in this sign.
 
-``solve_batch`` is vectorised for the general case (subproblem 5) and runs the scalar :func:`solve`
-pose by pose for the other cases and for the singular poses of the general one.
+``solve_batch`` is vectorised for every case and runs the scalar :func:`solve` for the singular,
+edge and double-root poses only (:func:`solve_batch_marked`).
 
 >>> import numpy as np, dhlab
 >>> from dhlab.ik.chain import chain_from_robot
