@@ -247,3 +247,25 @@ def test_real_quartic_roots_batch_finds_the_real_roots_of_the_scalar_closed_form
         got = np.sort(x[real[:, i], i])
         assert len(got) == len(want), i
         assert np.allclose(got, want, rtol=1e-10, atol=1e-10)
+
+
+def test_the_real_scalar_quartic_has_the_roots_of_the_complex_one():
+    from dhlab.ik.subproblems import _quartic_real
+
+    rng = np.random.default_rng(12)
+    cases = [rng.normal(size=5) for _ in range(300)]
+    cases += [np.array([c[0], 0.0, c[2], 0.0, c[4]]) for c in cases[:60]]  # biquadratic
+    cases += [np.poly(rng.normal(size=4)) for _ in range(60)]  # four real roots
+    for c in cases:
+        want = np.array(quartic_roots(*c))
+        got = _quartic_real(*c)
+        assert len(got) == 4
+        assert all(im >= 0.0 for _, im in got)
+        for re, im in got:  # every (re, +-im) is one of the complex closed form's roots
+            assert np.abs(want - complex(re, im)).min() < 1e-8 * (1.0 + abs(re) + im) or np.abs(
+                want - complex(re, -im)
+            ).min() < 1e-8 * (1.0 + abs(re) + im)
+        real = sorted(re for re, im in got if im == 0.0)
+        assert np.allclose(
+            real, sorted(want.real[np.abs(want.imag) <= 1e-9 * (1 + np.abs(want.real))]), rtol=1e-10, atol=1e-12
+        )

@@ -675,7 +675,7 @@ def _sinusoid_b(A, B, C):
     within ``NEAR_EDGE`` (relative) of 0 or the equation is constant: there the scalar path decides.
     """
     phi = np.arctan2(B, A)
-    rho = np.hypot(A, B)
+    rho = np.sqrt(A * A + B * B)  # (np.hypot costs seven times as much)
     gap = (rho - np.abs(C)) * (rho + np.abs(C))
     half = np.arctan2(np.sqrt(np.maximum(gap, 0.0)), C)
     near = (np.abs(gap) <= NEAR_EDGE * rho * rho) | (rho == 0.0) | ((gap > 0.0) & (half == 0.0))
