@@ -848,19 +848,25 @@ def _arms_general(k, pc):
     u = _add(p0, _rotate(k1, c1, s1, p1))
     w = _add(_sub(o3, o2), _rotate(h3, c3, s3, _sub(k.c0, o3)))
     t2, c2, s2 = _angle_cs(*_sp1_yx_b(w, u, h2))
-    order = _theta1_order(t1, ok)
-    t1, t2, t3, ok, c1, s1, c2, s2, c3, s3 = (
-        np.take_along_axis(v, order, axis=0) for v in (t1, t2, t3, ok, c1, s1, c2, s2, c3, s3)
-    )
+    t1, t2, t3, ok, c1, s1, c2, s2, c3, s3 = _reorder(_theta1_order(t1, ok), (t1, t2, t3, ok, c1, s1, c2, s2, c3, s3))
     return [(t1[a], t2[a], t3[a], ok[a], (c1[a], s1[a], c2[a], s2[a], c3[a], s3[a])) for a in range(4)], redo
 
 
 def _theta1_order(t1, ok):
     """The slot order of the 4 roots (4, N) of a batch quartic: by theta1 wrapped to (-pi, pi], as
-    the scalar path sorts them (``math.remainder``), the roots that are no solution last."""
+    the scalar path sorts them (``math.remainder``), the roots that are no solution last; as flat
+    indices into a C-contiguous (4, N) array (see :func:`_reorder`)."""
     x = t1 + math.pi
     key = np.where(ok, x - (2 * math.pi) * np.floor(x / (2 * math.pi)), np.inf)
-    return np.argsort(key, axis=0, kind="stable")
+    order = np.argsort(key, axis=0, kind="stable")
+    order *= key.shape[1]
+    order += np.arange(key.shape[1])
+    return order.ravel()
+
+
+def _reorder(flat, arrays):
+    """Each (4, N) array in the slot order of :func:`_theta1_order` (a gather: cheaper than np.take_along_axis)."""
+    return [np.ascontiguousarray(a).reshape(-1)[flat].reshape(a.shape) for a in arrays]
 
 
 def _offset_cs(cs, off):

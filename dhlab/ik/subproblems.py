@@ -831,7 +831,7 @@ _PHI_A, _COS_PHI, _SIN_PHI = (
     np.array([math.cos(v) for v in _PHI]),
     np.array([math.sin(v) for v in _PHI]),
 )
-STEP_LIMIT = 1e-3  # a Newton step larger than this (rad): the batch leaves the root to the scalar path
+STEP_LIMIT = 1e-5  # a Newton step larger than this (rad): the batch leaves the root to the scalar path
 
 
 def _hypot(x, y):
@@ -924,8 +924,7 @@ def _two_sinusoids_batch(first, second):
     for d, (c_, s_) in ((d1, (c1, s1)), (d2, (c2, s2))):  # cos and sin after the last step: turned by -d
         big |= np.abs(d) > STEP_LIMIT
         dd = d * d
-        cd = 1.0 - dd * (0.5 - dd / 24.0)
-        sd = d * (1.0 - dd * (1.0 / 6.0 - dd / 120.0))
+        cd, sd = 1.0 - 0.5 * dd, d - d * dd / 6.0  # (the next terms, d^4/24 and d^5/120, are below 1e-21)
         c_[...], s_[...] = c_ * cd + s_ * sd, s_ * cd - c_ * sd
     doubtful = (ok & ((gap > 1e-9) | big)) | (near & ~degenerate)  # (a near-double root: the scalar path decides)
     return t1, t2, (c1, s1, c2, s2), ok, doubtful, degenerate

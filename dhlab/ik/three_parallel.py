@@ -87,6 +87,7 @@ from .spherical_wrist_general import (
     NEAR_EDGE,
     _angle_cs,
     _parts,
+    _reorder,
     _sinusoid_cs_b,
     _sp1_b,
     _sp1_yx_b,
@@ -603,8 +604,7 @@ def _first_pairs_b(k, w, v6):
         second = ((k.d1 - z[0], -z[1], -z[2]), (-u[0], -u[1], -u[2]))
         t1, t5, (c1, s1, c5, s5), ok, doubtful, degenerate = _two_sinusoids_batch((x, y), second)
         redo |= degenerate | doubtful.any(axis=0)
-        order = _theta1_order(t1, ok)
-        t1, t5, c1, s1, c5, s5, ok = (np.take_along_axis(a, order, axis=0) for a in (t1, t5, c1, s1, c5, s5, ok))
+        t1, t5, c1, s1, c5, s5, ok = _reorder(_theta1_order(t1, ok), (t1, t5, c1, s1, c5, s5, ok))
         return [(t1[a], t5[a], ok[a], (c1[a], s1[a], c5[a], s5[a])) for a in range(4)], redo
     A, B, C = _sp4_coefficients(h2, w, n1, k.d1 + _dot(h2, k.p56))
     q1p, q1m, (c1p, s1p, c1m, s1m), ok1, near1 = _sinusoid_cs_b(A, B, C)
