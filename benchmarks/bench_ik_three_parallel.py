@@ -1,7 +1,7 @@
 """Speed of the three-parallel-6R class (dhlab.ik.three_parallel).
 
 Per arm: median microseconds of one ``robot.ik`` call (all solutions, ``limits=True``), poses per
-second of ``robot.ik_batch`` (vectorised; the few poses near a tangent or a double root through the scalar solver), the
+second of ``robot.ik_batch`` on 20,000 poses (best of 5 runs; vectorised; the few poses near a tangent or a double root through the scalar solver), the
 worst FK residual (position in m, rotation in rad) of every returned solution, and, when the
 optional ``ik_geo`` package imports, ik-geo's median microseconds per ``get_ik`` call measured in
 this run on the same targets. The Puma 560's ``robot.ik`` median is printed first, as a yardstick
@@ -25,6 +25,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 from test_ik_geo_cases import rows  # noqa: E402
 from test_ik_spherical_wrist_general import fk_residual  # noqa: E402
 from test_ik_three_parallel import random_three_parallel_arm  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from bench_ik import time_batch  # noqa: E402
 
 import dhlab  # noqa: E402
 from dhlab.poe import robot_from_poe  # noqa: E402
@@ -69,9 +72,8 @@ def main():
         Q = rng.uniform(-np.pi, np.pi, (200, 6))
         T = robot.fk(Q)
         us = median_us(lambda robot=robot, T0=T[0]: robot.ik(T0, limits=True))
-        t0 = time.perf_counter()
+        rate = time_batch(robot, robot.fk(rng.uniform(-np.pi, np.pi, (20000, 6))))  # best of 5 runs
         batch = robot.ik_batch(T, limits=False)
-        rate = len(T) / (time.perf_counter() - t0)
         worst = np.zeros(2)
         for i in range(len(T)):
             for q in batch.q[i][batch.valid[i]]:
