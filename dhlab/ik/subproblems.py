@@ -376,7 +376,6 @@ def quartic_roots(c4, c3, c2, c1, c0):
     return roots
 
 
-# --------------------------------------------------------------------- SP5
 def _quartic_real(c4, c3, c2, c1, c0):
     """:func:`quartic_roots` in real arithmetic (the hot path of SP5 and SP6): four (re, im) pairs.
 
@@ -454,6 +453,7 @@ def _quartic_real(c4, c3, c2, c1, c0):
     return out
 
 
+# --------------------------------------------------------------------- SP5
 def _sinusoid_terms(k, p, v):
     """(constant, cos, sin) coefficients of :math:`v \\cdot R(k, \\theta) p`."""
     kp = _dot(k, p)
