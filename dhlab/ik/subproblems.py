@@ -460,6 +460,10 @@ def _sinusoid_terms(k, p, v):
     return kp * _dot(k, v), _dot(v, p) - kp * _dot(k, v), _dot(v, _cross(k, p))
 
 
+# the shifts phi of _two_sinusoids (t = phi + t'), with their cos and sin
+_SHIFTS = tuple((v, math.cos(v), math.sin(v)) for v in (0.0, 0.5 * math.pi, math.pi, -0.5 * math.pi))
+
+
 def _two_sinusoids(first, second, name):
     """Angle pairs (t, t') with :math:`a_0 + a_1 c + a_2 s = g_0 + g_1 c' + g_2 s'` and
     :math:`b_0 + b_1 c + b_2 s = e_0 + e_1 c' + e_2 s'` (the shared step of SP5 and SP6).
@@ -502,18 +506,14 @@ def _two_sinusoids(first, second, name):
     h1, h2 = n11 * m0 + n21 * m1, n12 * m0 + n22 * m1
     K = m0 * m0 + m1 * m1 - 1.0
     # pick the shift phi (t = phi + t') whose t' = pi is farthest from a root: the leading coefficient
-    lead, phi = G11 - 2.0 * h1 + K, 0.0
-    for value, shift in (
-        (G22 - 2.0 * h2 + K, 0.5 * math.pi),
-        (G11 + 2.0 * h1 + K, math.pi),
-        (G22 + 2.0 * h2 + K, -0.5 * math.pi),
-    ):
+    lead, phi = G11 - 2.0 * h1 + K, 0
+    for value, shift in ((G22 - 2.0 * h2 + K, 1), (G11 + 2.0 * h1 + K, 2), (G22 + 2.0 * h2 + K, 3)):
         if abs(value) > abs(lead):
             lead, phi = value, shift
     size = abs(G11) + abs(G12) + abs(G22) + abs(h1) + abs(h2) + abs(K)
     if abs(lead) <= 1e-14 * size:
         raise ValueError(f"{name}: the equations hold for every angle (a degenerate instance); decompose differently")
-    cp, sp = math.cos(phi), math.sin(phi)
+    phi, cp, sp = _SHIFTS[phi]  # (phi in 0, pi/2, pi, -pi/2, with math.cos and math.sin of it)
     # G' = R(phi)' G R(phi), g' = R(phi)' g
     A11 = cp * cp * G11 + 2 * cp * sp * G12 + sp * sp * G22
     A22 = sp * sp * G11 - 2 * cp * sp * G12 + cp * cp * G22
@@ -825,12 +825,7 @@ def real_quartic_roots_batch(c4, c3, c2, c1, c0):
     return x, real, near
 
 
-_PHI = (0.0, 0.5 * math.pi, math.pi, -0.5 * math.pi)  # the shifts of _two_sinusoids, with their cos and sin
-_PHI_A, _COS_PHI, _SIN_PHI = (
-    np.array(_PHI),
-    np.array([math.cos(v) for v in _PHI]),
-    np.array([math.sin(v) for v in _PHI]),
-)
+_PHI_A, _COS_PHI, _SIN_PHI = np.array(_SHIFTS).T.copy()  # the shifts of _two_sinusoids, their cos and sin
 STEP_LIMIT = 1e-5  # a Newton step larger than this (rad): the batch leaves the root to the scalar path
 
 
