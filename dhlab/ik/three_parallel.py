@@ -89,7 +89,6 @@ from .spherical_wrist_general import (
     _parts,
     _reorder,
     _sinusoid_cs_b,
-    _sp1_b,
     _sp1_yx_b,
     _theta1_order,
     _turn_parts,
@@ -255,12 +254,12 @@ class _Fast(NamedTuple):
     h5h2: tuple  # R(h5, q5) h2
     h5e: tuple  # R(h5, q5) e
     h5p56: tuple  # R(h5, q5) p56
-    h3p34: tuple  # R(h3, q3) p34
     h2xe: tuple  # h2 x e
     e_perp: tuple  # e - (h2 . e) h2 (= e, as e is perpendicular to h2)
     second: tuple  # axis 5's sinusoids of (b) and (a), moved to the right side: SP6's second angle
     first: tuple  # (u0, uc, us): h2 . R(-h1, q1) x = u0 . x + cos q1 uc . x + sin q1 us . x
     aligned: bool  # |h5 . h6 -+ h5 . h2| <= ALIGNED for a sign: axis 6 may line up with axes 2-4
+    theta2: tuple  # (P0, P1, P2, Q0, Q1, Q2): SP1 for theta2 (step 4), see :func:`_theta2_parts`
 
 
 def _fast_constants(k):
@@ -275,13 +274,24 @@ def _fast_constants(k):
         _parts(h5, h2),
         _parts(h5, e),
         _parts(h5, k.p56),
-        _parts(h3, k.p34),
         _cross(h2, e),
         _sub(e, tuple(_dot(h2, e) * v for v in h2)),
         ((k.d1 - z[0], -z[1], -z[2]), (-u[0], -u[1], -u[2])),
         ((kh * h1[0], kh * h1[1], kh * h1[2]), _sub(h2, tuple(kh * v for v in h1)), _cross(h1, h2)),
         any(abs(_dot(h5, h6) - sg * _dot(h5, h2)) <= ALIGNED for sg in (1.0, -1.0)),
+        _theta2_parts(h2, k.p23, _parts(h3, k.p34)),
     )
+
+
+def _theta2_parts(h2, p23, parts):
+    """Step 4's SP1 for theta2 turns :math:`x = p_{23} + R(h_3, \\theta_3) p_{34} = X_0 + \\cos\\theta_3 X_1 + \\sin\\theta_3 X_2`
+    onto y about h2: :math:`\\theta_2 = \\operatorname{atan2}(y \\cdot (h_2 \\times x),\\, y \\cdot (x - (h_2 \\cdot x) h_2))`,
+    linear in x, so with :math:`P_i = h_2 \\times X_i` and :math:`Q_i = X_i - (h_2 \\cdot X_i) h_2` the six dot products
+    :math:`y \\cdot P_i, y \\cdot Q_i` serve both elbow solutions."""
+    X = (_add(p23, parts[:3]), parts[3:6], parts[6:9])
+    P = tuple(_cross(h2, x) for x in X)
+    Q = tuple(_sub(x, tuple(_dot(h2, x) * v for v in h2)) for x in X)
+    return P + Q
 
 
 # ------------------------------------------------------------------------ small vector helpers
@@ -488,18 +498,11 @@ def _rest(k, q1, q5, w, R06, labels, note, out):
             return
     if not (exact and len(q3s) == 2):
         note = "; ".join(s for s in (note, _EDGE) if s)
-    a, p23 = f.h3p34, k.p23
+    yp0, yp1, yp2, yq0, yq1, yq2 = (y0 * v[0] + y1 * v[1] + y2 * v[2] for v in f.theta2)
     s3, s4 = k.s3, k.s4
-    for q3, sign in zip(q3s, "+-"):  # theta2 by SP1: p23 + R(h3, q3) p34 -> y about h2
+    for q3, sign in zip(q3s, "+-"):  # theta2 by SP1: p23 + R(h3, q3) p34 -> y about h2 (_theta2_parts)
         c3, sn3 = math.cos(q3), math.sin(q3)
-        x0 = p23[0] + a[0] + c3 * a[3] + sn3 * a[6]
-        x1 = p23[1] + a[1] + c3 * a[4] + sn3 * a[7]
-        x2 = p23[2] + a[2] + c3 * a[5] + sn3 * a[8]
-        kx = h2[0] * x0 + h2[1] * x1 + h2[2] * x2
-        q2 = math.atan2(
-            y0 * (h2[1] * x2 - h2[2] * x1) + y1 * (h2[2] * x0 - h2[0] * x2) + y2 * (h2[0] * x1 - h2[1] * x0),
-            y0 * (x0 - kx * h2[0]) + y1 * (x1 - kx * h2[1]) + y2 * (x2 - kx * h2[2]),
-        )
+        q2 = math.atan2(yp0 + c3 * yp1 + sn3 * yp2, yq0 + c3 * yq1 + sn3 * yq2)
         out.append(((q1, q2, q3, s4 * (q14 - q2 - s3 * q3), q5, q6), dict(labels, elbow=sign), note))
 
 
@@ -647,8 +650,9 @@ def _block(k, T):
         y = _sub(_sub(_rotate(h1, c1, -s1, w), k.p12), _rotate(h2, c14, s14, b))
         q3p, q3m, (c3p, s3p, c3m, s3m), ok3, near3 = _sinusoid_cs_b(A3, B3, C30 - 0.5 * _dot(y, y))
         redo |= ok & near3
+        yp0, yp1, yp2, yq0, yq1, yq2 = (_dot(y, v) for v in f.theta2)
         for e, (q3, c3, s3) in enumerate(((q3p, c3p, s3p), (q3m, c3m, s3m))):
-            q2 = _sp1_b(_add(k.p23, _turn_parts(f.h3p34, c3, s3)), y, h2)
+            q2 = np.arctan2(yp0 + c3 * yp1 + s3 * yp2, yq0 + c3 * yq1 + s3 * yq2)  # SP1 (_theta2_parts)
             q4 = k.s4 * (q14 - q2 - k.s3 * q3)
             i = 2 * a + e
             for j, qj in enumerate((q1, q2, q3, q4, q5, q6)):
