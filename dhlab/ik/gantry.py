@@ -117,10 +117,24 @@ class GantryPPPR:
 
     @staticmethod
     def solve(c, T):
-        t4 = float(_spin(c, np.asarray(T[:3, :3], dtype=float)))
-        offset = np.array(c.R3) @ np.array([c.a4 * math.cos(t4), c.a4 * math.sin(t4), c.d4])
-        d = np.array(c.Minv) @ (T[:3, 3] - np.array(c.p0) - offset)
-        return [([c.d0[i] + float(d[i]) for i in range(3)] + [t4], {}, None)], None
+        """:func:`_spin` and the slides of :meth:`solve_batch` for one pose, on floats (the hot path)."""
+        (r11, r12, _, px), (r21, r22, _, py), (r31, r32, _, pz) = np.asarray(T, dtype=float)[:3].tolist()
+        (u11, u12, u13), (u21, u22, u23), (u31, u32, u33) = c.R3
+        # A = R3^T R: theta4 = atan2(A21 - eps4 A12, A11 + eps4 A22)
+        a11 = u11 * r11 + u21 * r21 + u31 * r31
+        a12 = u11 * r12 + u21 * r22 + u31 * r32
+        a21 = u12 * r11 + u22 * r21 + u32 * r31
+        a22 = u12 * r12 + u22 * r22 + u32 * r32
+        t4 = math.atan2(a21 - c.eps4 * a12, a11 + c.eps4 * a22)
+        x, y, z = c.a4 * math.cos(t4), c.a4 * math.sin(t4), c.d4  # frame 3 to the tool origin, in frame 3
+        p0 = c.p0
+        v = (
+            px - p0[0] - (u11 * x + u12 * y + u13 * z),
+            py - p0[1] - (u21 * x + u22 * y + u23 * z),
+            pz - p0[2] - (u31 * x + u32 * y + u33 * z),
+        )
+        d = [d0 + m[0] * v[0] + m[1] * v[1] + m[2] * v[2] for d0, m in zip(c.d0, c.Minv)]
+        return [(d + [t4], {}, None)], None
 
     @staticmethod
     def solve_batch(c, T):
