@@ -9,9 +9,12 @@ worst FK residual (``.error``) of the returned solutions, against the targets of
 most 30 us per call and at least 0.5 M poses/s; for a 6R in ``robots/`` (offset_wrist_6r) also the
 6R targets, at most 15 us and at least 1 M poses/s. The three-parallel arm is the one of
 :mod:`dhlab.ik.three_parallel`'s docstring, built with ``Robot.from_dh``. The machine's load
-(``os.getloadavg``) is printed first: other processes share the cores.
+(``os.getloadavg``) is printed first: other processes share the cores. ``--clock cpu`` times with
+the process's CPU time (``time.process_time``) instead of the wall clock, which leaves out the
+time the process waits for a core on a loaded machine (it still counts a core shared with
+another process's hyperthread).
 
-Run: ``.venv/bin/python benchmarks/bench_ik_small.py [--quick]``.
+Run: ``.venv/bin/python benchmarks/bench_ik_small.py [--quick] [--clock cpu] [--only ROBOT ...]``.
 """
 
 import argparse
@@ -78,10 +81,13 @@ def main(argv=None):
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="fewer samples")
     ap.add_argument("--only", nargs="*", help="robots to run (default: all)")
+    ap.add_argument("--clock", choices=("wall", "cpu"), default="wall", help="wall clock or process CPU time")
     args = ap.parse_args(argv)
+    if args.clock == "cpu":  # every timing below (and bench_ik's) reads time.perf_counter
+        time.perf_counter = time.process_time
     rng = np.random.default_rng(7)
     n_single, n_batch, n_acc = (2000, 100_000, 200) if args.quick else (20000, 1_000_000, 1000)
-    print("load average (1, 5, 15 min): " + ", ".join(f"{v:.2f}" for v in os.getloadavg()))
+    print("load average (1, 5, 15 min): " + ", ".join(f"{v:.2f}" for v in os.getloadavg()) + f"; clock: {args.clock}")
     print(
         f"{'robot':25s} {'class':19s} {'ik us':>7s} {'solve us':>8s} {'batch poses/s':>14s} {'sols':>5s} "
         f"{'worst resid':>11s}  {'target':>14s}  met (single / batch)"
