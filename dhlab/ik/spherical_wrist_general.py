@@ -65,8 +65,8 @@ angle, in (-pi, pi]). For an R-R-P arm, ``d3`` is ``+`` or ``-`` (the root of th
 otherwise, as in :mod:`dhlab.ik.wrist`: the two wrist solutions have the same
 :math:`\\cos\\theta_5`, so they differ in this sign.
 
-``solve_batch`` is vectorised for the general case (subproblem 5) and runs the scalar :func:`solve`
-pose by pose for the other cases and for the singular poses of the general one.
+``solve_batch`` is vectorised for every case and runs the scalar :func:`solve` for the singular,
+edge and double-root poses only (:func:`solve_batch_marked`).
 
 >>> import numpy as np, dhlab
 >>> from dhlab.ik.chain import chain_from_robot
@@ -90,7 +90,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..poe import common_normal, poe_from_dh
-from .batching import BLOCK, nan_where_invalid, split_pose
+from .batching import in_blocks, nan_where_invalid, redo_scalar, split_pose
 from .chain import deg, fmt
 from .geometry import Controls, Rules
 from .residual import pose_residual
@@ -108,6 +108,7 @@ from .subproblems import (
     _sp5,
     _sp5_terms,
     _sub,
+    _two_sinusoids,
     _two_sinusoids_batch,
     sinusoid,
 )
@@ -122,6 +123,7 @@ __all__ = [
     "solve",
     "solve_rows",
     "solve_batch",
+    "solve_batch_marked",
     "branches",
 ]
 
@@ -164,6 +166,7 @@ class WristArm:
     offsets: tuple  # DH offsets: full joint value = POE angle + offset
     sp5_w: tuple  # subproblem 5's terms of w = (o3 - o2) + R(h3, q3)(c0 - o3), constant (general case only)
     tol: float  # acceptance tolerance for the wrist centre (metres)
+    sp5_fast: tuple = None  # general case: o1 - o2, o3 - o2 and the Rodrigues parts (a, b, c) of R(h3, q3)(c0 - o3)
 
 
 def _wrist_rules(chain):
@@ -333,7 +336,16 @@ def prepare(chain):
         offsets,
         _sp5_terms(_sub(o[2], o[1]), _sub(c0, o[2]), H[2], H[1]) if case == GENERAL else None,
         ACCEPT * scale,
+        (_sub(o[0], o[1]), _sub(o[2], o[1]), _parts(H[2], _sub(c0, o[2]))) if case == GENERAL else None,
     )
+
+
+def _parts(h, x):
+    """The 9 floats (a, b, c) of :math:`R(h, \\theta) x = a + \\cos\\theta\\, b + \\sin\\theta\\, c` (Rodrigues):
+    :math:`a = (h \\cdot x) h`, :math:`b = x - a`, :math:`c = h \\times x`, for a constant x."""
+    hx = _dot(h, x)
+    a = (hx * h[0], hx * h[1], hx * h[2])
+    return a + _sub(x, a) + _cross(h, x)
 
 
 # ------------------------------------------------------------------------ the arm
@@ -494,18 +506,44 @@ def _arm_parallel_12(k, pc):
 
 
 def _arm_general(k, pc):
-    (h1, h2, h3), (o1, o2, o3) = k.h[:3], k.o
+    (h1, h2, h3), (o1, _, o3) = k.h[:3], k.o
     if _axis1_free(k, pc):
         return [
             s[:3] + ({"arm": "1" if s[3]["elbow"] == "+" else "2"}, s[4])
             for s in _last_two(k, pc, -k.offsets[0], {}, _ON_AXIS1)
         ]
+    p0, p2, parts = k.sp5_fast
+    p1 = _sub(pc, o1)
+    k1 = (-h1[0], -h1[1], -h1[2])
     try:
-        sols = _sp5(_sub(o1, o2), _sub(pc, o1), _sub(o3, o2), _sub(k.c0, o3), (-h1[0], -h1[1], -h1[2]), h2, h3, k.sp5_w)
+        pairs = _two_sinusoids(_sp5_terms(p0, p1, k1, h2), k.sp5_w, "sp5")
+        if any(d for _, _, d in pairs):  # a near-double root: subproblem 5 checks its equation
+            sols = _sp5(p0, p1, p2, _sub(k.c0, o3), k1, h2, h3, k.sp5_w)
+        else:
+            sols = [(t1, _sp5_theta2(p0, p1, p2, parts, k1, h2, t1, t3), t3) for t1, t3, _ in pairs]
     except ValueError:  # a degenerate instance of this target: no isolated solutions
         return []
     sols.sort(key=lambda s: math.remainder(s[0], 2 * math.pi))
     return [(q1, q2, q3, {"arm": str(i + 1)}, None) for i, (q1, q2, q3) in enumerate(sols)]
+
+
+def _sp5_theta2(p0, p1, p2, parts, k1, h2, t1, t3):
+    """Subproblem 5's theta2 (:func:`dhlab.ik.subproblems._sp5`) written out: SP1 turning
+    :math:`w = p_2 + R(h_3, t_3) p_3` (from its Rodrigues parts) onto :math:`u = p_0 + R(k_1, t_1) p_1` about h2."""
+    c, s = math.cos(t1), math.sin(t1)
+    kp, v = k1[0] * p1[0] + k1[1] * p1[1] + k1[2] * p1[2], 1.0 - c
+    u0 = p0[0] + c * p1[0] + s * (k1[1] * p1[2] - k1[2] * p1[1]) + v * kp * k1[0]
+    u1 = p0[1] + c * p1[1] + s * (k1[2] * p1[0] - k1[0] * p1[2]) + v * kp * k1[1]
+    u2 = p0[2] + c * p1[2] + s * (k1[0] * p1[1] - k1[1] * p1[0]) + v * kp * k1[2]
+    c, s = math.cos(t3), math.sin(t3)
+    w0 = p2[0] + parts[0] + c * parts[3] + s * parts[6]
+    w1 = p2[1] + parts[1] + c * parts[4] + s * parts[7]
+    w2 = p2[2] + parts[2] + c * parts[5] + s * parts[8]
+    kw = h2[0] * w0 + h2[1] * w1 + h2[2] * w2
+    return math.atan2(
+        u0 * (h2[1] * w2 - h2[2] * w1) + u1 * (h2[2] * w0 - h2[0] * w2) + u2 * (h2[0] * w1 - h2[1] * w0),
+        u0 * (w0 - kw * h2[0]) + u1 * (w1 - kw * h2[1]) + u2 * (w2 - kw * h2[2]),
+    )
 
 
 _ARM = {
@@ -661,11 +699,19 @@ def branches(consts):
 
 
 def solve_batch(consts, T):
-    """:func:`solve` for T (N, 4, 4): (values (N, 8, 6), valid (N, 8), branches).
+    """:func:`solve` for T (N, 4, 4): (values (N, 8, 6), valid (N, 8), branches); see :func:`solve_batch_marked`."""
+    return solve_batch_marked(consts, T)[:3]
+
+
+def solve_batch_marked(consts, T):
+    """:func:`solve_batch` and an (N,) mask of the poses the pipeline must take from :func:`solve`.
 
     Vectorised in blocks of :data:`~dhlab.ik.batching.BLOCK` poses (:func:`_block`); the poses where the scalar path takes a
     special step (a singular or edge pose, a double root, a doubtful quartic root) are solved by
-    the scalar :func:`solve` instead, so both paths give the same solutions in the same slots.
+    the scalar :func:`solve` instead, so both paths give the same solutions in the same slots, and
+    marked when one is flagged or two coincide (:func:`dhlab.ik.batching.redo_scalar`). A pose
+    with fewer than 8 solutions (a quartic with 2 real roots, a branch out of reach) stays on the
+    batch path.
 
     >>> import numpy as np, dhlab
     >>> from dhlab.ik.chain import chain_from_robot
@@ -678,27 +724,14 @@ def solve_batch(consts, T):
     >>> all(np.allclose(arm.fk(v), T[0], atol=1e-9) for v in values[0][valid[0]])
     True
     """
-    T = np.asarray(T, dtype=float)
+    return in_blocks(_marked_block, consts, T)
+
+
+def _marked_block(consts, T):
+    """:func:`solve_batch_marked` on one block: :func:`_block`, then its poses to redo by :func:`solve`."""
+    values, valid, redo = _block(consts, T)
     labels = branches(consts)
-    values, valid, redo = [], [], []
-    for start in range(0, len(T), BLOCK):
-        v, ok, again = _block(consts, T[start : start + BLOCK])
-        values.append(v)
-        valid.append(ok)
-        redo.append(np.flatnonzero(again) + start)
-    if not values:
-        return np.full((0, len(labels), 6), np.nan), np.zeros((0, len(labels)), dtype=bool), labels
-    values, valid = np.concatenate(values), np.concatenate(valid)
-    slot = {tuple(sorted(b.items())): i for i, b in enumerate(labels)}
-    for n in np.concatenate(redo):
-        values[n] = np.nan
-        valid[n] = False
-        for q, branch, _ in solve(consts, T[n])[0]:
-            i = slot.get(tuple(sorted(branch.items())))
-            if i is not None and not valid[n, i]:
-                values[n, i] = q
-                valid[n, i] = True
-    return values, valid, labels
+    return values, valid, labels, redo_scalar(solve, consts, T, values, valid, redo, labels)
 
 
 # ------------------------------------------------------------------------ batch twins of the arm steps
@@ -712,11 +745,50 @@ def _sinusoid_b(A, B, C):
     within ``NEAR_EDGE`` (relative) of 0 or the equation is constant: there the scalar path decides.
     """
     phi = np.arctan2(B, A)
-    rho = np.hypot(A, B)
+    rho = np.sqrt(A * A + B * B)  # (np.hypot costs seven times as much)
     gap = (rho - np.abs(C)) * (rho + np.abs(C))
     half = np.arctan2(np.sqrt(np.maximum(gap, 0.0)), C)
     near = (np.abs(gap) <= NEAR_EDGE * rho * rho) | (rho == 0.0) | ((gap > 0.0) & (half == 0.0))
     return phi + half, phi - half, (gap > 0.0) & ~near, near
+
+
+def _sinusoid_cs_b(A, B, C):
+    """:func:`_sinusoid_b` with the cosines and sines of its two roots: (plus, minus, (cos plus,
+    sin plus, cos minus, sin minus), ok, near), without trigonometric calls: with
+    :math:`\\phi = \\operatorname{atan2}(B, A)`, :math:`h = \\operatorname{atan2}(r, C)`, :math:`r = \\sqrt{\\rho^2 - C^2}`,
+    :math:`\\cos(\\phi \\pm h) = (A C \\mp B r) / \\rho^2` and :math:`\\sin(\\phi \\pm h) = (B C \\pm A r) / \\rho^2`."""
+    phi = np.arctan2(B, A)
+    rho2 = A * A + B * B
+    rho = np.sqrt(rho2)
+    gap = (rho - np.abs(C)) * (rho + np.abs(C))
+    root = np.sqrt(np.maximum(gap, 0.0))
+    half = np.arctan2(root, C)
+    near = (np.abs(gap) <= NEAR_EDGE * rho * rho) | (rho == 0.0) | ((gap > 0.0) & (half == 0.0))
+    inv = 1.0 / np.where(rho2 > 0.0, rho2, 1.0)
+    ac, bc, ar, br = A * C * inv, B * C * inv, A * root * inv, B * root * inv
+    return phi + half, phi - half, (ac - br, bc + ar, ac + br, bc - ar), (gap > 0.0) & ~near, near
+
+
+def _sp1_yx_b(p1, p2, k):
+    """:func:`_sp1_b` as the (y, x) of its atan2 (angle = atan2(y, x))."""
+    return _dot(p2, _cross(k, p1)), _dot(p2, _axpy(-_dot(k, p1), k, p1))
+
+
+def _angle_cs(y, x):
+    """atan2(y, x) and its cosine and sine, x / r and y / r (1 and 0 at the origin, as atan2(0, 0) = 0)."""
+    r = np.sqrt(x * x + y * y)
+    zero = r == 0.0
+    r = np.where(zero, 1.0, r)
+    return np.arctan2(y, x), np.where(zero, 1.0, x / r), y / r
+
+
+def _turn_parts(parts, c, s):
+    """:math:`R(h, \\theta) x = a + \\cos\\theta\\, b + \\sin\\theta\\, c` from the 9 floats (a, b, c) of a constant x."""
+    return (
+        parts[0] + c * parts[3] + s * parts[6],
+        parts[1] + c * parts[4] + s * parts[7],
+        parts[2] + c * parts[5] + s * parts[8],
+    )
 
 
 def _sp1_b(p1, p2, k):
@@ -841,15 +913,42 @@ def _arms_general(k, pc):
     (h1, h2, h3), (o1, o2, o3) = k.h[:3], k.o
     k1 = _neg(h1)
     p0, p1 = _sub(o1, o2), _sub(pc, o1)
-    t1, t3, ok, doubtful, degenerate = _two_sinusoids_batch(_sp5_terms(p0, p1, k1, h2), k.sp5_w)
+    t1, t3, (c1, s1, c3, s3), ok, doubtful, degenerate = _two_sinusoids_batch(_sp5_terms(p0, p1, k1, h2), k.sp5_w)
     redo = degenerate | doubtful.any(axis=0)
-    u = _add(p0, _rotate(k1, np.cos(t1), np.sin(t1), p1))
-    w = _add(_sub(o3, o2), _rotate(h3, np.cos(t3), np.sin(t3), _sub(k.c0, o3)))
-    t2 = _sp1_b(w, u, h2)
-    key = np.where(ok, np.remainder(t1 + math.pi, 2 * math.pi), np.inf)  # sort by theta1 in (-pi, pi]
+    u = _add(p0, _rotate(k1, c1, s1, p1))
+    w = _add(_sub(o3, o2), _rotate(h3, c3, s3, _sub(k.c0, o3)))
+    t2, c2, s2 = _angle_cs(*_sp1_yx_b(w, u, h2))
+    t1, t2, t3, ok, c1, s1, c2, s2, c3, s3 = _reorder(_theta1_order(t1, ok), (t1, t2, t3, ok, c1, s1, c2, s2, c3, s3))
+    return [(t1[a], t2[a], t3[a], ok[a], (c1[a], s1[a], c2[a], s2[a], c3[a], s3[a])) for a in range(4)], redo
+
+
+def _theta1_order(t1, ok):
+    """The slot order of the 4 roots (4, N) of a batch quartic: by theta1 wrapped to (-pi, pi], as
+    the scalar path sorts them (``math.remainder``), the roots that are no solution last; as flat
+    indices into a C-contiguous (4, N) array (see :func:`_reorder`)."""
+    x = t1 + math.pi
+    key = np.where(ok, x - (2 * math.pi) * np.floor(x / (2 * math.pi)), np.inf)
     order = np.argsort(key, axis=0, kind="stable")
-    t1, t2, t3, ok = (np.take_along_axis(v, order, axis=0) for v in (t1, t2, t3, ok))
-    return [(t1[a], t2[a], t3[a], ok[a]) for a in range(4)], redo
+    order *= key.shape[1]
+    order += np.arange(key.shape[1])
+    return order.ravel()
+
+
+def _reorder(flat, arrays):
+    """Each (4, N) array in the slot order of :func:`_theta1_order` (a gather: cheaper than np.take_along_axis)."""
+    return [np.ascontiguousarray(a).reshape(-1)[flat].reshape(a.shape) for a in arrays]
+
+
+def _offset_cs(cs, off):
+    """(cos, sin) of q_i + off_i for i = 1..3 from those of q_i (cs: c1, s1, c2, s2, c3, s3) and the constant offsets."""
+    out = []
+    for i in range(3):
+        c, s = cs[2 * i], cs[2 * i + 1]
+        if off[i]:
+            co, so = math.cos(off[i]), math.sin(off[i])
+            c, s = c * co - s * so, s * co + c * so
+        out += [c, s]
+    return out
 
 
 def _block(k, T):
@@ -883,14 +982,14 @@ def _block(k, T):
     ca4, sa4, ca5, sa5 = k.wrist
     values = np.empty((8, 6, N))  # structure of arrays: values[slot, joint] is a contiguous (N,) row
     valid = np.empty((8, N), dtype=bool)
-    for a, (q1, q2, q3, ok) in enumerate(arms):
+    for a, (q1, q2, q3, ok, *cs) in enumerate(arms):
         th1, th2, th3 = q1 + off[0], q2 + off[1], q3 + off[2]
-        M2 = rotate_back(rotate_back(Rb, np.cos(th1), np.sin(th1), ca1, sa1), np.cos(th2), np.sin(th2), ca2, sa2)
-        W = (
-            rotate_back(M2, k.c3, k.s3, ca3, sa3)
-            if k.case == PRISMATIC
-            else rotate_back(M2, np.cos(th3), np.sin(th3), ca3, sa3)
-        )
+        if cs:  # the cosines and sines of the POE angles came with them: turned by the offsets
+            c1, s1, c2, s2, c3, s3 = _offset_cs(cs[0], off)
+        else:
+            c1, s1, c2, s2, c3, s3 = np.cos(th1), np.sin(th1), np.cos(th2), np.sin(th2), np.cos(th3), np.sin(th3)
+        M2 = rotate_back(rotate_back(Rb, c1, s1, ca1, sa1), c2, s2, ca2, sa2)
+        W = rotate_back(M2, k.c3, k.s3, ca3, sa3) if k.case == PRISMATIC else rotate_back(M2, c3, s3, ca3, sa3)
         w11, w12, w13, w21, w22, w23, w31, w32, w33 = W
         c5 = (ca4 * ca5 - w33) / (sa4 * sa5)
         y = -(ca4 * sa5 * c5 + sa4 * ca5)
@@ -932,6 +1031,7 @@ class SphericalWrist6R:
     solve = staticmethod(solve)
     solve_rows = staticmethod(solve_rows)
     solve_batch = staticmethod(solve_batch)
+    solve_batch_marked = staticmethod(solve_batch_marked)
     residual = staticmethod(pose_residual)
 
 

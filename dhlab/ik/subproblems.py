@@ -376,11 +376,92 @@ def quartic_roots(c4, c3, c2, c1, c0):
     return roots
 
 
+def _quartic_real(c4, c3, c2, c1, c0):
+    """:func:`quartic_roots` in real arithmetic (the hot path of SP5 and SP6): four (re, im) pairs.
+
+    The same steps with the resolvent's largest real root (see :func:`real_quartic_roots_batch`):
+    a quadratic with a negative discriminant gives the complex pair :math:`re \\pm i\\, im`
+    (:math:`im > 0`, not polished), the real roots take the two Newton steps on the quartic.
+    """
+    b, c, d, e = c3 / c4, c2 / c4, c1 / c4, c0 / c4
+    bb = b * b
+    p = c - 0.375 * bb
+    q = d - 0.5 * b * c + 0.125 * bb * b
+    r = e - 0.25 * b * d + bb * c / 16.0 - 3.0 * bb * bb / 256.0
+    size = 1.0 + abs(p) + math.sqrt(abs(r))
+    shift = -0.25 * b
+    if abs(q) <= 1e-14 * size * math.sqrt(size):  # biquadratic: y^2 = (-p +- sqrt(p^2 - 4 r)) / 2
+        dq = p * p - 4.0 * r
+        pairs = []
+        if dq >= 0.0:
+            root = math.sqrt(dq)
+            for z in (0.5 * (-p + root), 0.5 * (-p - root)):
+                if z >= 0.0:
+                    y = math.sqrt(z)
+                    pairs += [(shift + y, 0.0), (shift - y, 0.0)]
+                else:
+                    y = math.sqrt(-z)
+                    pairs += [(shift, y), (shift, y)]
+        else:  # z = (-p +- i sqrt(-dq)) / 2, a conjugate pair: y = +-sqrt(z), +-conj(sqrt(z))
+            y = cmath.sqrt(complex(-0.5 * p, 0.5 * math.sqrt(-dq)))
+            pairs = [(shift + y.real, abs(y.imag)), (shift - y.real, abs(y.imag))] * 2
+    else:
+        # resolvent m^3 + A m^2 + B m + C, its largest real root (> 0 since C = -q^2/8 < 0)
+        A, B, C = p, 0.25 * p * p - r, -0.125 * q * q
+        P = B - A * A / 3.0
+        Q = A * (2.0 * A * A / 27.0 - B / 3.0) + C
+        D = 0.25 * Q * Q + P * P * P / 27.0
+        if D > 0.0:
+            u = -0.5 * Q - math.copysign(math.sqrt(D), Q)
+            u = math.copysign(abs(u) ** (1.0 / 3.0), u)
+            z = u - P / (3.0 * u) if u != 0.0 else 0.0
+        elif P < 0.0:
+            rad = math.sqrt(-P / 3.0)
+            z = 2.0 * rad * math.cos(math.acos(max(-1.0, min(1.0, 1.5 * Q / P / rad))) / 3.0)
+        else:
+            z = 0.0
+        m = z - A / 3.0
+        for _ in range(2):  # Newton polish of the resolvent root
+            f = ((m + A) * m + B) * m + C
+            df = (3.0 * m + 2.0 * A) * m + B
+            if df == 0.0:
+                break
+            m -= f / df
+        m = max(m, 1e-300)
+        s = math.sqrt(2.0 * m)
+        pairs = []
+        for sign in (1.0, -1.0):
+            bq = -sign * s
+            disc = bq * bq - 4.0 * (0.5 * p + m + sign * q / (2.0 * s))
+            mid = shift - 0.5 * bq
+            if disc >= 0.0:
+                half = 0.5 * math.sqrt(disc)
+                pairs += [(mid + half, 0.0), (mid - half, 0.0)]
+            else:
+                half = 0.5 * math.sqrt(-disc)
+                pairs += [(mid, half), (mid, half)]
+    out = []
+    for x, im in pairs:
+        if im == 0.0:
+            for _ in range(2):  # Newton polish on the quartic itself
+                f = (((x + b) * x + c) * x + d) * x + e
+                df = ((4.0 * x + 3.0 * b) * x + 2.0 * c) * x + d
+                if df == 0.0:
+                    break
+                x -= f / df
+        out.append((x, im))
+    return out
+
+
 # --------------------------------------------------------------------- SP5
 def _sinusoid_terms(k, p, v):
     """(constant, cos, sin) coefficients of :math:`v \\cdot R(k, \\theta) p`."""
     kp = _dot(k, p)
     return kp * _dot(k, v), _dot(v, p) - kp * _dot(k, v), _dot(v, _cross(k, p))
+
+
+# the shifts phi of _two_sinusoids (t = phi + t'), with their cos and sin
+_SHIFTS = tuple((v, math.cos(v), math.sin(v)) for v in (0.0, 0.5 * math.pi, math.pi, -0.5 * math.pi))
 
 
 def _two_sinusoids(first, second, name):
@@ -415,28 +496,24 @@ def _two_sinusoids(first, second, name):
         det = det1
     m11, m12, m21, m22 = M
     # (cos, sin) of the dependent angle = m + N (cos, sin) of the free one, with M^-1 = adj(M) / det
-    m = ((m22 * rhs0[0] - m12 * rhs0[1]) / det, (-m21 * rhs0[0] + m11 * rhs0[1]) / det)
+    m0, m1 = (m22 * rhs0[0] - m12 * rhs0[1]) / det, (-m21 * rhs0[0] + m11 * rhs0[1]) / det
     n11 = (m22 * rhs[0] - m12 * rhs[2]) / det
     n12 = (m22 * rhs[1] - m12 * rhs[3]) / det
     n21 = (-m21 * rhs[0] + m11 * rhs[2]) / det
     n22 = (-m21 * rhs[1] + m11 * rhs[3]) / det
     # |m + N x|^2 = 1 on the unit circle x = (cos t, sin t): x'Gx + 2 g.x + K = 0
     G11, G12, G22 = n11 * n11 + n21 * n21, n11 * n12 + n21 * n22, n12 * n12 + n22 * n22
-    h1, h2 = n11 * m[0] + n21 * m[1], n12 * m[0] + n22 * m[1]
-    K = m[0] * m[0] + m[1] * m[1] - 1.0
+    h1, h2 = n11 * m0 + n21 * m1, n12 * m0 + n22 * m1
+    K = m0 * m0 + m1 * m1 - 1.0
     # pick the shift phi (t = phi + t') whose t' = pi is farthest from a root: the leading coefficient
-    lead, phi = G11 - 2.0 * h1 + K, 0.0
-    for value, shift in (
-        (G22 - 2.0 * h2 + K, 0.5 * math.pi),
-        (G11 + 2.0 * h1 + K, math.pi),
-        (G22 + 2.0 * h2 + K, -0.5 * math.pi),
-    ):
+    lead, phi = G11 - 2.0 * h1 + K, 0
+    for value, shift in ((G22 - 2.0 * h2 + K, 1), (G11 + 2.0 * h1 + K, 2), (G22 + 2.0 * h2 + K, 3)):
         if abs(value) > abs(lead):
             lead, phi = value, shift
     size = abs(G11) + abs(G12) + abs(G22) + abs(h1) + abs(h2) + abs(K)
     if abs(lead) <= 1e-14 * size:
         raise ValueError(f"{name}: the equations hold for every angle (a degenerate instance); decompose differently")
-    cp, sp = math.cos(phi), math.sin(phi)
+    phi, cp, sp = _SHIFTS[phi]  # (phi in 0, pi/2, pi, -pi/2, with math.cos and math.sin of it)
     # G' = R(phi)' G R(phi), g' = R(phi)' g
     A11 = cp * cp * G11 + 2 * cp * sp * G12 + sp * sp * G22
     A22 = sp * sp * G11 - 2 * cp * sp * G12 + cp * cp * G22
@@ -445,19 +522,24 @@ def _two_sinusoids(first, second, name):
     # tan-half-angle tau: c = (1 - tau^2)/(1 + tau^2), s = 2 tau/(1 + tau^2), times (1 + tau^2)^2
     coeffs = (A11 - 2 * q1 + K, 4 * q2 - 4 * A12, -2 * A11 + 4 * A22 + 2 * K, 4 * A12 + 4 * q2, A11 + 2 * q1 + K)
     out = []
-    for tau in quartic_roots(*coeffs):
-        if abs(tau.imag) > REAL_ROOT_TOL * (1.0 + abs(tau.real)):
+    for tau, im in _quartic_real(*coeffs):
+        if im > REAL_ROOT_TOL * (1.0 + abs(tau)):
             continue
-        t = phi + 2.0 * math.atan(tau.real)
+        t = phi + 2.0 * math.atan(tau)
         c, s = math.cos(t), math.sin(t)
-        cu, su = m[0] + n11 * c + n12 * s, m[1] + n21 * c + n22 * s
-        gap = abs(math.hypot(cu, su) - 1.0)
+        cu, su = m0 + n11 * c + n12 * s, m1 + n21 * c + n22 * s
+        norm = math.hypot(cu, su)
+        gap = abs(norm - 1.0)
         if gap > 1e-6:  # a complex pair's real part, not a root: no solution
             continue
         other = math.atan2(su, cu)
-        t1, t2 = (t, other) if free_first else (other, t)
-        for _ in range(NEWTON_STEPS):  # polish: Newton steps on the two original equations in (t1, t2)
-            c1, s1, c2, s2 = math.cos(t1), math.sin(t1), math.cos(t2), math.sin(t2)
+        if free_first:  # (the cos and sin of both angles for the first Newton step: c, s and (cu, su) / |(cu, su)|)
+            t1, t2, c1, s1, c2, s2 = t, other, c, s, cu / norm, su / norm
+        else:
+            t1, t2, c1, s1, c2, s2 = other, t, cu / norm, su / norm, c, s
+        for step in range(NEWTON_STEPS):  # polish: Newton steps on the two original equations in (t1, t2)
+            if step:
+                c1, s1, c2, s2 = math.cos(t1), math.sin(t1), math.cos(t2), math.sin(t2)
             F1 = a0 + a1 * c1 + a2 * s1 - (g0 + g1 * c2 + g2 * s2)
             F2 = b0 + b1 * c1 + b2 * s1 - (e0 + e1 * c2 + e2 * s2)
             J11, J12 = a2 * c1 - a1 * s1, g1 * s2 - g2 * c2
@@ -467,7 +549,7 @@ def _two_sinusoids(first, second, name):
                 break  # a double root: Newton would not help
             t1 -= (F1 * J22 - F2 * J12) / det
             t2 -= (J11 * F2 - J21 * F1) / det
-        doubtful = abs(tau.imag) > 1e-12 * (1.0 + abs(tau.real)) or gap > 1e-9
+        doubtful = im > 1e-12 * (1.0 + abs(tau)) or gap > 1e-9
         out.append((t1, t2, doubtful))
     return out
 
@@ -669,26 +751,127 @@ def quartic_roots_batch(c4, c3, c2, c1, c0):
     return roots
 
 
+NEAR_DOUBLE = (
+    1e-6  # the batch quartic: two roots within this (relative) of each other, the pose goes to the scalar path
+)
+
+
+def real_quartic_roots_batch(c4, c3, c2, c1, c0):
+    """The real roots of N quartics in real arithmetic: ``(x (4, N), real (4, N), near (N,))``.
+
+    The steps of :func:`quartic_roots` (depressed quartic, Ferrari's resolvent cubic, two
+    quadratics, two Newton steps per root), with the resolvent's largest real root (positive when
+    :math:`q \\ne 0`: the cubic is :math:`-q^2/8 < 0` at 0) by Cardano or the trigonometric form,
+    so every step stays real and no complex array is built (numpy's complex square roots cost
+    ten times the real ones). ``real`` marks the real roots (a quadratic with a discriminant
+    >= 0); ``near`` marks the quartics with two roots within ``NEAR_DOUBLE`` of each other
+    (relative): a real or a complex pair of one quadratic, or two real roots of the two. There
+    the scalar :func:`quartic_roots` decides whether a root is real, and the batch solvers send
+    those poses to the scalar path. ``c4`` nonzero.
+    """
+    c4 = np.asarray(c4, dtype=float)
+    b, c, d, e = (np.asarray(v, dtype=float) / c4 for v in (c3, c2, c1, c0))
+    bb = b * b
+    p = c - 0.375 * bb
+    q = d - 0.5 * b * c + 0.125 * bb * b
+    r = e - 0.25 * b * d + bb * c / 16.0 - 3.0 * bb * bb / 256.0
+    size = 1.0 + np.abs(p) + np.sqrt(np.abs(r))
+    biquadratic = np.abs(q) <= 1e-14 * size * np.sqrt(size)
+    # resolvent m^3 + A m^2 + B m + C (A = p, B = p^2/4 - r, C = -q^2/8), m = z - A/3: z^3 + P z + Q
+    A, B, C = p, 0.25 * p * p - r, -0.125 * q * q
+    P = B - A * A / 3.0
+    Q = A * (2.0 * A * A / 27.0 - B / 3.0) + C
+    D = 0.25 * Q * Q + P * P * P / 27.0
+    one = D > 0.0
+    u = np.cbrt(-0.5 * Q - np.copysign(np.sqrt(np.where(one, D, 0.0)), Q))  # Cardano, the larger cube
+    u = np.where(u == 0.0, 1.0, u)
+    z_one = np.where(one & (np.abs(P) + np.abs(Q) > 0.0), u - P / (3.0 * u), 0.0)
+    Pn = np.where(one, -1.0, np.minimum(P, 0.0))
+    rad = np.sqrt(-Pn / 3.0)
+    arg = np.clip(
+        np.where(one, 0.0, 1.5 * Q / np.where(Pn == 0.0, -1.0, Pn) / np.where(rad == 0.0, 1.0, rad)), -1.0, 1.0
+    )
+    z = np.where(one, z_one, 2.0 * rad * np.cos(np.arccos(arg) / 3.0))
+    m = z - A / 3.0
+    for _ in range(2):  # Newton polish of the resolvent root, as in the scalar version
+        f = ((m + A) * m + B) * m + C
+        df = (3.0 * m + 2.0 * A) * m + B
+        m = np.where(df == 0.0, m, m - f / np.where(df == 0.0, 1.0, df))
+    m = np.where(biquadratic, 1.0, m)
+    near = ~biquadratic & (m <= 1e-300)
+    m = np.maximum(m, 1e-300)
+    s = np.sqrt(2.0 * m)
+    x = np.empty((4,) + c4.shape)
+    real = np.empty((4,) + c4.shape, dtype=bool)
+    shift = -0.25 * b
+    for i, sign in enumerate((1.0, -1.0)):
+        bq = -sign * s
+        cq = 0.5 * p + m + sign * q / (2.0 * s)
+        disc = bq * bq - 4.0 * cq
+        half = 0.5 * np.sqrt(np.abs(disc))
+        near |= half <= NEAR_DOUBLE * (1.0 + np.abs(shift - 0.5 * bq))
+        x[2 * i], x[2 * i + 1] = shift - 0.5 * bq + half, shift - 0.5 * bq - half
+        real[2 * i] = real[2 * i + 1] = disc >= 0.0
+    if biquadratic.any():  # y^4 + p y^2 + r = 0: y^2 = (-p +- sqrt(p^2 - 4 r)) / 2
+        dq = p * p - 4.0 * r
+        rq = 0.5 * np.sqrt(np.abs(dq))
+        nb = biquadratic & (rq <= NEAR_DOUBLE * (1.0 + np.abs(p)))
+        for i, zq in enumerate((-0.5 * p + rq, -0.5 * p - rq)):
+            y = np.sqrt(np.abs(zq))
+            nb |= biquadratic & (y <= NEAR_DOUBLE * (1.0 + np.abs(shift)))
+            ok = (dq >= 0.0) & (zq >= 0.0)
+            for k, ys in enumerate((y, -y)):
+                x[2 * i + k] = np.where(biquadratic, shift + ys, x[2 * i + k])
+                real[2 * i + k] = np.where(biquadratic, ok, real[2 * i + k])
+        near = np.where(biquadratic, nb, near)
+    for _ in range(2):  # Newton polish on the quartic itself
+        f = (((x + b) * x + c) * x + d) * x + e
+        df = ((4.0 * x + 3.0 * b) * x + 2.0 * c) * x + d
+        x = np.where(df == 0.0, x, x - f / np.where(df == 0.0, 1.0, df))
+    for i, j in ((0, 2), (0, 3), (1, 2), (1, 3)):  # a double real root may have one copy in each quadratic
+        near |= real[i] & real[j] & (np.abs(x[i] - x[j]) <= 2.0 * NEAR_DOUBLE * (1.0 + np.abs(x[i])))
+    return x, real, near
+
+
+_PHI_A, _COS_PHI, _SIN_PHI = np.array(_SHIFTS).T.copy()  # the shifts of _two_sinusoids, their cos and sin
+STEP_LIMIT = 1e-5  # a Newton step larger than this (rad): the batch leaves the root to the scalar path
+
+
+def _hypot(x, y):
+    return np.sqrt(x * x + y * y) if isinstance(x, np.ndarray) or isinstance(y, np.ndarray) else math.hypot(x, y)
+
+
 def _two_sinusoids_batch(first, second):
     """:func:`_two_sinusoids` for N instances (coefficients floats or (N,) arrays).
 
-    Returns ``(t, t2, ok, doubtful, degenerate)``: angles (4, N), ``ok`` (4, N) where the root is a
-    solution, ``doubtful`` (4, N) where the scalar version would check its equation, and
-    ``degenerate`` (N,) where the scalar version raises. Same steps and the same choices.
+    Returns ``(t, t2, cs, ok, doubtful, degenerate)``: angles (4, N), ``cs`` their cosines and sines
+    ``(cos t, sin t, cos t2, sin t2)`` (4, N) each, ``ok`` (4, N) where the root is a solution,
+    ``doubtful`` (4, N) where the scalar version would check its equation (or the Newton step
+    exceeds ``STEP_LIMIT``), and ``degenerate`` (N,) where the scalar version raises. Same steps
+    and the same choices; the cosines and sines come without trigonometric calls (numpy's cost
+    forty multiplications each): those of the root from its tangent half-angle, those of the
+    dependent angle from the point on the circle, and after the Newton step by the rotation
+    through the step (its Taylor series, exact to rounding below ``STEP_LIMIT``).
     """
     (a0, a1, a2), (b0, b1, b2) = first
     (g0, g1, g2), (e0, e1, e2) = second
     shape = np.broadcast(a0, a1, a2, b0, b1, b2, g0, g1, g2, e0, e1, e2).shape
     det2, det1 = g1 * e2 - g2 * e1, a1 * b2 - a2 * b1
-    scale2 = np.hypot(g1, g2) * np.hypot(e1, e2)
-    scale1 = np.hypot(a1, a2) * np.hypot(b1, b2)
+    scale2 = _hypot(g1, g2) * _hypot(e1, e2)
+    scale1 = _hypot(a1, a2) * _hypot(b1, b2)
     free_first = np.abs(det2) * np.maximum(scale1, 1e-300) >= np.abs(det1) * np.maximum(scale2, 1e-300)
-    degenerate = np.where(
-        free_first,
+    free_first = np.broadcast_to(free_first, shape)
+    if free_first.all():  # (the common case, one branch for the whole block: no picks)
+        pick = lambda x, y: x  # noqa: E731
+    elif not free_first.any():
+        pick = lambda x, y: y  # noqa: E731
+    else:
+        pick = lambda x, y: np.where(free_first, x, y)  # noqa: E731
+    degenerate = pick(
         (scale2 == 0.0) | (np.abs(det2) <= 1e-12 * scale2),
         (scale1 == 0.0) | (np.abs(det1) <= 1e-12 * scale1),
     )
-    pick = lambda x, y: np.where(free_first, x, y)  # noqa: E731
+    degenerate = np.broadcast_to(degenerate, shape)
     m11, m12, m21, m22 = pick(g1, a1), pick(g2, a2), pick(e1, b1), pick(e2, b2)
     r0, r1 = pick(a0 - g0, g0 - a0), pick(b0 - e0, e0 - b0)
     s11, s12, s21, s22 = pick(a1, g1), pick(a2, g2), pick(b1, e1), pick(b2, e2)
@@ -699,34 +882,38 @@ def _two_sinusoids_batch(first, second):
     G11, G12, G22 = n11 * n11 + n21 * n21, n11 * n12 + n21 * n22, n12 * n12 + n22 * n22
     h1, h2 = n11 * mu[0] + n21 * mu[1], n12 * mu[0] + n22 * mu[1]
     K = mu[0] * mu[0] + mu[1] * mu[1] - 1.0
-    lead, phi = G11 - 2.0 * h1 + K, np.zeros(shape)
-    for value, shift in (
-        (G22 - 2.0 * h2 + K, 0.5 * math.pi),
-        (G11 + 2.0 * h1 + K, math.pi),
-        (G22 + 2.0 * h2 + K, -0.5 * math.pi),
-    ):
+    lead, which = G11 - 2.0 * h1 + K, np.zeros(shape, dtype=np.intp)
+    for value, index in ((G22 - 2.0 * h2 + K, 1), (G11 + 2.0 * h1 + K, 2), (G22 + 2.0 * h2 + K, 3)):
         better = np.abs(value) > np.abs(lead)
-        lead, phi = np.where(better, value, lead), np.where(better, shift, phi)
+        lead, which = np.where(better, value, lead), np.where(better, index, which)
+    phi, cp, sp = np.take(_PHI_A, which), np.take(_COS_PHI, which), np.take(_SIN_PHI, which)
     size = np.abs(G11) + np.abs(G12) + np.abs(G22) + np.abs(h1) + np.abs(h2) + np.abs(K)
     degenerate = degenerate | (np.abs(lead) <= 1e-14 * size)
-    cp, sp = np.cos(phi), np.sin(phi)
     A11 = cp * cp * G11 + 2 * cp * sp * G12 + sp * sp * G22
     A22 = sp * sp * G11 - 2 * cp * sp * G12 + cp * cp * G22
     A12 = cp * sp * (G22 - G11) + (cp * cp - sp * sp) * G12
     q1, q2 = cp * h1 + sp * h2, -sp * h1 + cp * h2
     coeffs = (A11 - 2 * q1 + K, 4 * q2 - 4 * A12, -2 * A11 + 4 * A22 + 2 * K, 4 * A12 + 4 * q2, A11 + 2 * q1 + K)
     coeffs = (np.where(degenerate, 1.0, coeffs[0]),) + coeffs[1:]
-    tau = quartic_roots_batch(*coeffs)
-    ok = (np.abs(tau.imag) <= REAL_ROOT_TOL * (1.0 + np.abs(tau.real))) & ~degenerate
-    t = phi + 2.0 * np.arctan(tau.real)
-    c, s = np.cos(t), np.sin(t)
+    tau, real, near = real_quartic_roots_batch(*coeffs)
+    ok = real & ~degenerate
+    t = phi + 2.0 * np.arctan(tau)
+    inv = 1.0 / (1.0 + tau * tau)  # cos and sin of 2 atan(tau), then turned by phi
+    ct, st = (1.0 - tau * tau) * inv, 2.0 * tau * inv
+    c, s = cp * ct - sp * st, sp * ct + cp * st
     cu, su = mu[0] + n11 * c + n12 * s, mu[1] + n21 * c + n22 * s
-    gap = np.abs(np.hypot(cu, su) - 1.0)
+    norm = np.sqrt(cu * cu + su * su)
+    gap = np.abs(norm - 1.0)
     ok &= gap <= 1e-6
     other = np.arctan2(su, cu)
-    t1, t2 = np.where(free_first, t, other), np.where(free_first, other, t)
-    for _ in range(NEWTON_STEPS):
-        c1, s1, c2, s2 = np.cos(t1), np.sin(t1), np.cos(t2), np.sin(t2)
+    norm = np.where(norm > 0.0, norm, 1.0)
+    cu, su = cu / norm, su / norm
+    t1, t2 = pick(t, other), pick(other, t)
+    c1, s1, c2, s2 = pick(c, cu), pick(s, su), pick(cu, c), pick(su, s)
+    big = np.zeros(t1.shape, dtype=bool)
+    for k in range(NEWTON_STEPS):
+        if k:
+            c1, s1, c2, s2 = np.cos(t1), np.sin(t1), np.cos(t2), np.sin(t2)
         F1 = a0 + a1 * c1 + a2 * s1 - (g0 + g1 * c2 + g2 * s2)
         F2 = b0 + b1 * c1 + b2 * s1 - (e0 + e1 * c2 + e2 * s2)
         J11, J12 = a2 * c1 - a1 * s1, g1 * s2 - g2 * c2
@@ -734,7 +921,13 @@ def _two_sinusoids_batch(first, second):
         dj = J11 * J22 - J12 * J21
         step = np.abs(dj) > 1e-12 * (J11 * J11 + J12 * J12 + J21 * J21 + J22 * J22)
         dj = np.where(step, dj, 1.0)
-        t1 = np.where(step, t1 - (F1 * J22 - F2 * J12) / dj, t1)
-        t2 = np.where(step, t2 - (J11 * F2 - J21 * F1) / dj, t2)
-    doubtful = ok & ((np.abs(tau.imag) > 1e-12 * (1.0 + np.abs(tau.real))) | (gap > 1e-9))
-    return t1, t2, ok, doubtful, degenerate
+        d1 = np.where(step, (F1 * J22 - F2 * J12) / dj, 0.0)
+        d2 = np.where(step, (J11 * F2 - J21 * F1) / dj, 0.0)
+        t1, t2 = t1 - d1, t2 - d2
+    for d, (c_, s_) in ((d1, (c1, s1)), (d2, (c2, s2))):  # cos and sin after the last step: turned by -d
+        big |= np.abs(d) > STEP_LIMIT
+        dd = d * d
+        cd, sd = 1.0 - 0.5 * dd, d - d * dd / 6.0  # (the next terms, d^4/24 and d^5/120, are below 1e-21)
+        c_[...], s_[...] = c_ * cd + s_ * sd, s_ * cd - c_ * sd
+    doubtful = (ok & ((gap > 1e-9) | big)) | (near & ~degenerate)  # (a near-double root: the scalar path decides)
+    return t1, t2, (c1, s1, c2, s2), ok, doubtful, degenerate

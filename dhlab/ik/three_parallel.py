@@ -70,17 +70,29 @@ True
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
+from operator import add
+from typing import NamedTuple
 
 import numpy as np
 
 from ..poe import common_normal, poe_from_dh
-from .batching import BLOCK, nan_where_invalid, split_pose
+from .batching import in_blocks, nan_where_invalid, redo_scalar, split_pose
 from .chain import deg, fmt
 from .geometry import Controls, Rules
 from .residual import pose_residual
-from .spherical_wrist_general import NEAR_EDGE, _sinusoid_b, _sp1_b
+from .spherical_wrist_general import (
+    NEAR_EDGE,
+    _angle_cs,
+    _parts,
+    _reorder,
+    _sinusoid_cs_b,
+    _sp1_yx_b,
+    _theta1_order,
+    _turn_parts,
+)
 from .subproblems import (
     _add,
     _cross,
@@ -93,6 +105,7 @@ from .subproblems import (
     _sp4_coefficients,
     _sp6,
     _sub,
+    _two_sinusoids,
     _two_sinusoids_batch,
     sinusoid,
 )
@@ -159,6 +172,7 @@ class ThreeParallelArm:
     a_mid: float  # |p23 + R3 p34|^2 with the elbow at right angles: the middle of the planar arm's reach
     offsets: tuple  # DH theta offsets: DH value = POE angle + offset
     tol: float  # acceptance tolerance (metres)
+    fast: tuple = ()  # the scalar path's constants (:class:`_Fast`)
 
 
 def recognise(chain):
@@ -237,7 +251,7 @@ def prepare(chain):
     e6 = np.cross(h6, np.eye(3)[int(np.argmin(np.abs(h6)))])
     along = h2 @ (p[1] + p[2])
     perp = [v - (h2 @ v) * h2 for v in (p[1], p[2])]
-    return ThreeParallelArm(
+    consts = ThreeParallelArm(
         case=case,
         h=tuple(_t(H[:, i]) for i in range(6)),
         p01=_t(r[:, 0]),
@@ -258,6 +272,56 @@ def prepare(chain):
         offsets=_t(chain.theta),
         tol=ACCEPT * chain.scale,
     )
+    return dataclasses.replace(consts, fast=_fast_constants(consts))
+
+
+class _Fast(NamedTuple):
+    """Constants of the scalar path (:func:`_rest`, :func:`_first_pairs`): the Rodrigues parts
+    (:func:`_parts`) of the constant vectors its steps rotate, and the parts of subproblem 6 that
+    do not depend on the target."""
+
+    h1h2: tuple  # R(h1, q1) h2
+    h5h2: tuple  # R(h5, q5) h2
+    h5e: tuple  # R(h5, q5) e
+    h5p56: tuple  # R(h5, q5) p56
+    h2xe: tuple  # h2 x e
+    e_perp: tuple  # e - (h2 . e) h2 (= e, as e is perpendicular to h2)
+    second: tuple  # axis 5's sinusoids of (b) and (a), moved to the right side: SP6's second angle
+    first: tuple  # (u0, uc, us): h2 . R(-h1, q1) x = u0 . x + cos q1 uc . x + sin q1 us . x
+    aligned: bool  # |h5 . h6 -+ h5 . h2| <= ALIGNED for a sign: axis 6 may line up with axes 2-4
+    theta2: tuple  # (P0, P1, P2, Q0, Q1, Q2): SP1 for theta2 (step 4), see :func:`_theta2_parts`
+
+
+def _fast_constants(k):
+    """The :class:`_Fast` constants of a :class:`ThreeParallelArm`."""
+    h1, h2, h3, h5, h6 = k.h[0], k.h[1], k.h[2], k.h[4], k.h[5]
+    e = k.e
+    z = _sinusoid_terms(h5, _neg(k.p56), h2)
+    u = _sinusoid_terms(h5, _neg(h6), h2)
+    kh = _dot(h1, h2)
+    return _Fast(
+        _parts(h1, h2),
+        _parts(h5, h2),
+        _parts(h5, e),
+        _parts(h5, k.p56),
+        _cross(h2, e),
+        _sub(e, tuple(_dot(h2, e) * v for v in h2)),
+        ((k.d1 - z[0], -z[1], -z[2]), (-u[0], -u[1], -u[2])),
+        ((kh * h1[0], kh * h1[1], kh * h1[2]), _sub(h2, tuple(kh * v for v in h1)), _cross(h1, h2)),
+        any(abs(_dot(h5, h6) - sg * _dot(h5, h2)) <= ALIGNED for sg in (1.0, -1.0)),
+        _theta2_parts(h2, k.p23, _parts(h3, k.p34)),
+    )
+
+
+def _theta2_parts(h2, p23, parts):
+    """Step 4's SP1 for theta2 turns :math:`x = p_{23} + R(h_3, \\theta_3) p_{34} = X_0 + \\cos\\theta_3 X_1 + \\sin\\theta_3 X_2`
+    onto y about h2: :math:`\\theta_2 = \\operatorname{atan2}(y \\cdot (h_2 \\times x),\\, y \\cdot (x - (h_2 \\cdot x) h_2))`,
+    linear in x, so with :math:`P_i = h_2 \\times X_i` and :math:`Q_i = X_i - (h_2 \\cdot X_i) h_2` the six dot products
+    :math:`y \\cdot P_i, y \\cdot Q_i` serve both elbow solutions."""
+    X = (_add(p23, parts[:3]), parts[3:6], parts[6:9])
+    P = tuple(_cross(h2, x) for x in X)
+    Q = tuple(_sub(x, tuple(_dot(h2, x) * v for v in h2)) for x in X)
+    return P + Q
 
 
 # ------------------------------------------------------------------------ small vector helpers
@@ -327,11 +391,22 @@ def _first_pairs(k, w, v6):
             for q5, s in zip(q5s, "+-")
         ], None
     if k.case == GENERAL:
+        u0, uc, us = k.fast.first  # the sinusoids of theta1 in (b) and (a), from their constant parts
+        first = (
+            (_dot(u0, w), _dot(uc, w), _dot(us, w)),
+            (_dot(u0, v6), _dot(uc, v6), _dot(us, v6)),
+        )
         try:
-            pairs = _sp6((h2, h2, h2, h2), (_neg(h1), h5, _neg(h1), h5), (w, _neg(k.p56), v6, _neg(h6)), k.d1, 0.0)
+            found = _two_sinusoids(first, k.fast.second, "sp6")
+            if any(f[2] for f in found):  # a near-double root: subproblem 6 checks its equations
+                found = _sp6((h2, h2, h2, h2), (_neg(h1), h5, _neg(h1), h5), (w, _neg(k.p56), v6, _neg(h6)), k.d1, 0.0)
+            else:
+                found = [f[:2] for f in found]
         except ValueError:
             return [], "a degenerate pose: subproblem 6 has a continuum of (theta1, theta5); no isolated solution"
-        pairs = [(q1, q5, None) for q1, q5 in pairs] + _aligned_pairs(k, w, v6, pairs)
+        pairs = [(q1, q5, None) for q1, q5 in found]
+        if k.fast.aligned:  # axis 6 can line up with axes 2-4 (the h5, h6 part of the condition holds)
+            pairs += _aligned_pairs(k, w, v6, found)
         pairs.sort(key=lambda s: math.remainder(s[0], 2 * math.pi))
         return [(q1, q5, {"arm": str(i + 1)}, note) for i, (q1, q5, note) in enumerate(pairs)], None
     out = []
@@ -383,32 +458,82 @@ def _free_theta6(k, q1, q5, w, R06):
 
 
 def _rest(k, q1, q5, w, R06, labels, note, out):
-    """theta6, theta14, theta3, theta2, theta4 for one (theta1, theta5) pair (steps 2-4)."""
-    h1, h2, h3, h5, h6 = k.h[0], k.h[1], k.h[2], k.h[4], k.h[5]
+    """theta6, theta14, theta3, theta2, theta4 for one (theta1, theta5) pair (steps 2-4).
+
+    Written out on floats (the hot path): each rotation of a constant vector from its Rodrigues
+    parts (:class:`_Fast`), the others by Rodrigues' formula about the constant axis."""
+    f = k.fast
+    h1, h2, h6 = k.h[0], k.h[1], k.h[5]
     c1, s1, c5, s5 = math.cos(q1), math.sin(q1), math.cos(q5), math.sin(q5)
-    v = _mtv(R06, _rotate(h1, c1, s1, h2))
+    r11, r12, r13, r21, r22, r23, r31, r32, r33 = R06
+    # v = R06^T R(h1, q1) h2
+    a = f.h1h2
+    x0, x1, x2 = a[0] + c1 * a[3] + s1 * a[6], a[1] + c1 * a[4] + s1 * a[7], a[2] + c1 * a[5] + s1 * a[8]
+    v = (r11 * x0 + r21 * x1 + r31 * x2, r12 * x0 + r22 * x1 + r32 * x2, r13 * x0 + r23 * x1 + r33 * x2)
     if note == _THETA6_FREE or _on_axis(h6, v):
         q6 = _free_theta6(k, q1, q5, w, R06)
         note = note if note == _THETA6_FREE else "; ".join(s for s in (note, _THETA6_FREE) if s)
-    else:
-        q6 = _sp1(v, _rotate(h5, c5, -s5, h2), h6)
-    e = k.e
-    R14e = _rotate(h1, c1, -s1, _mv(R06, _rotate(h6, math.cos(q6), -math.sin(q6), _rotate(h5, c5, -s5, e))))
-    q14 = _sp1(e, R14e, h2)
-    b = _add(k.p45, _rotate(h5, c5, s5, k.p56))
-    y = _sub(_sub(_rotate(h1, c1, -s1, w), k.p12), _rotate(h2, math.cos(q14), math.sin(q14), b))
+    else:  # SP1: v -> R(h5, -q5) h2 about h6
+        a = f.h5h2
+        p0, p1, p2 = a[0] + c5 * a[3] - s5 * a[6], a[1] + c5 * a[4] - s5 * a[7], a[2] + c5 * a[5] - s5 * a[8]
+        kv = h6[0] * v[0] + h6[1] * v[1] + h6[2] * v[2]
+        q6 = math.atan2(
+            p0 * (h6[1] * v[2] - h6[2] * v[1])
+            + p1 * (h6[2] * v[0] - h6[0] * v[2])
+            + p2 * (h6[0] * v[1] - h6[1] * v[0]),
+            p0 * (v[0] - kv * h6[0]) + p1 * (v[1] - kv * h6[1]) + p2 * (v[2] - kv * h6[2]),
+        )
+    # R14e = R(h1, -q1) R06 R(h6, -q6) R(h5, -q5) e; theta14 by SP1 (e -> R14e about h2)
+    a = f.h5e
+    x0, x1, x2 = a[0] + c5 * a[3] - s5 * a[6], a[1] + c5 * a[4] - s5 * a[7], a[2] + c5 * a[5] - s5 * a[8]
+    c6, s6 = math.cos(q6), -math.sin(q6)
+    kx, u = h6[0] * x0 + h6[1] * x1 + h6[2] * x2, 1.0 - c6
+    x0, x1, x2 = (
+        c6 * x0 + s6 * (h6[1] * x2 - h6[2] * x1) + u * kx * h6[0],
+        c6 * x1 + s6 * (h6[2] * x0 - h6[0] * x2) + u * kx * h6[1],
+        c6 * x2 + s6 * (h6[0] * x1 - h6[1] * x0) + u * kx * h6[2],
+    )
+    x0, x1, x2 = r11 * x0 + r12 * x1 + r13 * x2, r21 * x0 + r22 * x1 + r23 * x2, r31 * x0 + r32 * x1 + r33 * x2
+    kx, u, ms1 = h1[0] * x0 + h1[1] * x1 + h1[2] * x2, 1.0 - c1, -s1
+    x0, x1, x2 = (
+        c1 * x0 + ms1 * (h1[1] * x2 - h1[2] * x1) + u * kx * h1[0],
+        c1 * x1 + ms1 * (h1[2] * x0 - h1[0] * x2) + u * kx * h1[1],
+        c1 * x2 + ms1 * (h1[0] * x1 - h1[1] * x0) + u * kx * h1[2],
+    )
+    a, ep = f.h2xe, f.e_perp
+    q14 = math.atan2(x0 * a[0] + x1 * a[1] + x2 * a[2], x0 * ep[0] + x1 * ep[1] + x2 * ep[2])
+    # y = R(h1, -q1) w - p12 - R(h2, q14) (p45 + R(h5, q5) p56)
+    a, p45 = f.h5p56, k.p45
+    b0 = p45[0] + a[0] + c5 * a[3] + s5 * a[6]
+    b1 = p45[1] + a[1] + c5 * a[4] + s5 * a[7]
+    b2 = p45[2] + a[2] + c5 * a[5] + s5 * a[8]
+    c14, s14 = math.cos(q14), math.sin(q14)
+    kx, u = h2[0] * b0 + h2[1] * b1 + h2[2] * b2, 1.0 - c14
+    b0, b1, b2 = (
+        c14 * b0 + s14 * (h2[1] * b2 - h2[2] * b1) + u * kx * h2[0],
+        c14 * b1 + s14 * (h2[2] * b0 - h2[0] * b2) + u * kx * h2[1],
+        c14 * b2 + s14 * (h2[0] * b1 - h2[1] * b0) + u * kx * h2[2],
+    )
+    w0, w1, w2 = w
+    kx, u = h1[0] * w0 + h1[1] * w1 + h1[2] * w2, 1.0 - c1
+    p12 = k.p12
+    y0 = c1 * w0 + ms1 * (h1[1] * w2 - h1[2] * w1) + u * kx * h1[0] - p12[0] - b0
+    y1 = c1 * w1 + ms1 * (h1[2] * w0 - h1[0] * w2) + u * kx * h1[1] - p12[1] - b1
+    y2 = c1 * w2 + ms1 * (h1[0] * w1 - h1[1] * w0) + u * kx * h1[2] - p12[2] - b2
     A, B, C0 = k.sp3
-    yy = _dot(y, y)
+    yy = y0 * y0 + y1 * y1 + y2 * y2
     q3s, exact = sinusoid(A, B, C0 - 0.5 * yy)  # SP3: |p23 + R3 p34| = |y|
     if not exact:  # out of the planar arm's reach unless within the tolerance (then flagged and checked)
-        if not q3s or abs(_norm(_add(k.p23, _turn(h3, q3s[0], k.p34))) - math.sqrt(yy)) > k.tol:
+        if not q3s or abs(_norm(_add(k.p23, _turn(k.h[2], q3s[0], k.p34))) - math.sqrt(yy)) > k.tol:
             return
     if not (exact and len(q3s) == 2):
         note = "; ".join(s for s in (note, _EDGE) if s)
-    for q3, sign in zip(q3s, "+-"):
-        q2 = _sp1(_add(k.p23, _turn(h3, q3, k.p34)), y, h2)
-        q4 = k.s4 * (q14 - q2 - k.s3 * q3)
-        out.append(((q1, q2, q3, q4, q5, q6), dict(labels, elbow=sign), note))
+    yp0, yp1, yp2, yq0, yq1, yq2 = (y0 * v[0] + y1 * v[1] + y2 * v[2] for v in f.theta2)
+    s3, s4 = k.s3, k.s4
+    for q3, sign in zip(q3s, "+-"):  # theta2 by SP1: p23 + R(h3, q3) p34 -> y about h2 (_theta2_parts)
+        c3, sn3 = math.cos(q3), math.sin(q3)
+        q2 = math.atan2(yp0 + c3 * yp1 + sn3 * yp2, yq0 + c3 * yq1 + sn3 * yq2)
+        out.append(((q1, q2, q3, s4 * (q14 - q2 - s3 * q3), q5, q6), dict(labels, elbow=sign), note))
 
 
 def solve(consts, T):
@@ -444,7 +569,18 @@ def solve_rows(consts, rows, wrap=False):
     k = consts
     (r11, r12, r13, px), (r21, r22, r23, py), (r31, r32, r33, pz), _ = rows
     p = (px, py, pz)
-    R06 = _mmt((r11, r12, r13, r21, r22, r23, r31, r32, r33), k.R6T)  # R R_6T^T
+    t11, t12, t13, t21, t22, t23, t31, t32, t33 = k.R6T
+    R06 = (  # R R_6T^T
+        r11 * t11 + r12 * t12 + r13 * t13,
+        r11 * t21 + r12 * t22 + r13 * t23,
+        r11 * t31 + r12 * t32 + r13 * t33,
+        r21 * t11 + r22 * t12 + r23 * t13,
+        r21 * t21 + r22 * t22 + r23 * t23,
+        r21 * t31 + r22 * t32 + r23 * t33,
+        r31 * t11 + r32 * t12 + r33 * t13,
+        r31 * t21 + r32 * t22 + r33 * t23,
+        r31 * t31 + r32 * t32 + r33 * t33,
+    )
     w = _sub(_sub(p, k.p01), _mv(R06, k.p6T))
     v6 = _mv(R06, k.h[5])
     pairs, reason = _first_pairs(k, w, v6)
@@ -453,12 +589,12 @@ def solve_rows(consts, rows, wrap=False):
         _rest(k, q1, q5, w, R06, labels, note, raw)
     off = k.offsets
     out = []
-    rem, two_pi = math.remainder, 2.0 * math.pi
+    rem, two_pis = math.remainder, (2.0 * math.pi,) * 6
     for q, labels, note in raw:
         if note is not None and not _reaches(k, q, R06, p):
             continue  # a least-squares step that does not reach the target
-        values = [qi + oi for qi, oi in zip(q, off)]
-        out.append(([rem(v, two_pi) for v in values] if wrap else values, labels, note))
+        values = list(map(add, q, off)) if any(off) else list(q)
+        out.append((list(map(rem, values, two_pis)) if wrap else values, labels, note))
     if out:
         return out, None
     return (
@@ -522,32 +658,14 @@ def solve_batch_marked(consts, T):
     >>> values.shape, valid.sum(axis=1).tolist(), marked.tolist()
     ((2, 8, 6), [2, 2], [False, False])
     """
-    T = np.asarray(T, dtype=float)
+    return in_blocks(_marked_block, consts, T)
+
+
+def _marked_block(consts, T):
+    """:func:`solve_batch_marked` on one block: :func:`_block`, then its poses to redo by :func:`solve`."""
+    values, valid, redo = _block(consts, T)
     labels = branches(consts)
-    slot = {tuple(sorted(b.items())): i for i, b in enumerate(labels)}
-    N = len(T)
-    values = np.full((N, len(labels), 6), np.nan)
-    valid = np.zeros((N, len(labels)), dtype=bool)
-    redo = np.zeros(N, dtype=bool)
-    for start in range(0, N, BLOCK):
-        v, ok, again = _block(consts, T[start : start + BLOCK])
-        values[start : start + len(v)], valid[start : start + len(v)] = v, ok
-        redo[start : start + len(v)] = again
-    marked = np.zeros(N, dtype=bool)
-    for n in np.flatnonzero(redo):
-        values[n], valid[n] = np.nan, False
-        cands = solve(consts, T[n])[0]
-        for q, branch, sing in cands:
-            i = slot.get(tuple(sorted(branch.items())))
-            marked[n] |= sing is not None or i is None or valid[n, i]
-            if i is not None and not valid[n, i]:
-                values[n, i] = q
-                valid[n, i] = True
-        if len(cands) > 1:
-            v = np.array([c[0] for c in cands])
-            gap = np.abs(np.remainder(v[:, None, :] - v[None, :, :] + math.pi, 2 * math.pi) - math.pi).max(axis=2)
-            marked[n] |= bool((gap[np.triu_indices(len(v), 1)] < COINCIDE).any())
-    return values, valid, labels, marked
+    return values, valid, labels, redo_scalar(solve, consts, T, values, valid, redo, labels, COINCIDE)
 
 
 # ------------------------------------------------------------------------ batch twins of the steps
@@ -569,28 +687,31 @@ def _first_pairs_b(k, w, v6):
         x, y = _sinusoid_terms(n1, w, h2), _sinusoid_terms(n1, v6, h2)
         z, u = _sinusoid_terms(h5, _neg(k.p56), h2), _sinusoid_terms(h5, _neg(h6), h2)
         second = ((k.d1 - z[0], -z[1], -z[2]), (-u[0], -u[1], -u[2]))
-        t1, t5, ok, doubtful, degenerate = _two_sinusoids_batch((x, y), second)
+        t1, t5, (c1, s1, c5, s5), ok, doubtful, degenerate = _two_sinusoids_batch((x, y), second)
         redo |= degenerate | doubtful.any(axis=0)
-        key = np.where(ok, np.remainder(t1 + math.pi, 2 * math.pi), np.inf)  # sort by theta1 in (-pi, pi]
-        order = np.argsort(key, axis=0, kind="stable")
-        t1, t5, ok = (np.take_along_axis(a, order, axis=0) for a in (t1, t5, ok))
-        return [(t1[a], t5[a], ok[a]) for a in range(4)], redo
+        t1, t5, c1, s1, c5, s5, ok = _reorder(_theta1_order(t1, ok), (t1, t5, c1, s1, c5, s5, ok))
+        return [(t1[a], t5[a], ok[a], (c1[a], s1[a], c5[a], s5[a])) for a in range(4)], redo
     A, B, C = _sp4_coefficients(h2, w, n1, k.d1 + _dot(h2, k.p56))
-    q1p, q1m, ok1, near1 = _sinusoid_b(A, B, C)
+    q1p, q1m, (c1p, s1p, c1m, s1m), ok1, near1 = _sinusoid_cs_b(A, B, C)
     redo |= near1
     out = []
-    for q1 in (q1p, q1m):
-        A5, B5, C5 = _sp4_coefficients(h2, h6, h5, _dot(h2, _rotate(h1, np.cos(q1), -np.sin(q1), v6)))
-        q5p, q5m, ok5, near5 = _sinusoid_b(A5, B5, C5)
+    for q1, c1, s1 in ((q1p, c1p, s1p), (q1m, c1m, s1m)):
+        A5, B5, C5 = _sp4_coefficients(h2, h6, h5, _dot(h2, _rotate(h1, c1, -s1, v6)))
+        q5p, q5m, (c5p, s5p, c5m, s5m), ok5, near5 = _sinusoid_cs_b(A5, B5, C5)
         redo |= ok1 & near5
-        out += [(q1, q5p, ok1 & ok5), (q1, q5m, ok1 & ok5)]
+        out += [(q1, q5p, ok1 & ok5, (c1, s1, c5p, s5p)), (q1, q5m, ok1 & ok5, (c1, s1, c5m, s5m))]
     return out, redo
 
 
 def _block(k, T):
-    """One vectorised block: (values (N, 8, 6), valid (N, 8), redo (N,)) for T (N, 4, 4); see :func:`solve_batch_marked`."""
+    """One vectorised block: (values (N, 8, 6), valid (N, 8), redo (N,)) for T (N, 4, 4); see :func:`solve_batch_marked`.
+
+    The cosines and sines of the angles come without trigonometric calls (from the quartic, the
+    atan2 inputs of subproblem 1 and the roots of subproblem 3), and the constant vectors turn by
+    their Rodrigues parts (:class:`_Fast`)."""
     R, p = split_pose(T)
-    h1, h2, h3, h5, h6 = k.h[0], k.h[1], k.h[2], k.h[4], k.h[5]
+    h1, h2, h6 = k.h[0], k.h[1], k.h[5]
+    f = k.fast
     Rt = tuple(R[i, j] for i in range(3) for j in range(3))
     R06 = _mmt(Rt, k.R6T)
     w = _sub(_sub((p[0], p[1], p[2]), k.p01), _mv(R06, k.p6T))
@@ -601,23 +722,26 @@ def _block(k, T):
     valid = np.empty((8, N), dtype=bool)
     A3, B3, C30 = k.sp3
     off = k.offsets
-    for a, (q1, q5, ok) in enumerate(pairs):
-        c1, s1, c5, s5 = np.cos(q1), np.sin(q1), np.cos(q5), np.sin(q5)
-        v = _mtv(R06, _rotate(h1, c1, s1, h2))
+    for a, (q1, q5, ok, (c1, s1, c5, s5)) in enumerate(pairs):
+        v = _mtv(R06, _turn_parts(f.h1h2, c1, s1))
         redo |= ok & (_cross_norm(h6, v) <= NEAR_EDGE)  # theta6 (nearly) free
-        q6 = _sp1_b(v, _rotate(h5, c5, -s5, h2), h6)
-        R14e = _rotate(h1, c1, -s1, _mv(R06, _rotate(h6, np.cos(q6), -np.sin(q6), _rotate(h5, c5, -s5, k.e))))
-        q14 = _sp1_b(k.e, R14e, h2)
-        b = _add(k.p45, _rotate(h5, c5, s5, k.p56))
-        y = _sub(_sub(_rotate(h1, c1, -s1, w), k.p12), _rotate(h2, np.cos(q14), np.sin(q14), b))
-        q3p, q3m, ok3, near3 = _sinusoid_b(A3, B3, C30 - 0.5 * _dot(y, y))
+        q6, c6, s6 = _angle_cs(*_sp1_yx_b(v, _turn_parts(f.h5h2, c5, -s5), h6))
+        R14e = _rotate(h1, c1, -s1, _mv(R06, _rotate(h6, c6, -s6, _turn_parts(f.h5e, c5, -s5))))
+        q14, c14, s14 = _angle_cs(*_sp1_yx_b(k.e, R14e, h2))
+        b = _add(k.p45, _turn_parts(f.h5p56, c5, s5))
+        y = _sub(_sub(_rotate(h1, c1, -s1, w), k.p12), _rotate(h2, c14, s14, b))
+        q3p, q3m, (c3p, s3p, c3m, s3m), ok3, near3 = _sinusoid_cs_b(A3, B3, C30 - 0.5 * _dot(y, y))
         redo |= ok & near3
-        for e, q3 in enumerate((q3p, q3m)):
-            q2 = _sp1_b(_add(k.p23, _rotate(h3, np.cos(q3), np.sin(q3), k.p34)), y, h2)
+        yp0, yp1, yp2, yq0, yq1, yq2 = (_dot(y, v) for v in f.theta2)
+        for e, (q3, c3, s3) in enumerate(((q3p, c3p, s3p), (q3m, c3m, s3m))):
+            q2 = np.arctan2(yp0 + c3 * yp1 + s3 * yp2, yq0 + c3 * yq1 + s3 * yq2)  # SP1 (_theta2_parts)
             q4 = k.s4 * (q14 - q2 - k.s3 * q3)
             i = 2 * a + e
             for j, qj in enumerate((q1, q2, q3, q4, q5, q6)):
-                values[i, j] = qj + off[j]
+                if off[j]:
+                    np.add(qj, off[j], out=values[i, j])
+                else:
+                    values[i, j] = qj
             valid[i] = ok & ok3
     nan_where_invalid(values, valid)
     return values.transpose(2, 0, 1), valid.T, redo
