@@ -83,6 +83,18 @@ def redo_scalar(solve, consts, T, values, valid, redo, labels, coincide=1e-6):
     label. A pose is marked when a candidate is flagged singular, has no free slot of its label, or
     two candidates are within ``coincide`` rad in every joint (modulo 2 pi): there the scalar
     pipeline flags or merges solutions, which the batch pipeline does not.
+
+    A toy scalar solver with one branch and a flagged candidate for the second pose:
+
+    >>> import numpy as np
+    >>> def solve(consts, T):
+    ...     return [([float(T[0, 3])], {"b": "1"}, "singular" if T[0, 3] > 1 else None)], None
+    >>> T = np.stack([np.eye(4), np.eye(4)]); T[1, 0, 3] = 2.0
+    >>> values, valid = np.full((2, 1, 1), np.nan), np.zeros((2, 1), dtype=bool)
+    >>> redo_scalar(solve, None, T, values, valid, np.array([True, True]), [{"b": "1"}]).tolist()
+    [False, True]
+    >>> values[:, 0, 0].tolist(), valid[:, 0].tolist()
+    ([0.0, 2.0], [True, True])
     """
     slot = {tuple(sorted(b.items())): i for i, b in enumerate(labels)}
     marked = np.zeros(len(T), dtype=bool)

@@ -699,7 +699,15 @@ def branches(consts):
 
 
 def solve_batch(consts, T):
-    """:func:`solve` for T (N, 4, 4): (values (N, 8, 6), valid (N, 8), branches); see :func:`solve_batch_marked`."""
+    """:func:`solve` for T (N, 4, 4): (values (N, 8, 6), valid (N, 8), branches); see :func:`solve_batch_marked`.
+
+    >>> import numpy as np, dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("offset_wrist_6r")
+    >>> values, valid, branches = solve_batch(prepare(chain_from_robot(arm)), arm.fk([[0.1, 0.2, 0.3, 0.4, 0.5, 0.6]]))
+    >>> values.shape, len(branches), all(np.allclose(arm.fk(v), arm.fk([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]), atol=1e-9) for v in values[0][valid[0]])
+    ((1, 8, 6), 8, True)
+    """
     return solve_batch_marked(consts, T)[:3]
 
 

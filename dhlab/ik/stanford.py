@@ -231,7 +231,11 @@ def solve_rows(consts, rows, wrap=False):
 
 
 def branches():
-    """Branch order of :func:`solve_batch`: the arm's (:func:`dhlab.ik.spherical_arm.rrp_branches`) x (noflip, flip)."""
+    """Branch order of :func:`solve_batch`: the arm's (:func:`dhlab.ik.spherical_arm.rrp_branches`) x (noflip, flip).
+
+    >>> len(branches()), branches()[0]
+    (8, {'shoulder': 'right', 'd3': 'positive', 'wrist': 'noflip'})
+    """
     return [{"shoulder": sh, "d3": sg, "wrist": wr} for sh, sg in rrp_branches() for wr in ("noflip", "flip")]
 
 

@@ -768,6 +768,12 @@ def real_quartic_roots_batch(c4, c3, c2, c1, c0):
     (relative): a real or a complex pair of one quadratic, or two real roots of the two. There
     the scalar :func:`quartic_roots` decides whether a root is real, and the batch solvers send
     those poses to the scalar path. ``c4`` nonzero.
+
+    :math:`(x-1)(x-2)(x-3)(x-4)` and :math:`x^4 + 1` (no real root):
+
+    >>> x, real, near = real_quartic_roots_batch([1.0, 1.0], [-10.0, 0.0], [35.0, 0.0], [-50.0, 0.0], [24.0, 1.0])
+    >>> sorted(np.round(x[:, 0][real[:, 0]], 12).tolist()), int(real[:, 1].sum()), near.tolist()
+    ([1.0, 2.0, 3.0, 4.0], 0, [False, False])
     """
     c4 = np.asarray(c4, dtype=float)
     b, c, d, e = (np.asarray(v, dtype=float) / c4 for v in (c3, c2, c1, c0))

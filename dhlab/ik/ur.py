@@ -271,6 +271,13 @@ def solve_rows(consts, rows, wrap=False, near=None):
     :func:`dhlab.ik.solve`): theta1 once per shoulder, theta4 per candidate, theta6 where it
     is chosen; theta2, theta3, theta5 and the regular theta6 are atan2 values (of
     :math:`\\pm\\cos\\alpha`), inside [-pi, pi] already, where the remainder leaves them unchanged.
+
+    >>> import dhlab
+    >>> from dhlab.ik.chain import chain_from_robot
+    >>> arm = dhlab.load_robot("ur5")
+    >>> cands, reason = solve_rows(prepare(chain_from_robot(arm)), arm.fk([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]).tolist(), wrap=True)
+    >>> len(cands), reason
+    (8, None)
     """
     c = consts
     sig1, e2, e3, D, tau, sa5, ca6, sa6 = c.sig1, c.e2, c.e3, c.D, c.tau, c.sa5, c.ca6, c.sa6
