@@ -168,7 +168,18 @@ def offsets_base_tool_puma():
     return puma.replace(theta=theta, limits=limits, base=base, tool=tool, name="puma, offsets, base, tool")
 
 
-FAST_ROBOTS = ["puma560", "puma560_mdh", "irb140", "kr5", "stanford_arm", "ur5", "ur10", "shifted", "obt"]
+FAST_ROBOTS = [
+    "puma560",
+    "puma560_mdh",
+    "irb140",
+    "kr5",
+    "stanford_arm",
+    "ur5",
+    "ur10",
+    "offset_wrist_6r",
+    "shifted",
+    "obt",
+]
 
 
 @pytest.mark.parametrize("name", FAST_ROBOTS)
@@ -213,3 +224,13 @@ def test_fast_path_leaves_a_prismatic_value_beyond_pi_as_it_is(a3):
     sols = arm.ik(arm.fk(q))
     assert any(np.abs(s.q - q).max() < 1e-9 for s in sols)
     assert all(3.5 - 1e-12 <= s.q[2] <= 5.0 + 1e-12 for s in sols)
+
+
+def test_limits_of_exactly_pi_need_no_shift():
+    """A wrapped angle lies in [-pi, pi], so limits of exactly +-180 deg (offset_wrist_6r's joints
+    4 and 6) hold every one: no +-2 pi shift is tried there (pipeline.JointTable.shifts), while
+    limits reaching past pi on one side (the shifted Puma) do need it."""
+    arm = dhlab.load_robot("offset_wrist_6r")
+    assert np.isclose(np.abs(arm.limits[[3, 5]]), np.pi).all()
+    assert not any(arm.geometry.joint_table.shifts)
+    assert any(shifted_puma().geometry.joint_table.shifts)

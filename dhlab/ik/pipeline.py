@@ -91,12 +91,12 @@ class JointTable:
         self.plain = all(self.rev) and not any(self.off)
         self.two_pis = (TWO_PI,) * len(self.off)
         margin = 1e-9
+        # a +-2 pi shift can bring a wrapped angle into the limits only when they reach beyond
+        # [-pi, pi] on one side and do not hold all of it (limits of exactly +-pi need none)
         self.shifts = tuple(
             rev
-            and not (
-                (lo <= -math.pi - margin and hi >= math.pi + margin)
-                or (lo > -math.pi + margin and hi < math.pi - margin)
-            )
+            and (lo < -math.pi - margin or hi > math.pi + margin)
+            and not (lo <= -math.pi - margin and hi >= math.pi + margin)
             for rev, lo, hi in zip(self.rev, self.lo, self.hi)
         )
         self.any_shift = any(self.shifts)
