@@ -59,7 +59,7 @@ test: $(DEV_STAMP) browser-deps sandbox-deps
 	$(BIN)/ruff format --check $(LINTED)
 	MPLBACKEND=Agg $(BIN)/python -m pytest -q -n auto --dist loadfile --hypothesis-profile=ci \
 	  --cov=dhlab --cov-report=term-missing:skip-covered --cov-fail-under=95 \
-	  --doctest-modules dhlab tests $(wildcard notebooks/*.ipynb) --nbval-lax
+	  --doctest-modules dhlab tests $(wildcard notebooks/*.ipynb) --nbval-lax --nbval-cell-timeout=600
 
 bench: $(LAB_STAMP)
 	@for b in benchmarks/bench_*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done
