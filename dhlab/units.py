@@ -115,12 +115,26 @@ def check_joint_values(q, robot, name="q"):
     over = np.abs(q).reshape(-1, q.shape[-1]) > bound
     joints = np.flatnonzero(np.any(over, axis=0)) + 1
     if joints.size:
-        worst = float(np.max(np.abs(q).reshape(-1, q.shape[-1])[:, joints - 1]))
         shown = _fmt(q) if q.ndim == 1 else name
         _warn(
-            f"{name}: revolute joint(s) {', '.join(map(str, joints))} reach {worst:g}, "
-            f"more than two turns (4 pi = 12.57) and beyond the limits: " + HINT.format(shown)
+            f"{name}: {_joints_and_values(q, joints)}: more than two turns (4 pi = 12.57) and beyond the limits: "
+            + HINT.format(shown)
         )
+
+
+def _joints_and_values(q, joints):
+    """ "revolute joint 2 = 45, joint 3 = 180" (each joint with its own value; of a batch, the
+    value of largest magnitude, "reaches").
+
+    >>> _joints_and_values(np.array([0, 45, 180.0]), np.array([2, 3]))
+    'revolute joint 2 = 45, joint 3 = 180'
+    >>> _joints_and_values(np.array([[0, 1.0], [0, -90.0]]), np.array([2]))
+    'revolute joint 2 reaches -90'
+    """
+    rows = q.reshape(-1, q.shape[-1])
+    values = [float(rows[int(np.argmax(np.abs(rows[:, j - 1]))), j - 1]) for j in joints]
+    sign = " = " if q.ndim == 1 else " reaches "
+    return "revolute " + ", ".join(f"joint {j}{sign}{v:g}" for j, v in zip(joints, values))
 
 
 def check_angles(values, name):

@@ -43,6 +43,8 @@ __all__ = [
     "ik_choices",
     "ik_status",
     "orientation_sliders",
+    "position_sliders",
+    "ik_notes",
     "target_request",
     "ik_start_pose",
     "dh_row_transform",
@@ -317,6 +319,45 @@ CONTROLS_TEXT = {
 }
 
 
+# the position coordinates a class ignores: the planar classes control x and y in the base
+# plane, never z (the panel hides the z slider and keeps z at the start pose's value)
+IGNORED_COORDS = {"xy": ("z",), "xy-phi": ("z",)}
+
+
+def position_sliders(controls, coords="cartesian"):
+    """Which of the IK panel's three position sliders the class uses (True) or ignores (False).
+
+    A planar class ("xy", "xy-phi") ignores z, so the panel hides that slider; in spherical
+    coordinates every slider moves z, so such a class cannot use them (ValueError).
+
+    >>> position_sliders("xy"), position_sliders("xy", "cylindrical"), position_sliders("pose")
+    ((True, True, False), (True, True, False), (True, True, True))
+    """
+    ignored = IGNORED_COORDS.get(controls, ())
+    names = [name for name, _ in COORDS[coords]]
+    if ignored and coords == "spherical":
+        raise ValueError(
+            f"a class that controls {CONTROLS_TEXT.get(controls, controls)} ignores z, and every "
+            "spherical coordinate moves z: use coords='cartesian' or 'cylindrical'"
+        )
+    return tuple(name not in ignored for name in names)
+
+
+def ik_notes(solutions):
+    """The solutions' sentences (:meth:`all_notes`) as one line, or ``""``: the ignored part of
+    the target and what the class controls, the orientation a redundant target chose, ...
+
+    >>> import dhlab
+    >>> arm = dhlab.load_robot("planar_2r")
+    >>> print(ik_notes(arm.ik(position=[1.2, 0.5, 0.3])))
+    Planar 2R (planar-2R) controls x and y only: the rest of the target is ignored, and the solutions miss it by 0.3 m in position
+    >>> ik_notes(arm.ik(position=[1.2, 0.5, 0.0]))
+    ''
+    """
+    notes = getattr(solutions, "all_notes", None)
+    return " ".join(notes()) if notes is not None else ""
+
+
 def orientation_sliders(controls):
     """The RPY angles the IK panel lets the student set, for a class that controls ``controls``.
 
@@ -531,7 +572,9 @@ def ik_panel(robot, view=None, coords="cartesian", q=None):
     Returns
     -------
     ipywidgets.VBox with attributes ``position``, ``orientation`` (slider lists; only the
-    offered orientation sliders), ``coords``, ``status``, ``table`` and ``branch`` widgets,
+    offered orientation sliders; a position slider the class ignores, z of a planar class, is
+    hidden: :func:`position_sliders`), ``coords``, ``status``, ``notes`` (the sentences of
+    :func:`ik_notes`, e.g. the ignored part of the target), ``table`` and ``branch`` widgets,
     ``controls`` (what the class controls) and ``solutions`` (the last result).
 
     Examples
@@ -561,7 +604,9 @@ def ik_panel(robot, view=None, coords="cartesian", q=None):
     _, start = target_request(robot, q0, controls)
     rpy = dict(zip(("roll", "pitch", "yaw"), start[3:]))
     offered = orientation_sliders(controls)
-    coord_box = w.ToggleButtons(options=list(COORDS), value=coords, description="position")
+    position_sliders(controls, coords)  # a planar class in spherical coordinates: a clear error
+    systems = [c for c in COORDS if not (c == "spherical" and controls in IGNORED_COORDS)]
+    coord_box = w.ToggleButtons(options=systems, value=coords, description="position")
     pos = [
         w.FloatSlider(
             description="", step=0.005, continuous_update=False, readout_format=".3f", layout=w.Layout(width="420px")
@@ -580,7 +625,7 @@ def ik_panel(robot, view=None, coords="cartesian", q=None):
         )
         for n in offered
     }
-    status, table = w.HTML(), w.HTML()
+    status, notes, table = w.HTML(), w.HTML(), w.HTML()
     branch = w.Dropdown(description="branch", options=[], layout=w.Layout(width="420px"))
     panel = w.VBox()
 
@@ -599,6 +644,8 @@ def ik_panel(robot, view=None, coords="cartesian", q=None):
                 s.value = float(np.degrees(v)) if unit == "deg" else float(v)
                 s.min, s.max = lo, hi
             s.description = f"{name} ({unit})"
+        for s, used in zip(pos, position_sliders(controls, system)):
+            s.layout.display = None if used else "none"  # the class ignores it: not offered
 
     def angles():
         if not offered:
@@ -612,6 +659,7 @@ def ik_panel(robot, view=None, coords="cartesian", q=None):
         ok = len(sols) > 0
         color = "#2ca02c" if ok else "#d62728"
         status.value = f"<b style='color:{color}'>{html.escape(ik_status(sols))}</b>"
+        notes.value = f"<i>{html.escape(ik_notes(sols))}</i>" if ik_notes(sols) else ""
         table.value = ik_table(robot, sols)
         branch.options = ik_choices(sols)
         branch.value = nearest_choice(sols, panel.shown, getattr(robot, "is_prismatic", None)) if ok else None
@@ -649,11 +697,12 @@ def ik_panel(robot, view=None, coords="cartesian", q=None):
         *pos,
         *rot.values(),
         status,
+        notes,
         branch,
         table,
     ] + ([view.widget()] if view is not None else [])
     panel.position, panel.orientation, panel.coords = pos, list(rot.values()), coord_box
-    panel.status, panel.table, panel.branch, panel.controls = status, table, branch, controls
+    panel.status, panel.notes, panel.table, panel.branch, panel.controls = status, notes, table, branch, controls
     panel.shown = np.asarray(q0, dtype=float)  # the dropdown starts at the branch of the starting pose
     solve()
     return panel

@@ -137,7 +137,7 @@ def test_prismatic_lengths_beyond_two_pi_metres_are_not_angles():
 def test_fk_of_degrees_warns_and_shows_the_fix(puma):
     with pytest.warns(
         DegreesWarning,
-        match=r"q: revolute joint\(s\) 2, 3, 5 reach 180, more than two turns.*"
+        match=r"q: revolute joint 2 = 45, joint 3 = 180, joint 5 = 45: more than two turns.*"
         + HINT
         + r"\[0, 45, 180, 0, 45, 0\]\)\?",
     ):
@@ -147,12 +147,12 @@ def test_fk_of_degrees_warns_and_shows_the_fix(puma):
 def test_fk_batch_of_degrees_warns(puma):
     Q = np.zeros((5, 6))
     Q[3, 1] = 90.0
-    with pytest.warns(DegreesWarning, match=r"revolute joint\(s\) 2 reach 90.*" + HINT + r"q\)"):
+    with pytest.warns(DegreesWarning, match=r"revolute joint 2 reaches 90: .*" + HINT + r"q\)"):
         puma.fk(Q)
 
 
 def test_frames_of_degrees_warns(puma):
-    with pytest.warns(DegreesWarning, match=HINT):
+    with pytest.warns(DegreesWarning, match=r"revolute joint 5 = -30: .*" + HINT):
         puma.frames([0, 0, 0, 0, -30, 0])
 
 
@@ -162,13 +162,13 @@ def test_joint_values_up_to_two_turns_are_quiet_as_ik_returns_them_unwrapped(pum
         puma.fk([0, 0, 0, 2.5 * np.pi, 0, -3.9 * np.pi])  # e.g. q6 = 8.69 from ik(limits=False)
         for s in puma.ik(puma.fk([0.1, 0.5, -0.3, 0.0, 1e-9, 0.1]), limits=False):
             puma.fk(s.q)
-    with pytest.warns(DegreesWarning, match=r"joint\(s\) 6 reach 12.6"):
+    with pytest.warns(DegreesWarning, match=r"revolute joint 6 = 12.6: "):
         puma.fk([0, 0, 0, 0, 0, 12.6])
 
 
 def test_ik_near_in_degrees_warns(puma):
     T = puma.fk([0.1, 0.5, -0.3, 0.2, 0.4, 0.1])
-    with pytest.warns(DegreesWarning, match=r"near: revolute joint\(s\) 2 reach 30.*" + HINT):
+    with pytest.warns(DegreesWarning, match=r"near: revolute joint 2 = 30: .*" + HINT):
         puma.ik(T, near=[0, 30, 0, 0, 0, 0])
 
 
@@ -181,7 +181,7 @@ def test_the_warning_points_at_the_callers_line(puma):
 def test_a_mixed_revolute_prismatic_robot_checks_only_revolute_values():
     stanford = dhlab.load_robot("stanford_arm")  # RRPRRR: joint 3 slides
     q = np.array([0.1, 0.2, 0.5, 0.0, 0.3, 0.0])
-    with pytest.warns(DegreesWarning, match=r"revolute joint\(s\) 4 reach"):
+    with pytest.warns(DegreesWarning, match=r"revolute joint 4 = 20: "):
         stanford.fk(q + [0, 0, 0, 20, 0, 0])
     with warnings.catch_warnings():
         warnings.simplefilter("error")
@@ -230,5 +230,18 @@ def test_a_joint_whose_limits_pass_one_turn_may_use_them_and_warns_beyond():
         warnings.simplefilter("error")
         irb.fk(q)
         irb.fk(np.tile(q, (3, 1)))
-    with pytest.warns(DegreesWarning, match=r"revolute joint\(s\) 6 reach 13.8"):
+    with pytest.warns(DegreesWarning, match=r"revolute joint 6 = 13.8"):
         irb.fk(q + [0, 0, 0, 0, 0, 7.0])
+
+
+def test_the_warning_names_each_joint_with_its_own_value_never_the_largest_for_all(puma):
+    with pytest.warns(DegreesWarning) as record:
+        puma.fk([0, -20, 0, 0, 45, 90])
+    text = str(record[0].message)
+    assert "joint 2 = -20, joint 5 = 45, joint 6 = 90:" in text, text
+    Q = np.zeros((3, 6))
+    Q[0, 2], Q[2, 2], Q[1, 4] = 30.0, -60.0, 15.0
+    with pytest.warns(DegreesWarning) as record:
+        puma.fk(Q)
+    text = str(record[0].message)
+    assert "joint 3 reaches -60, joint 5 reaches 15:" in text, text

@@ -387,3 +387,38 @@ def test_ik_panel_preselects_the_branch_of_its_pose_and_keeps_the_nearest_as_the
     panel.position[0].value += 0.01
     assert panel.solutions[panel.branch.value].branch == chosen
     assert W.nearest_choice(panel.solutions, view.shown[-1], puma.is_prismatic) == panel.branch.value
+
+
+def test_ik_panel_of_a_planar_arm_hides_z_and_shows_the_ignored_part_under_the_status():
+    robot = dhlab.load_robot("planar_2r")
+    view = RecordingView()
+    panel = W.ik_panel(robot, view)
+    shown = [s.description for s in panel.position if s.layout.display != "none"]
+    assert shown == ["x (m)", "y (m)"], shown  # the class ignores z: no z slider offered
+    assert "spherical" not in panel.coords.options
+    assert panel.notes.value == ""  # the start target lies in the plane: nothing ignored
+    panel.coords.value = "cylindrical"
+    shown = [s.description for s in panel.position if s.layout.display != "none"]
+    assert shown == ["rho (m)", "phi (deg)"], shown
+    panel.position[2].value = 0.3  # z set anyway (a script, not the student's slider)
+    assert "ignored" in panel.notes.value and "0.3 m" in panel.notes.value, panel.notes.value
+    assert "x and y" in panel.notes.value
+    for s in panel.solutions:  # the part it controls is reached (oracle: FK in the plane)
+        p = robot.fk(s.q)[:3, 3]
+        x, y = view.targets[-1][:2]
+        assert np.hypot(p[0] - x, p[1] - y) < 1e-9
+
+
+def test_position_sliders_of_a_planar_class_refuse_spherical_coordinates():
+    assert W.position_sliders("xy-phi") == (True, True, False)
+    assert W.position_sliders("position", "spherical") == (True, True, True)
+    with pytest.raises(ValueError, match="ignores z"):
+        W.position_sliders("xy", "spherical")
+    with pytest.raises(ValueError, match="ignores z"):
+        W.ik_panel(dhlab.load_robot("planar_2r"), RecordingView(), coords="spherical")
+
+
+def test_ik_panel_of_a_spatial_arm_offers_all_three_position_sliders():
+    panel = W.ik_panel(dhlab.load_robot("elbow_3r"), RecordingView())
+    assert all(s.layout.display != "none" for s in panel.position)
+    assert list(panel.coords.options) == ["cartesian", "cylindrical", "spherical"]
