@@ -461,3 +461,47 @@ def test_an_ex04_answer_in_degrees_is_called_degrees():
     good = ns["ik_2r"]
     ns["ik_2r"] = lambda x, y: [list(np.degrees(q)) for q in good(x, y)]
     assert "your angles look like degrees" in feedback(check("ex04", ns), "ik_2r")
+
+
+def test_the_practice_check_hides_what_the_sandbox_hides_so_it_fails_where_the_grader_fails():
+    import dhlab.transforms as tf
+
+    ns = {}
+    exec("\n".join(solution_cells("ex07_spherical_wrist")), ns)
+    assert check("ex07", ns).score == 10
+
+    def zyz_angles(R):  # the shortcut the sandbox forbids: dhlab's own ZYZ angles
+        a = dhlab.transforms.zyz_from_matrix(R)
+        return [list(a), [a[0] + np.pi, -a[1], a[2] + np.pi]]
+
+    ns["zyz_angles"] = zyz_angles
+    r = check("ex07", ns)
+    zyz_task = next(t for t in r.tasks if t["task"] == "zyz_angles")
+    assert zyz_task["score"] == 0, zyz_task
+    assert "not available while ex07 is graded" in feedback(r, "zyz_angles")
+    assert any("dhlab.transforms (without zyz_from_matrix)" in n for n in r.notes), r.notes
+    assert callable(tf.zyz_from_matrix)  # put back after the check
+    ns["zyz_from_matrix"] = tf.zyz_from_matrix  # imported by name: hidden too, and restored
+    ns["zyz_angles"] = lambda R: [list(ns["zyz_from_matrix"](R))]
+    check("ex07", ns)
+    assert ns["zyz_from_matrix"] is tf.zyz_from_matrix
+
+
+def test_cli_without_feedback_says_how_to_see_the_failing_cases(tmp_path, capsys):
+    from dhlab.cli.grade_commands import FEEDBACK_HINT
+
+    assert main(["grade", str(SOLUTIONS / "ex08_quintic.ipynb"), "--seed", "1"]) == 0
+    assert FEEDBACK_HINT not in capsys.readouterr().out  # full marks: nothing to see
+    nb = json.loads((SOLUTIONS / "ex08_quintic.ipynb").read_text(encoding="utf-8"))
+    for cell in nb["cells"]:
+        src = "".join(cell["source"])
+        if cell["cell_type"] == "code" and "return" in src and "def " in src:
+            cell["source"] = src.replace("return", "return 0.5 * ", 1)
+            break
+    wrong = tmp_path / "ex08_quintic.ipynb"
+    wrong.write_text(json.dumps(nb), encoding="utf-8")
+    main(["grade", str(wrong), "--seed", "1"])
+    out = capsys.readouterr().out
+    assert "run with --feedback to see the failing cases" in out, out
+    main(["grade", str(wrong), "--seed", "1", "--feedback"])
+    assert FEEDBACK_HINT not in capsys.readouterr().out  # the cases are already shown

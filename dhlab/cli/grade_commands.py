@@ -102,6 +102,10 @@ def register(subparsers):
     r.set_defaults(func=run_release)
 
 
+#: Under the score table when points were lost (without ``--feedback``).
+FEEDBACK_HINT = "run with --feedback to see the failing cases"
+
+
 def _print_reports(reports, args, single):
     if args.json:
         data = [r.to_dict() for r in reports]
@@ -117,6 +121,8 @@ def _print_reports(reports, args, single):
                 print(f"  ! {p}")
             if r.tasks:
                 print(r.table())
+            if r.tasks and r.score < r.max_score:
+                print(FEEDBACK_HINT)
         print()
     if len(reports) > 1:
         total = sum(r.score for r in reports)

@@ -11,6 +11,7 @@ cases (seed None), which are not the graded ones.
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import os
 import re
@@ -340,14 +341,69 @@ def check(exercise: str, namespace: dict, case_timeout: float = 5.0):
     ex = get_exercise(exercise)
     cases = ex.cases()
     records = []
-    call_cases(namespace, _jobs(ex, cases), case_timeout, records.append)
+    with hidden_as_in_the_sandbox(ex.hidden_functions, namespace):
+        call_cases(namespace, _jobs(ex, cases), case_timeout, records.append)
     report = _report(ex, None, records, None, cases)
-    allowed = ", ".join(f"dhlab.{m}" for m in ex.dhlab_modules if m != "robots") or "none of dhlab"
+    allowed = sandbox_modules_text(ex)
     report.notes.append(
         f"these are the practice cases, run in this kernel; the grader runs your saved notebook on "
         f"hidden cases in a sandbox that has only {allowed}"
     )
     return report
+
+
+def sandbox_modules_text(ex) -> str:
+    """The parts of dhlab the grading sandbox of ``ex`` has, hidden functions named.
+
+    >>> sandbox_modules_text(get_exercise("ex07")).split(", ")[0]
+    'dhlab.transforms (without zyz_from_matrix)'
+    """
+    hidden = {}
+    for item in ex.hidden_functions:
+        module, _, function = item.rpartition(".")
+        hidden.setdefault(module, []).append(function)
+    parts = [
+        f"dhlab.{m}" + (f" (without {', '.join(hidden[m])})" if m in hidden else "")
+        for m in ex.dhlab_modules
+        if m != "robots"
+    ]
+    return ", ".join(parts) or "none of dhlab"
+
+
+@contextlib.contextmanager
+def hidden_as_in_the_sandbox(hidden_functions, namespace):
+    """Inside the block the functions the sandbox cuts (``"transforms.zyz_from_matrix"``) are
+    gone from their dhlab module and from ``namespace`` (a name the notebook imported), as
+    while grading; both are put back afterwards. The practice check then fails where the
+    grader would, instead of passing a solution that calls them.
+
+    >>> import dhlab.transforms
+    >>> ns = {"zyz_from_matrix": dhlab.transforms.zyz_from_matrix}
+    >>> with hidden_as_in_the_sandbox(("transforms.zyz_from_matrix",), ns):
+    ...     hasattr(dhlab.transforms, "zyz_from_matrix"), "zyz_from_matrix" in ns
+    (False, False)
+    >>> hasattr(dhlab.transforms, "zyz_from_matrix"), "zyz_from_matrix" in ns
+    (True, True)
+    """
+    import importlib
+
+    removed, popped = [], {}
+    try:
+        for item in hidden_functions:
+            module_name, _, function = item.rpartition(".")
+            module = importlib.import_module(f"dhlab.{module_name}")
+            if hasattr(module, function):
+                obj = getattr(module, function)
+                removed.append((module, function, obj))
+                delattr(module, function)
+                popped.update({k: v for k, v in namespace.items() if v is obj})
+        for k in popped:
+            del namespace[k]
+        yield
+    finally:
+        for module, function, obj in removed:
+            setattr(module, function, obj)
+        namespace.update(popped)
 
 
 def _unreadable(path, student, problem, exercise=None, isolated=None):
