@@ -310,12 +310,21 @@ def ik_request(coords, p1, p2, p3, roll=None, pitch=None, yaw=None):
 ORIENTATION_SLIDERS = {"pose": ("roll", "pitch", "yaw"), "xy-phi": ("yaw",), "xyz-yaw": ("yaw",)}
 
 
+#: What each ``controls`` code of :class:`dhlab.ik.geometry.Controls` means, in words (the IK
+#: panel's line, and notebook 10's legend of the classes' table); one entry per code.
 CONTROLS_TEXT = {
     "pose": "position and orientation",
     "position": "the position only",
     "xy": "x and y in the base plane",
     "xy-phi": "x, y and the rotation about the base z axis",
     "xyz-yaw": "the position and the rotation about the base z axis (yaw)",
+    "angle": "the rotation about its one joint axis",
+    "distance": "the extension along its one joint axis",
+    "xyz-pitch": "the position and the pitch of the last frame's x axis in its vertical plane",
+    "xyz-pitch-roll": "the position, the pitch of the roll axis z_n in its vertical plane and the roll about it",
+    "xyz-spin": "the position and the rotation about the last frame's z axis",
+    "pointing": "the direction of the last frame's x axis (where it points), not its position",
+    "orientation": "the orientation of the last frame only (a wrist alone)",
 }
 
 

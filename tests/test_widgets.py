@@ -422,3 +422,13 @@ def test_ik_panel_of_a_spatial_arm_offers_all_three_position_sliders():
     panel = W.ik_panel(dhlab.load_robot("elbow_3r"), RecordingView())
     assert all(s.layout.display != "none" for s in panel.position)
     assert list(panel.coords.options) == ["cartesian", "cylindrical", "spherical"]
+
+
+def test_every_controls_code_of_the_classes_has_a_sentence():
+    from dhlab.ik.classify import rules
+    from dhlab.ik.geometry import Controls
+
+    codes = {c.value for c in Controls}
+    assert codes == set(W.CONTROLS_TEXT), codes ^ set(W.CONTROLS_TEXT)
+    assert {r["controls"] for r in rules()} <= codes
+    assert all(len(text.split()) >= 3 for text in W.CONTROLS_TEXT.values())
