@@ -1,6 +1,7 @@
 """Exercise 12 (the Puma's offset elbow arm): the grader's reference agrees with dhlab's solver
 and with FK, and wrong answers get feedback that says what is wrong."""
 
+import json
 import math
 import re
 from pathlib import Path
@@ -134,3 +135,40 @@ def test_a_graded_notebook_that_forgets_gamma_keeps_task_1_and_is_told_where_tas
     assert tasks["shoulder_angles"]["score"] == 3
     assert tasks["ik_offset_arm"]["score"] < 1
     assert any("the wrist centre of your answer lands" in f for f in tasks["ik_offset_arm"]["feedback"])
+
+
+def test_the_forearm_offset_the_text_describes_is_what_fk_does():
+    """From axis 3 the wrist centre is a3 along x3, then d4 along z3 (not -y3): in frame 3 it is at (0, 0, d4)."""
+    rng = np.random.default_rng(12)
+    a3, d4 = PUMA.a[2], PUMA.d[3]
+    for q in rng.uniform(-np.pi, np.pi, size=(20, 6)):
+        F = PUMA.frames(q)
+        in3 = np.linalg.solve(F[3], np.r_[F[4][:3, 3], 1.0])[:3]
+        np.testing.assert_allclose(in3, [0.0, 0.0, d4], atol=1e-12)
+        # and before the twist alpha_3: a3 along x, d4 at right angles to it in the arm plane
+        R = F[2][:3, :3] @ np.array([[np.cos(q[2]), -np.sin(q[2]), 0], [np.sin(q[2]), np.cos(q[2]), 0], [0, 0, 1]])
+        local = R.T @ (F[4][:3, 3] - F[2][:3, 3])
+        np.testing.assert_allclose(local[:2], [a3, d4], atol=1e-12)
+    for path in (
+        ROOT / "exercises" / "ex12_offset_elbow.ipynb",
+        ROOT / "exercises" / "solutions" / "ex12_offset_elbow.ipynb",
+    ):
+        text = path.read_text(encoding="utf-8")
+        assert "-y_3" not in text and "along $z_3$" in text, path
+    assert "-y_3" not in ex12.__doc__
+
+
+def test_the_exercise_notebooks_of_ex07_and_ex12_have_cell_ids_and_validate_without_warnings():
+    import warnings
+
+    import nbformat
+
+    for stem in ("ex07_spherical_wrist", "ex12_offset_elbow"):
+        for folder in (ROOT / "exercises", ROOT / "exercises" / "solutions"):
+            raw = (folder / f"{stem}.ipynb").read_text(encoding="utf-8")
+            with warnings.catch_warnings():
+                warnings.simplefilter("error")
+                nb = nbformat.reads(raw, as_version=4)
+                nbformat.validate(nb)
+            stored = json.loads(raw)["cells"]  # the ids are in the file, not made up when read
+            assert all("id" in c for c in stored) and len({c["id"] for c in stored}) == len(stored), stem

@@ -199,6 +199,10 @@ def test_plot_path_marks_start_and_end_for_points_and_poses(tmp_path):
     robot = dhlab.load_robot("puma560")
     ax2 = plot_path(poses, robot=robot, q=robot.configurations["qz"])
     assert len(ax2.lines) > len(ax.lines)
+    bodies = max(a.get_zorder() for a in [*ax2.lines, *ax2.collections] if a.get_label() not in ("start", "end"))
+    for name in ("start", "end"):  # the markers are drawn over the robot's bodies and gripper
+        marker = next(c for c in ax2.collections if c.get_label() == name)
+        assert marker.get_zorder() > bodies
     assert (tmp_path / "p.png").exists()
 
 

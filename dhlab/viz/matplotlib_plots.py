@@ -979,8 +979,9 @@ def plot_path(points_or_poses, ax=None, path=None, robot=None, q=None, title=Non
         plot_robot(robot, q, ax=ax, labels=False, title="")
         drawn.append(np.array([ax.get_xlim(), ax.get_ylim(), ax.get_zlim()]).T)
     ax.plot(*P.T, color="#9467bd", linewidth=2, label="path")
-    ax.scatter(*P[0], color="#2ca02c", s=50, marker="o", label="start", depthshade=False)
-    ax.scatter(*P[-1], color="#d62728", s=60, marker="X", label="end", depthshade=False)
+    # on top of the robot's bodies and gripper (plot_robot turns the depth sorting off)
+    ax.scatter(*P[0], color="#2ca02c", s=70, marker="o", label="start", depthshade=False, zorder=POINT_ZORDER)
+    ax.scatter(*P[-1], color="#d62728", s=70, marker="X", label="end", depthshade=False, zorder=POINT_ZORDER)
     if poses is not None:
         extent = max(float(np.max(np.ptp(P, axis=0))), 1e-3)
         for T in poses[np.linspace(0, len(poses) - 1, min(len(poses), 6)).round().astype(int)]:

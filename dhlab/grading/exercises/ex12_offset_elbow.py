@@ -3,11 +3,12 @@
 The arm (joints 1-3) of ``dhlab/robots/puma560.yaml`` has a lateral offset
 :math:`D = d_3 = 0.15005` m (the wrist centre lies :math:`D` beside the arm plane) and a
 forearm offset: from axis 3 the wrist centre is :math:`a_3 = 0.0203` m along :math:`x_3` and
-:math:`d_4 = 0.4318` m along :math:`-y_3` (:math:`\\alpha_3 = -90^\\circ`), i.e. at distance
+:math:`d_4 = 0.4318` m along :math:`z_3`, the axis of joint 4 (in frame 3 it is at
+:math:`(0, 0, d_4)`; the twist :math:`\\alpha_3 = -90^\\circ` turns :math:`z_3` into the arm plane), i.e. at distance
 :math:`R_3 = \\sqrt{a_3^2 + d_4^2}` and angle :math:`\\gamma = \\operatorname{atan2}(d_4, a_3)`
 (Craig 2018, *Introduction to Robotics*, 4th ed., sec. 4.7, the Puma 560; Spong, Hutchinson &
 Vidyasagar 2020, *Robot Modeling and Control*, 2nd ed., ch. 5, the articulated configuration
-with an offset; Siciliano et al. 2009 sec. 2.12).
+with an offset; Siciliano et al. 2009, sec. 2.12; Lynch & Park 2017, *Modern Robotics*, sec. 6.1.1).
 
 .. math::
     m = \\pm\\sqrt{p_x^2 + p_y^2 - D^2}, \\quad
