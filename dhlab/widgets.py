@@ -721,7 +721,7 @@ def ik_panel(robot, view=None, coords="cartesian", q=None):
 def dh_row_transform(a, alpha, d, theta, convention="standard"):
     """The link transform of one DH row, lengths in m and angles in degrees, shape (4, 4).
 
-    Standard: :math:`A = R_z(\\theta) T_z(d) T_x(a) R_x(\\alpha)` (Spong et al. 2020 eq. 3.10);
+    Standard: :math:`A = R_z(\\theta) T_z(d) T_x(a) R_x(\\alpha)` (Spong, Hutchinson & Vidyasagar 2020, 2nd ed., ch. 3);
     modified: :math:`A = R_x(\\alpha) T_x(a) R_z(\\theta) T_z(d)` (Craig 3rd ed. 2005 eq. 3.6).
 
     >>> dh_row_transform(1, 0, 0, 90)[:3, 3].round(6).tolist()
@@ -787,7 +787,7 @@ def _angle_arcs(a, alpha, d, theta, convention, radius):
 def dh_explorer_figure(a, alpha, d, theta, convention="standard", ax=None):
     """Draw frame i-1 (at the origin) and frame i (moved by DH row i), with the path of the origin.
 
-    Row i takes frame i-1 to frame i (Spong et al. 2020 sec. 3.2). The path is drawn thick and
+    Row i takes frame i-1 to frame i (Spong, Hutchinson & Vidyasagar 2020, 2nd ed., ch. 3). The path is drawn thick and
     orange, with its corner marked and its two legs labelled (``d`` along :math:`z_{i-1}`, then
     ``a`` along :math:`x_i`; ``a`` first in modified DH), so the leg along the z axis shows.
 

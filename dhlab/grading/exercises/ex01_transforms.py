@@ -1,4 +1,4 @@
-"""Exercise 1: homogeneous transforms (Spong et al. 2020 sec. 2.7; Siciliano et al. 2009 sec. 2.7).
+"""Exercise 1: homogeneous transforms (Spong, Hutchinson & Vidyasagar 2020, 2nd ed., ch. 2; Siciliano et al. 2009, sec. 2.7).
 
 Reference answers from :mod:`dhlab.transforms`; the student's code runs with its builders disabled.
 """

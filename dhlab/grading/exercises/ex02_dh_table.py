@@ -1,4 +1,4 @@
-"""Exercise 2: write the DH table of a drawn robot (Spong et al. 2020 sec. 3.4).
+"""Exercise 2: write the DH table of a drawn robot (Spong, Hutchinson & Vidyasagar 2020, 2nd ed., ch. 3).
 
 A table is graded by what it does, not by its entries: the position of its tool point (the
 origin of the last DH frame) is compared with the hidden robot's at the home pose and at

@@ -1,4 +1,4 @@
-"""Exercise 3: forward kinematics of a 3-joint arm (Spong et al. 2020 eq. 3.10; Siciliano sec. 2.9).
+"""Exercise 3: forward kinematics of a 3-joint arm (Spong, Hutchinson & Vidyasagar 2020, 2nd ed., ch. 3; Siciliano et al. 2009, sec. 2.9).
 
 Reference answers from :mod:`dhlab.dh` and ``dhlab/robots/elbow_3r.yaml``; the student's code runs with
 dhlab's FK disabled.

@@ -1,5 +1,5 @@
-"""Exercise 4: planar 2R inverse kinematics, both elbows (Spong et al. 2020 sec. 5.3; Siciliano et al.
-2009 sec. 2.12.1).
+"""Exercise 4: planar 2R inverse kinematics, both elbows (Spong, Hutchinson & Vidyasagar 2020, 2nd ed., ch. 5;
+Siciliano et al. 2009, sec. 2.12.1).
 
 The reference is the grader's own closed form below, independent of ``dhlab.ik`` (the tests
 check that the two agree when ``dhlab.ik`` provides the planar solver). The student's code
@@ -35,7 +35,7 @@ REACH_TOL = 1e-9
 
 def cos_q2(x, y):
     r""":math:`\cos q_2 = (x^2 + y^2 - a_1^2 - a_2^2) / (2 a_1 a_2)`, the law of cosines
-    (Spong et al. 2020, eq. 5.5), with this exercise's :math:`a_1 = 1`, :math:`a_2 = 0.7`.
+    (the law of cosines; Siciliano et al. 2009, sec. 2.12.1), with this exercise's :math:`a_1 = 1`, :math:`a_2 = 0.7`.
 
     Examples
     --------

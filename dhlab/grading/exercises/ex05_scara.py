@@ -1,5 +1,5 @@
-"""Exercise 5: SCARA inverse kinematics (Adept Cobra 600, ``dhlab/robots/scara.yaml``; Spong et al. 2020
-Table 3.5 for the SCARA frames; Siciliano et al. 2009 sec. 2.12.1 for the planar part).
+"""Exercise 5: SCARA inverse kinematics (Adept Cobra 600, ``dhlab/robots/scara.yaml``; Spong, Hutchinson &
+Vidyasagar 2020, 2nd ed., ch. 3, for the SCARA frames; Siciliano et al. 2009, sec. 2.12.1, for the planar part).
 
 For this table (alpha2 = pi, so z2 points down): :math:`x, y` from a planar 2R,
 :math:`d_3 = d_1 - z`, and the tool's yaw :math:`\\psi = q_1 + q_2 - q_4`. The reference is

@@ -1,5 +1,5 @@
 """Exercise 8: a quintic (5th-order polynomial) trajectory (Siciliano et al. 2009 sec. 4.2.1;
-Spong et al. 2020, quintic polynomial trajectories).
+Spong, Hutchinson & Vidyasagar 2020, 2nd ed., ch. 7, quintic polynomial trajectories).
 
 Rest to rest in time T, with :math:`\\tau = t / T`:
 

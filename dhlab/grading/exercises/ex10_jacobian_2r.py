@@ -2,7 +2,7 @@
 
 The reference is the grader's own closed form below, independent of :mod:`dhlab.jacobian`
 (the tests check that the two agree). The student's code runs in a sandbox
-whose dhlab has neither :mod:`dhlab.jacobian` nor :mod:`dhlab.ik`. Spong et al. 2020 ch. 4; Siciliano et al. 2009 sec. 3.1 and 3.3:
+whose dhlab has neither :mod:`dhlab.jacobian` nor :mod:`dhlab.ik`. Spong, Hutchinson & Vidyasagar 2020, 2nd ed., ch. 4; Siciliano et al. 2009, sec. 3.1 and 3.3:
 
 .. math::
     J(q) = \\begin{bmatrix} -a_1 s_1 - a_2 s_{12} & -a_2 s_{12} \\\\
@@ -27,7 +27,7 @@ SINGULAR_TOL = 1e-9  # |sin q2| below this counts as singular
 
 
 def jacobian_2r(q1, q2):
-    r"""The 2 x 2 Jacobian of the planar 2R tip (Spong et al. 2020, sec. 4.6):
+    r"""The 2 x 2 Jacobian of the planar 2R tip (Spong, Hutchinson & Vidyasagar 2020, 2nd ed., ch. 4):
     :math:`J = \begin{bmatrix} -a_1 s_1 - a_2 s_{12} & -a_2 s_{12} \\ a_1 c_1 + a_2 c_{12} & a_2 c_{12} \end{bmatrix}`,
     with this exercise's :math:`a_1 = 1`, :math:`a_2 = 0.7`.
 

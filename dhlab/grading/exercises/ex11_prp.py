@@ -1,7 +1,7 @@
 """Exercise 11: the offset PRP arm (a vertical slide, a revolute joint about a parallel axis, a
 radial slide offset by :math:`a_2` from that axis): its FK, every IK solution, and the one
-within the joint limits (Spong et al. 2020 sec. 3.2 for the link transforms, sec. 5.3 for the
-inverse position by geometry; Siciliano et al. 2009 sec. 2.9).
+within the joint limits (Spong, Hutchinson & Vidyasagar 2020, 2nd ed., ch. 3 for the link transforms, ch. 5 for the
+inverse position by geometry; Siciliano et al. 2009, sec. 2.9).
 
 The table (standard DH): joint 1 P (:math:`d_1 = D_1 + q_1`), joint 2 R (:math:`a_2`,
 :math:`\\alpha_2 = -90°`, :math:`\\theta_2 = q_2`), joint 3 P (:math:`d_3 = q_3`). Then
