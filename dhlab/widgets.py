@@ -43,6 +43,8 @@ __all__ = [
     "ik_choices",
     "ik_status",
     "orientation_sliders",
+    "position_sliders",
+    "ik_notes",
     "target_request",
     "ik_start_pose",
     "dh_row_transform",
@@ -308,13 +310,61 @@ def ik_request(coords, p1, p2, p3, roll=None, pitch=None, yaw=None):
 ORIENTATION_SLIDERS = {"pose": ("roll", "pitch", "yaw"), "xy-phi": ("yaw",), "xyz-yaw": ("yaw",)}
 
 
+#: What each ``controls`` code of :class:`dhlab.ik.geometry.Controls` means, in words (the IK
+#: panel's line, and notebook 10's legend of the classes' table); one entry per code.
 CONTROLS_TEXT = {
     "pose": "position and orientation",
     "position": "the position only",
     "xy": "x and y in the base plane",
     "xy-phi": "x, y and the rotation about the base z axis",
     "xyz-yaw": "the position and the rotation about the base z axis (yaw)",
+    "angle": "the rotation about its one joint axis",
+    "distance": "the extension along its one joint axis",
+    "xyz-pitch": "the position and the pitch of the last frame's x axis in its vertical plane",
+    "xyz-pitch-roll": "the position, the pitch of the roll axis z_n in its vertical plane and the roll about it",
+    "xyz-spin": "the position and the rotation about the last frame's z axis",
+    "pointing": "the direction of the last frame's x axis (where it points), not its position",
+    "orientation": "the orientation of the last frame only (a wrist alone)",
 }
+
+
+# the position coordinates a class ignores: the planar classes control x and y in the base
+# plane, never z (the panel hides the z slider and keeps z at the start pose's value)
+IGNORED_COORDS = {"xy": ("z",), "xy-phi": ("z",)}
+
+
+def position_sliders(controls, coords="cartesian"):
+    """Which of the IK panel's three position sliders the class uses (True) or ignores (False).
+
+    A planar class ("xy", "xy-phi") ignores z, so the panel hides that slider; in spherical
+    coordinates every slider moves z, so such a class cannot use them (ValueError).
+
+    >>> position_sliders("xy"), position_sliders("xy", "cylindrical"), position_sliders("pose")
+    ((True, True, False), (True, True, False), (True, True, True))
+    """
+    ignored = IGNORED_COORDS.get(controls, ())
+    names = [name for name, _ in COORDS[coords]]
+    if ignored and coords == "spherical":
+        raise ValueError(
+            f"a class that controls {CONTROLS_TEXT.get(controls, controls)} ignores z, and every "
+            "spherical coordinate moves z: use coords='cartesian' or 'cylindrical'"
+        )
+    return tuple(name not in ignored for name in names)
+
+
+def ik_notes(solutions):
+    """The solutions' sentences (:meth:`all_notes`) as one line, or ``""``: the ignored part of
+    the target and what the class controls, the orientation a redundant target chose, ...
+
+    >>> import dhlab
+    >>> arm = dhlab.load_robot("planar_2r")
+    >>> print(ik_notes(arm.ik(position=[1.2, 0.5, 0.3])))
+    Planar 2R (planar-2R) controls x and y only: the rest of the target is ignored, and the solutions miss it by 0.3 m in position
+    >>> ik_notes(arm.ik(position=[1.2, 0.5, 0.0]))
+    ''
+    """
+    notes = getattr(solutions, "all_notes", None)
+    return " ".join(notes()) if notes is not None else ""
 
 
 def orientation_sliders(controls):
@@ -531,7 +581,9 @@ def ik_panel(robot, view=None, coords="cartesian", q=None):
     Returns
     -------
     ipywidgets.VBox with attributes ``position``, ``orientation`` (slider lists; only the
-    offered orientation sliders), ``coords``, ``status``, ``table`` and ``branch`` widgets,
+    offered orientation sliders; a position slider the class ignores, z of a planar class, is
+    hidden: :func:`position_sliders`), ``coords``, ``status``, ``notes`` (the sentences of
+    :func:`ik_notes`, e.g. the ignored part of the target), ``table`` and ``branch`` widgets,
     ``controls`` (what the class controls) and ``solutions`` (the last result).
 
     Examples
@@ -561,7 +613,9 @@ def ik_panel(robot, view=None, coords="cartesian", q=None):
     _, start = target_request(robot, q0, controls)
     rpy = dict(zip(("roll", "pitch", "yaw"), start[3:]))
     offered = orientation_sliders(controls)
-    coord_box = w.ToggleButtons(options=list(COORDS), value=coords, description="position")
+    position_sliders(controls, coords)  # a planar class in spherical coordinates: a clear error
+    systems = [c for c in COORDS if not (c == "spherical" and controls in IGNORED_COORDS)]
+    coord_box = w.ToggleButtons(options=systems, value=coords, description="position")
     pos = [
         w.FloatSlider(
             description="", step=0.005, continuous_update=False, readout_format=".3f", layout=w.Layout(width="420px")
@@ -580,7 +634,7 @@ def ik_panel(robot, view=None, coords="cartesian", q=None):
         )
         for n in offered
     }
-    status, table = w.HTML(), w.HTML()
+    status, notes, table = w.HTML(), w.HTML(), w.HTML()
     branch = w.Dropdown(description="branch", options=[], layout=w.Layout(width="420px"))
     panel = w.VBox()
 
@@ -599,6 +653,8 @@ def ik_panel(robot, view=None, coords="cartesian", q=None):
                 s.value = float(np.degrees(v)) if unit == "deg" else float(v)
                 s.min, s.max = lo, hi
             s.description = f"{name} ({unit})"
+        for s, used in zip(pos, position_sliders(controls, system)):
+            s.layout.display = None if used else "none"  # the class ignores it: not offered
 
     def angles():
         if not offered:
@@ -612,6 +668,7 @@ def ik_panel(robot, view=None, coords="cartesian", q=None):
         ok = len(sols) > 0
         color = "#2ca02c" if ok else "#d62728"
         status.value = f"<b style='color:{color}'>{html.escape(ik_status(sols))}</b>"
+        notes.value = f"<i>{html.escape(ik_notes(sols))}</i>" if ik_notes(sols) else ""
         table.value = ik_table(robot, sols)
         branch.options = ik_choices(sols)
         branch.value = nearest_choice(sols, panel.shown, getattr(robot, "is_prismatic", None)) if ok else None
@@ -649,11 +706,12 @@ def ik_panel(robot, view=None, coords="cartesian", q=None):
         *pos,
         *rot.values(),
         status,
+        notes,
         branch,
         table,
     ] + ([view.widget()] if view is not None else [])
     panel.position, panel.orientation, panel.coords = pos, list(rot.values()), coord_box
-    panel.status, panel.table, panel.branch, panel.controls = status, table, branch, controls
+    panel.status, panel.notes, panel.table, panel.branch, panel.controls = status, notes, table, branch, controls
     panel.shown = np.asarray(q0, dtype=float)  # the dropdown starts at the branch of the starting pose
     solve()
     return panel
@@ -663,7 +721,7 @@ def ik_panel(robot, view=None, coords="cartesian", q=None):
 def dh_row_transform(a, alpha, d, theta, convention="standard"):
     """The link transform of one DH row, lengths in m and angles in degrees, shape (4, 4).
 
-    Standard: :math:`A = R_z(\\theta) T_z(d) T_x(a) R_x(\\alpha)` (Spong et al. 2020 eq. 3.10);
+    Standard: :math:`A = R_z(\\theta) T_z(d) T_x(a) R_x(\\alpha)` (Spong, Hutchinson & Vidyasagar 2020, 2nd ed., ch. 3);
     modified: :math:`A = R_x(\\alpha) T_x(a) R_z(\\theta) T_z(d)` (Craig 3rd ed. 2005 eq. 3.6).
 
     >>> dh_row_transform(1, 0, 0, 90)[:3, 3].round(6).tolist()
@@ -729,7 +787,7 @@ def _angle_arcs(a, alpha, d, theta, convention, radius):
 def dh_explorer_figure(a, alpha, d, theta, convention="standard", ax=None):
     """Draw frame i-1 (at the origin) and frame i (moved by DH row i), with the path of the origin.
 
-    Row i takes frame i-1 to frame i (Spong et al. 2020 sec. 3.2). The path is drawn thick and
+    Row i takes frame i-1 to frame i (Spong, Hutchinson & Vidyasagar 2020, 2nd ed., ch. 3). The path is drawn thick and
     orange, with its corner marked and its two legs labelled (``d`` along :math:`z_{i-1}`, then
     ``a`` along :math:`x_i`; ``a`` first in modified DH), so the leg along the z axis shows.
 
