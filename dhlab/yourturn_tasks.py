@@ -14,18 +14,79 @@ from __future__ import annotations
 
 import numpy as np
 
-from .robot import load_robot
+from .dh import standard_link
+from .robot import Robot, load_robot
+from .transforms import rotx, rotz
 from .yourturn import task
 
 # Sections by notebook: keep each notebook's tasks in its own section (00 ... 13).
 
 # --- 00 ---
 
+
+@task("00: the Puma's height at qr")
+def _puma_height_at_ready():
+    puma = load_robot("puma560")
+    return {"z_ready": (puma.fk(puma.configurations["qr"])[2, 3], {"atol": 1e-3})}
+
+
 # --- 01 ---
+
+
+@task("01: Rz(30 deg) Rx(90 deg) by hand")
+def _rotation_by_hand():
+    R = rotz(np.radians(30.0)) @ rotx(np.radians(90.0))
+    return {"R_mine": (R, {}), "z1_in_0": (R[:, 2], {"atol": 1e-3})}
+
 
 # --- 02 ---
 
+#: The hidden row of :func:`mystery_link`: the Stanford arm's row 2 at theta2 = 35 degrees.
+_MYSTERY = ("stanford_arm", 2, 35.0)
+
+
+def _mystery_row():
+    """``(a, alpha, d, theta)`` of the row behind :func:`mystery_link` (radians, metres)."""
+    robot_name, row, theta_deg = _MYSTERY
+    arm = load_robot(robot_name)
+    k = row - 1
+    return np.array([arm.a[k], arm.alpha[k], arm.d[k], arm.theta[k] + np.radians(theta_deg)])
+
+
+def mystery_link():
+    """The link transform :math:`A_i` of one DH row of a robot of notebook 07, at one joint value.
+
+    Notebook 02's "your turn" reads the row back from this matrix; the row itself stays here.
+    Standard DH, :math:`A_i = R_z(\\theta_i) T_z(d_i) T_x(a_i) R_x(\\alpha_i)` (Siciliano et al.
+    2009, sec. 2.8.2, eq. 2.52).
+
+    >>> A = mystery_link()
+    >>> A.shape, bool(np.allclose(A[3], [0, 0, 0, 1]))
+    ((4, 4), True)
+    """
+    return standard_link(*_mystery_row())
+
+
+@task("02: read a DH row back")
+def _dh_row_back():
+    a, alpha, d, theta = _mystery_row()
+    return {
+        "a_2": (a, {"atol": 1e-3}),
+        "alpha_2": (alpha, {"atol": 1e-3, "angles": True}),
+        "d_2": (d, {"atol": 1e-3}),
+        "theta_2": (theta, {"atol": 1e-3, "angles": True}),
+    }
+
+
 # --- 03 ---
+
+
+@task("03: a 2R arm's tool point by hand")
+def _planar_fk_by_hand():
+    arm = Robot.from_dh(a=[0.8, 0.5], alpha=[0, 0], d=[0, 0], theta=[0, 0])
+    x, y = arm.fk(np.radians([20.0, -70.0]))[:2, 3]
+    return {"x_mine": (x, {}), "y_mine": (y, {})}
+
 
 # --- 04 ---
 
@@ -44,7 +105,30 @@ def _planar_2r_by_hand(target):
 
 # --- 05 ---
 
+
+@task("05: the PRP's inverse kinematics")
+def _prp_ik(robot, targets):
+    """One part per target, ``"target k"``: the joint vector [q1, q2, q3] of the forward branch."""
+    parts = {}
+    for k, p in enumerate(targets, start=1):
+        sols = robot.ik(position=p, limits=False)
+        forward = next(s for s in sols if s.branch["reach"] == "forward")
+        others = {"the backward solution (q3 < 0)": s.q for s in sols if s.branch["reach"] == "backward"}
+        parts[f"target {k}"] = (forward.q, {"angles": [False, True, False], "others": others})
+    return parts
+
+
 # --- 06 ---
+
+
+@task("06: the SCARA's inner radius")
+def _scara_inner_radius(robot):
+    """The distance from axis 1 depends on q2 only; it is smallest where |q2| is largest."""
+    lo, hi = robot.limits[1]
+    folds = [lo, hi] + [v for v in (-np.pi, np.pi) if lo <= v <= hi]
+    radius = min(float(np.hypot(*robot.fk([0.0, q2, 0.0, 0.0])[:2, 3])) for q2 in folds)
+    return {"r_inner": (radius, {})}
+
 
 # --- 07 ---
 

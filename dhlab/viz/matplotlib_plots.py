@@ -31,6 +31,7 @@ __all__ = [
     "merge_labels",
     "has_wrist",
     "vertical_axes",
+    "uncut_annulus",
 ]
 
 log = logging.getLogger(__name__)
@@ -860,13 +861,77 @@ def vertical_axes(robot) -> bool:
     return bool(np.all(np.abs(axes @ robot.base[:3, 2]) > 1 - 1e-9))
 
 
+def uncut_annulus(robot):
+    """``(r_min, r_max)``: the radii, from axis 1, that the vertical-axes arm reaches without limits.
+
+    With every joint axis vertical the horizontal position is a planar chain of the link
+    lengths :math:`|a_i|`, each turned freely by the revolute joints: it reaches the annulus
+    :math:`\max(0, 2 \max_i |a_i| - \sum_i |a_i|) \le r \le \sum_i |a_i|` (for two links
+    :math:`|a_1 - a_2| \le r \le a_1 + a_2`; Siciliano et al. 2009, sec. 2.12.1).
+
+    >>> import dhlab
+    >>> [round(r, 6) for r in uncut_annulus(dhlab.load_robot("scara"))]  # a1 = 0.325, a2 = 0.275
+    [0.05, 0.6]
+    """
+    lengths = np.abs(np.asarray(robot.a, dtype=float))
+    total = float(lengths.sum())
+    return max(0.0, 2.0 * float(lengths.max(initial=0.0)) - total), total
+
+
+def _draw_uncut_annulus(ax, robot):
+    """The top view's guides: the uncut annulus (dashed circles) and the rays of joint 1's limits.
+
+    Drawn on the 2D axes of :func:`plot_workspace` so that what the joint limits cut away shows:
+    the cloud of reachable points sits inside the annulus, between the two rays of
+    :math:`q_1`'s limits (a revolute first joint turning less than a full turn).
+    """
+    base = robot.base
+    r_min, r_max = uncut_annulus(robot)
+    s = np.linspace(0.0, 2.0 * np.pi, 361)
+    for k, r in enumerate((r_min, r_max)):
+        if r > 0.0:
+            ax.plot(
+                base[0, 3] + r * np.cos(s),
+                base[1, 3] + r * np.sin(s),
+                color="0.35",
+                linestyle="--",
+                linewidth=1.0,
+                label="without limits" if k == 1 else None,
+            )
+    lo, hi = np.asarray(robot.limits[0], dtype=float)
+    if robot.is_prismatic[0] or hi - lo >= 2.0 * np.pi - 1e-9:
+        return
+    for q1 in (lo, hi):
+        phi = robot.theta[0] + q1
+        u = base[:2, :2] @ np.array([np.cos(phi), np.sin(phi)])
+        ax.plot(
+            [base[0, 3], base[0, 3] + r_max * u[0]],
+            [base[1, 3], base[1, 3] + r_max * u[1]],
+            color="#d62728",
+            linestyle=":",
+            linewidth=1.5,
+            label="q1 limits" if q1 == lo else None,
+        )
+        ax.text(
+            base[0, 3] + 1.12 * r_max * u[0],
+            base[1, 3] + 1.12 * r_max * u[1],
+            f"q1 = {np.degrees(q1):.0f}°",
+            color="#d62728",
+            fontsize=8,
+            ha="center",
+            va="center",
+            bbox={"facecolor": "white", "edgecolor": "none", "alpha": 0.8, "pad": 1.0},
+        )
+
+
 def plot_workspace(robot, samples=20000, rng=0, path=None, slab=0.02, section=None):
     """The reachable workspace: a point cloud of random reachable positions and one section.
 
     The section is the plane :math:`y = 0` through the base (points with
     :math:`|y| < \\text{slab} \\cdot L`), or, for a robot whose joint axes are all vertical
     (planar arms, SCARA: :func:`vertical_axes`), the top view: every point seen from above,
-    where the joint limits cut the annulus of the planar 2R.
+    where the joint limits cut the annulus of the planar 2R; that view also draws the uncut
+    annulus (dashed circles, :func:`uncut_annulus`) and the rays of joint 1's limits.
 
     Parameters
     ----------
@@ -926,13 +991,15 @@ def plot_workspace(robot, samples=20000, rng=0, path=None, slab=0.02, section=No
         sec = P[np.abs(P[:, 1] - base[1]) < slab * L]
         (i, j), name = (0, 2), f"section |y| < {slab * L:.3g} m"
     ax2.scatter(sec[:, i], sec[:, j], s=2, color="#1f77b4", alpha=0.6, linewidths=0)
+    if section == "xy" and vertical_axes(robot):
+        _draw_uncut_annulus(ax2, robot)
     ax2.scatter(base[i], base[j], color="black", s=30, marker="s", label="base")
     ax2.set_aspect("equal")
     ax2.set_xlabel("xyz"[i] + " (m)")
     ax2.set_ylabel("xyz"[j] + " (m)")
     ax2.set_title(f"{name}: {len(sec)} points", fontsize=10)
     ax2.grid(True, alpha=0.3)
-    ax2.legend(loc="upper right", fontsize=8)
+    ax2.legend(loc="lower left" if section == "xy" else "upper right", fontsize=8)
     fig.tight_layout()
     _save(fig, path)
     return fig
