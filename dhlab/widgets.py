@@ -678,7 +678,8 @@ def dh_row_transform(a, alpha, d, theta, convention="standard"):
 
 
 def dh_row_text(a, alpha, d, theta, convention="standard"):
-    """The transform of frame i+1 in frame i as an HTML table (4 decimals).
+    """The link transform :math:`A_i` (frame i in frame i-1) as an HTML table (4 decimals), for
+    an ``HTMLMath`` widget (its name is LaTeX).
 
     Examples
     --------
@@ -688,8 +689,8 @@ def dh_row_text(a, alpha, d, theta, convention="standard"):
     """
     A = dh_row_transform(a, alpha, d, theta, convention)
     rows = "".join("<tr>" + "".join(f"<td>{v: .4f}</td>" for v in row) + "</tr>" for row in A)
-    name = "A_{i+1}" if convention == "standard" else "{}^{i}T_{i+1}"
-    return f"<div><code>{name}</code> ({convention} DH)<table class='dhlab-dh'>{rows}</table></div>"
+    name = "$A_i$" if convention == "standard" else "$A_i = {}^{i-1}T_i$"
+    return f"<div>{name} ({convention} DH)<table class='dhlab-dh'>{rows}</table></div>"
 
 
 EXPLORER_VIEW = (25.0, -30.0)  # (elevation, azimuth) of the camera in degrees
@@ -742,12 +743,20 @@ def dh_explorer_figure(a, alpha, d, theta, convention="standard", ax=None):
     '3d'
     >>> import matplotlib.pyplot as plt; plt.close("all")
     """
-    from .viz.matplotlib_plots import _new_axes3d, _set_equal, draw_triad
+    from .viz.matplotlib_plots import AXIS_COLORS, _label_layout_artist, _new_axes3d, _set_equal, draw_triad
 
     ax = _new_axes3d(ax)
+    layout = _label_layout_artist()(ax, three_d=True)  # labels moved apart on the screen at every draw
+    ax.add_artist(layout)
     A = dh_row_transform(a, alpha, d, theta, convention)
     L = max(1.0, abs(a) + abs(d))
-    tips = [draw_triad(ax, np.eye(4), 0.35 * L, "i-1"), draw_triad(ax, A, 0.35 * L, "i")]
+    tips = []
+    for T, name in ((np.eye(4), "i-1"), (A, "i")):
+        tip = draw_triad(ax, T, 0.35 * L)
+        tips.append(tip)
+        for k, (axis, color) in enumerate(zip("xyz", AXIS_COLORS)):
+            layout.add_arrow(T[:3, 3], tip[k])
+            layout.add(T[:3, 3], tip[k], np.delete(tip, k, axis=0), f"${axis}_{{{name}}}$", color, 9)
     # the intermediate point: after d along z_i (standard) or after a along x_i (modified)
     mid = (
         dh_row_transform(0, 0, d, theta, "standard")
@@ -760,11 +769,16 @@ def dh_explorer_figure(a, alpha, d, theta, convention="standard", ax=None):
     first, second = ("d", "a") if convention == "standard" else ("a", "d")
     for (p0, p1), name in zip(zip(path[:-1], path[1:]), (first, second)):
         if np.linalg.norm(p1 - p0) > 1e-9:
-            ax.text(*((p0 + p1) / 2 + 0.04 * L), name, color="#ff7f0e", fontsize=11, fontweight="bold")
+            layout.add_arrow(p0, p1, start=0.0)
+            centre = (p0 + p1) / 2
+            t = layout.add(centre - 1e-3 * (p1 - p0), centre, [p0, p1], name, "#ff7f0e", 11)
+            t.set_fontweight("bold")
     arcs = _angle_arcs(a, alpha, d, theta, convention, 0.22 * L)
     for (points, centre, name), colour in zip(arcs, ("#9467bd", "#8c564b")):
         ax.plot(*points.T, color=colour, linewidth=2, zorder=6)
-        ax.text(*(1.3 * points[len(points) // 2] - 0.3 * centre), name, color=colour, fontsize=12, fontweight="bold")
+        at = points[len(points) // 2]
+        t = layout.add(centre, at, [points[0], points[-1]], name, colour, 12)
+        t.set_fontweight("bold")
     _set_equal(ax, np.concatenate(tips + [path]))
     # a camera from which the four horizontal directions x_{i-1}, y_{i-1}, x_i, z_i (alpha = 90,
     # theta = 30) all show with their length, none pointing at the viewer
@@ -796,7 +810,7 @@ def dh_explorer(convention="standard"):
         "theta": w.FloatSlider(min=-180, max=180, step=5, value=30, description="θ (deg)"),
     }
     conv = w.ToggleButtons(options=["standard", "modified"], value=convention, description="DH")
-    matrix, out = w.HTML(), w.Output()
+    matrix, out = w.HTMLMath(), w.Output()  # HTMLMath: the matrix's name is LaTeX
 
     def update(_change=None):
         v = {k: s.value for k, s in sl.items()}

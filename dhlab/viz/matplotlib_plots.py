@@ -862,7 +862,7 @@ def vertical_axes(robot) -> bool:
 
 
 def uncut_annulus(robot):
-    """``(r_min, r_max)``: the radii, from axis 1, that the vertical-axes arm reaches without limits.
+    r"""``(r_min, r_max)``: the radii, from axis 1, that the vertical-axes arm reaches without limits.
 
     With every joint axis vertical the horizontal position is a planar chain of the link
     lengths :math:`|a_i|`, each turned freely by the revolute joints: it reaches the annulus
