@@ -1,5 +1,5 @@
-"""Exercise 4: planar 2R inverse kinematics, both elbows (Spong et al. 2020 sec. 5.3; Siciliano et al.
-2009 sec. 2.12.1).
+"""Exercise 4: planar 2R inverse kinematics, both elbows (Spong, Hutchinson & Vidyasagar 2020, 2nd ed.,
+ch. 5; Siciliano et al. 2009 sec. 2.12.1).
 
 The reference is the grader's own closed form below, independent of ``dhlab.ik`` (the tests
 check that the two agree when ``dhlab.ik`` provides the planar solver). The student's code
@@ -18,6 +18,7 @@ import math
 import numpy as np
 
 from .._exercise import (
+    DEGREES_HINT,
     ROBOT_MODULES,
     Case,
     Exercise,
@@ -25,7 +26,9 @@ from .._exercise import (
     compare_optional_solution,
     compare_scalar,
     compare_solution_set,
+    looks_like_degrees,
     unique_solutions,
+    wrap,
 )
 
 NAME = "ex04_planar_2r"
@@ -35,7 +38,7 @@ REACH_TOL = 1e-9
 
 def cos_q2(x, y):
     r""":math:`\cos q_2 = (x^2 + y^2 - a_1^2 - a_2^2) / (2 a_1 a_2)`, the law of cosines
-    (Spong et al. 2020, eq. 5.5), with this exercise's :math:`a_1 = 1`, :math:`a_2 = 0.7`.
+    (Siciliano et al. 2009, sec. 2.12.1), with this exercise's :math:`a_1 = 1`, :math:`a_2 = 0.7`.
 
     Examples
     --------
@@ -74,6 +77,19 @@ def elbow(q) -> str:
     ('down', 'up')
     """
     return "down" if math.sin(q[1]) >= 0 else "up"
+
+
+def elbow_name(q) -> str:
+    """The branch name dhlab's solver gives: ``"straight"`` / ``"folded"`` at sin q2 = 0, else :func:`elbow`.
+
+    Examples
+    --------
+    >>> elbow_name([0.0, 0.5]), elbow_name([0.3, 0.0]), elbow_name([0.3, math.pi])
+    ('down', 'straight', 'folded')
+    """
+    if abs(math.sin(q[1])) < 1e-9:
+        return "straight" if math.cos(q[1]) > 0 else "folded"
+    return elbow(q)
 
 
 def fk(q):
@@ -142,6 +158,37 @@ def _ik_cases(rng):
     return cases
 
 
+def _compare_elbow(got, case, _one=compare_optional_solution([True, True])):
+    """:func:`compare_optional_solution`, plus: the other elbow's solution is named as such, and
+    degrees are named whichever elbow they belong to.
+
+    Examples
+    --------
+    >>> x, y = fk([0.3, 1.0])
+    >>> case = Case((x, y, "down"), [0.3, 1.0])
+    >>> other = ik_2r(x, y)[1]
+    >>> _compare_elbow(other, case)
+    "you returned the other elbow ('up', sin q2 <= 0); this case asks for elbow 'down' (sin q2 >= 0)"
+    >>> "degrees" in _compare_elbow(np.degrees(other), case)
+    True
+    """
+    text = _one(got, case)
+    if text is None or case.expected is None or got is None:
+        return text
+    q = np.asarray(got, dtype=float).reshape(-1)
+    side = case.args[2]
+    wanted = "sin q2 >= 0" if side == "down" else "sin q2 <= 0"
+    for other in ik_2r(*case.args[:2]):
+        for g, unit in ((q, ""), (np.radians(q), "; " + DEGREES_HINT)):
+            d = np.abs(np.asarray(wrap(g - np.asarray(other)), dtype=float))
+            if float(d.max()) <= 1e-6 and elbow(other) != side:
+                got_side = f"{elbow(other)!r}, sin q2 {'<=' if elbow(other) == 'up' else '>='} 0"
+                return f"you returned the other elbow ({got_side}); this case asks for elbow {side!r} ({wanted})" + unit
+    if DEGREES_HINT not in text and looks_like_degrees([q], ik_2r(*case.args[:2]), [True, True]):
+        text += "; " + DEGREES_HINT
+    return text
+
+
 def _branch_cases(rng):
     cases = []
     for x, y, lab in _targets(rng)[::2]:
@@ -153,8 +200,8 @@ def _branch_cases(rng):
                 sols[0] if sols else None,
                 label=lab,
                 show=f"x = {x:.6f}, y = {y:.6f}, elbow = {side!r}",
-                hint="clip c2 to [-1, 1]; here sin q2 = 0 and both elbows are the same solution: 'up' "
-                "is sin q2 <= 0 and 'down' is sin q2 >= 0, both include 0"
+                hint="clip c2 to [-1, 1]; here sin q2 = 0: the arm is straight or folded (dhlab names this one "
+                "solution elbow 'straight' or 'folded'), and it is the answer for elbow 'up' and for 'down'"
                 if "singular" in lab
                 else "elbow 'down' has sin q2 >= 0, 'up' has sin q2 <= 0; None when out of reach",
             )
@@ -181,14 +228,14 @@ EXERCISE = Exercise(
             6,
             "every solution, [] when out of reach",
             _ik_cases,
-            compare_solution_set([True, True], name=lambda q: f"elbow {elbow(q)}", residual=lands),
+            compare_solution_set([True, True], name=lambda q: f"elbow {elbow_name(q)}", residual=lands),
         ),
         Task(
             "ik_2r_elbow",
             2,
             "the solution of one elbow, None when out of reach",
             _branch_cases,
-            compare_optional_solution([True, True]),
+            _compare_elbow,
         ),
     ],
 )

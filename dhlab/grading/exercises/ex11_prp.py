@@ -1,7 +1,7 @@
 """Exercise 11: the offset PRP arm (a vertical slide, a revolute joint about a parallel axis, a
 radial slide offset by :math:`a_2` from that axis): its FK, every IK solution, and the one
-within the joint limits (Spong et al. 2020 sec. 3.2 for the link transforms, sec. 5.3 for the
-inverse position by geometry; Siciliano et al. 2009 sec. 2.9).
+within the joint limits (Siciliano et al. 2009 sec. 2.8 for the link transforms, sec. 2.9;
+Spong, Hutchinson & Vidyasagar 2020, 2nd ed., ch. 5 for the inverse position by geometry).
 
 The table (standard DH): joint 1 P (:math:`d_1 = D_1 + q_1`), joint 2 R (:math:`a_2`,
 :math:`\\alpha_2 = -90°`, :math:`\\theta_2 = q_2`), joint 3 P (:math:`d_3 = q_3`). Then
@@ -73,6 +73,15 @@ def prp_ik(p):
     return unique_solutions(out, REVOLUTE)
 
 
+def reach(q) -> str:
+    """The branch name dhlab's PRP solver gives (``branch["reach"]``): forward when q3 >= 0.
+
+    >>> reach([0.2, 0.3, 0.4]), reach([0.2, 0.3, 0.0]), reach([0.2, 0.3, -0.4])
+    ('forward (q3 >= 0)', 'forward (q3 >= 0)', 'backward (q3 < 0)')
+    """
+    return "forward (q3 >= 0)" if q[2] >= 0 else "backward (q3 < 0)"
+
+
 def within_limits(q) -> bool:
     """True when every joint of ``q`` is inside :data:`LIMITS` (to 1e-12).
 
@@ -83,7 +92,7 @@ def within_limits(q) -> bool:
 
 
 def prp_ik_limits(p):
-    """The solution inside :data:`LIMITS`, or None (at most one: the limits keep q3 > 0).
+    """The solution inside :data:`LIMITS`, or None (at most one: the limits keep the forward q3 > 0).
 
     >>> np.round(prp_ik_limits(prp_fk([0.2, 0.3, 0.4])), 9).tolist()
     [0.2, 0.3, 0.4]
@@ -171,7 +180,7 @@ EXERCISE = Exercise(
             5,
             "every solution (q1, q2, q3) ignoring the limits, [] when out of reach",
             _ik_cases,
-            compare_solution_set(REVOLUTE, name=lambda q: "q3 > 0" if q[2] > 0 else "q3 <= 0", residual=lands),
+            compare_solution_set(REVOLUTE, name=reach, residual=lands),
         ),
         Task(
             "prp_ik_limits",
