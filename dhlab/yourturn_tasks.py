@@ -113,7 +113,8 @@ def _prp_ik(robot, targets):
     for k, p in enumerate(targets, start=1):
         sols = robot.ik(position=p, limits=False)
         forward = next(s for s in sols if s.branch["reach"] == "forward")
-        others = {"the backward solution (q3 < 0)": s.q for s in sols if s.branch["reach"] == "backward"}
+        backward = [s.q for s in sols if s.branch["reach"] == "backward"]
+        others = {"the backward solution (q3 < 0)": backward[0]} if backward else {}
         parts[f"target {k}"] = (forward.q, {"angles": [False, True, False], "others": others})
     return parts
 

@@ -158,7 +158,10 @@ def _ik_cases(rng):
     return cases
 
 
-def _compare_elbow(got, case, _one=compare_optional_solution([True, True])):
+_ONE_SOLUTION = compare_optional_solution([True, True])
+
+
+def _compare_elbow(got, case):
     """:func:`compare_optional_solution`, plus: the other elbow's solution is named as such, and
     degrees are named whichever elbow they belong to.
 
@@ -172,7 +175,7 @@ def _compare_elbow(got, case, _one=compare_optional_solution([True, True])):
     >>> "degrees" in _compare_elbow(np.degrees(other), case)
     True
     """
-    text = _one(got, case)
+    text = _ONE_SOLUTION(got, case)
     if text is None or case.expected is None or got is None:
         return text
     q = np.asarray(got, dtype=float).reshape(-1)
