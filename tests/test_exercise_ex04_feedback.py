@@ -1,0 +1,80 @@
+"""Exercise 04's feedback uses the solver's branch names: a swapped elbow is called the other
+elbow, degrees are named on every case where they apply (whichever elbow), and the singular
+solutions are named straight/folded as robot.ik names them. ex11 names its roots forward and
+backward as the PRP solver does."""
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+
+import dhlab
+from dhlab.grading import check
+from dhlab.grading.exercises import ex04_planar_2r as ex04
+from dhlab.grading.exercises import ex11_prp as ex11
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def solution_namespace(name):
+    nb = json.loads((ROOT / "exercises" / "solutions" / f"{name}.ipynb").read_text())
+    ns = {}
+    for c in nb["cells"]:
+        if c["cell_type"] == "code" and "check" not in c["metadata"].get("tags", []):
+            exec("".join(c["source"]), ns)
+    return ns
+
+
+def _feedback(result, task):
+    return next(t for t in result.tasks if t["task"] == task)["feedback"]
+
+
+def test_swapped_elbows_are_called_the_other_elbow():
+    ns = solution_namespace("ex04_planar_2r")
+    good = ns["ik_2r_elbow"]
+    ns["ik_2r_elbow"] = lambda x, y, e: good(x, y, {"up": "down", "down": "up"}[e])
+    fb = _feedback(check("ex04", ns), "ik_2r_elbow")
+    wrong = [f for f in fb if "you returned the other elbow" in f]
+    assert wrong and all("this case asks for elbow" in f for f in wrong)
+
+
+def test_degrees_are_named_on_every_failing_case_even_with_swapped_elbows():
+    ns = solution_namespace("ex04_planar_2r")
+    good = ns["ik_2r_elbow"]
+
+    def swapped_in_degrees(x, y, e):
+        q = good(x, y, {"up": "down", "down": "up"}[e])
+        return None if q is None else list(np.degrees(q))
+
+    ns["ik_2r_elbow"] = swapped_in_degrees
+    cases = ex04._branch_cases(np.random.default_rng(0))
+    named = 0
+    for case in cases:
+        got = swapped_in_degrees(*case.args)
+        text = ex04._compare_elbow(got, case)
+        if text is not None and np.max(np.abs(got)) > 2 * math.pi:
+            assert "look like degrees" in text, (case.show, text)
+            named += 1
+    assert named >= 5  # the swap plus degrees happens on many cases, the first one among them
+
+
+def test_the_singular_solutions_are_named_as_the_solver_names_them():
+    arm = dhlab.Robot.from_dh(a=[ex04.A1, ex04.A2], alpha=[0, 0], d=[0, 0], theta=[0, 0])
+    for q2 in (0.0, math.pi):
+        p = ex04.fk([0.4, q2])
+        (sol,) = arm.ik(position=[*p, 0.0], limits=False)
+        assert ex04.elbow_name(sol.q) == sol.branch["elbow"]
+    for q in ([0.4, 1.0], [0.4, -1.0]):
+        sols = arm.ik(position=[*ex04.fk(q), 0.0], limits=False)
+        assert {ex04.elbow_name(s.q): s.branch["elbow"] for s in sols} == {"up": "up", "down": "down"}
+
+
+def test_ex11_names_the_roots_as_the_prp_solver_does():
+    arm = dhlab.Robot.from_dh(
+        a=[0, ex11.A2, 0], alpha=[0, -np.pi / 2, 0], d=[ex11.D1, 0, 0], theta=[0, 0, 0], types="PRP",
+        limits=ex11.LIMITS,
+    )  # fmt: skip
+    for q in ([0.2, 0.3, 0.4], [0.1, -2.0, 0.25], [0.3, 1.0, 0.0]):
+        for s in arm.ik(position=ex11.prp_fk(q), limits=False):
+            assert ex11.reach(s.q).split()[0] == s.branch["reach"]
