@@ -24,6 +24,7 @@ import time
 
 import numpy as np
 
+from .ik.geometry import CONTROLS_IN_WORDS
 from .transforms import rpy_from_matrix, wrap_angle
 
 __all__ = [
@@ -312,20 +313,7 @@ ORIENTATION_SLIDERS = {"pose": ("roll", "pitch", "yaw"), "xy-phi": ("yaw",), "xy
 
 #: What each ``controls`` code of :class:`dhlab.ik.geometry.Controls` means, in words (the IK
 #: panel's line, and notebook 10's legend of the classes' table); one entry per code.
-CONTROLS_TEXT = {
-    "pose": "position and orientation",
-    "position": "the position only",
-    "xy": "x and y in the base plane",
-    "xy-phi": "x, y and the rotation about the base z axis",
-    "xyz-yaw": "the position and the rotation about the base z axis (yaw)",
-    "angle": "the rotation about its one joint axis",
-    "distance": "the extension along its one joint axis",
-    "xyz-pitch": "the position and the pitch of the last frame's x axis in its vertical plane",
-    "xyz-pitch-roll": "the position, the pitch of the roll axis z_n in its vertical plane and the roll about it",
-    "xyz-spin": "the position and the rotation about the last frame's z axis",
-    "pointing": "the direction of the last frame's x axis (where it points), not its position",
-    "orientation": "the orientation of the last frame only (a wrist alone)",
-}
+CONTROLS_TEXT = CONTROLS_IN_WORDS  # (dhlab.ik.geometry's, under the name notebooks know)
 
 
 # the position coordinates a class ignores: the planar classes control x and y in the base
@@ -359,7 +347,7 @@ def ik_notes(solutions):
     >>> import dhlab
     >>> arm = dhlab.load_robot("planar_2r")
     >>> print(ik_notes(arm.ik(position=[1.2, 0.5, 0.3])))
-    Planar 2R (planar-2R) controls x and y only: the rest of the target is ignored, and the solutions miss it by 0.3 m in position
+    Planar 2R (planar-2R) controls x and y in the base plane only: the rest of the target is ignored, and the solutions miss it by 0.3 m in position
     >>> ik_notes(arm.ik(position=[1.2, 0.5, 0.0]))
     ''
     """

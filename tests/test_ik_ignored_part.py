@@ -14,7 +14,7 @@ def test_a_planar_target_off_the_plane_shows_its_miss_in_the_table_and_the_repr(
     df = sols.to_dataframe()
     assert np.allclose(df["ignored pos (m)"].to_numpy(), np.abs(z - 0.3), atol=1e-12)
     assert sols.ignored() == {"position": df["ignored pos (m)"].max()}
-    assert "controls x and y only" in repr(sols) and "0.3 m in position" in repr(sols)
+    assert "controls x and y in the base plane only" in repr(sols) and "0.3 m in position" in repr(sols)
     assert any("0.3 m in position" in n for n in df.attrs["notes"])
 
 

@@ -98,6 +98,33 @@ class Controls(StrEnum):
     POINTING = "pointing"  #: the direction of the last frame's x axis (pan-tilt head)
     ORIENTATION = "orientation"  #: the rotation of the last frame (a spherical wrist alone)
 
+    @property
+    def in_words(self) -> str:
+        """What the code means, in words, for a sentence "... controls <words> only".
+
+        >>> Controls.XYZ_YAW.in_words
+        'x, y, z and the rotation about the base z axis (yaw)'
+        """
+        return CONTROLS_IN_WORDS[self]
+
+
+#: :attr:`Controls.in_words` of every code: the IK panel's line, the ignored-part sentence of
+#: the solutions, the reasons of the pipeline and notebook 10's legend read it (one entry per code).
+CONTROLS_IN_WORDS = {
+    Controls.POSE: "the position and the orientation",
+    Controls.POSITION: "the position (x, y, z)",
+    Controls.XY: "x and y in the base plane",
+    Controls.XY_PHI: "x, y and the rotation phi about the base z axis",
+    Controls.XYZ_YAW: "x, y, z and the rotation about the base z axis (yaw)",
+    Controls.ANGLE: "the rotation about its one joint axis",
+    Controls.DISTANCE: "the extension along its one joint axis",
+    Controls.XYZ_PITCH: "the position and the pitch of the last frame's x axis in its vertical plane",
+    Controls.XYZ_PITCH_ROLL: "the position, the pitch of the roll axis z_n in its vertical plane and the roll about it",
+    Controls.XYZ_SPIN: "the position and the rotation about the last frame's z axis",
+    Controls.POINTING: "the direction of the last frame's x axis (where it points), not its position",
+    Controls.ORIENTATION: "the orientation of the last frame (a wrist alone)",
+}
+
 
 @runtime_checkable
 class ClosedForm(Protocol):

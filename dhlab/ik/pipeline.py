@@ -29,6 +29,7 @@ import numpy as np
 from ..transforms import check_real
 from .batching import BLOCK
 from .family import curved_member, serve
+from .geometry import CONTROLS_IN_WORDS
 from .solutions import IKBatch, IKSolutions, NoClosedForm
 from .target import MAX_LENGTH, check_targets, parse_target
 
@@ -505,7 +506,8 @@ def _keep_reached_orientation(robot, geo, result):
     kept = [s for s, e in zip(result, errs) if e < 1e-9]
     if not kept:
         result.reason = (
-            f"{robot.name} ({geo.name}) controls {geo.controls} only; the requested orientation "
+            f"{robot.name} ({geo.name}) controls {CONTROLS_IN_WORDS.get(geo.controls, geo.controls)} only; "
+            "the requested orientation "
             f"is not reachable: the nearest reachable one differs by {math.degrees(min(errs)):.3g}°"
         )
         result.notes.append("orientation not reachable")

@@ -41,6 +41,7 @@ import math
 import numpy as np
 
 from ..transforms import quaternion_from_matrix, rotation_error
+from .geometry import CONTROLS_IN_WORDS
 
 __all__ = [
     "residual",
@@ -61,15 +62,7 @@ __all__ = [
 _ON_AXIS = 1e-9  # m: a frame origin this close to z_0 has no azimuth
 
 #: The ``CONTROLS`` values in words, for sentences shown to students.
-IN_WORDS = {
-    "pose": "position and orientation",
-    "position": "the position",
-    "xy": "x and y",
-    "xy-phi": "x, y and the angle phi about z0",
-    "xyz-yaw": "x, y, z and the yaw about z0",
-    "angle": "the angle about axis 1",
-    "distance": "the extension along axis 1",
-}
+IN_WORDS = CONTROLS_IN_WORDS  # (its older name)
 
 
 def _yaw_error(R1, R2):

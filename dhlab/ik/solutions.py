@@ -262,15 +262,15 @@ class IKSolutions:
         >>> import dhlab
         >>> arm = dhlab.load_robot("planar_2r")
         >>> print(arm.ik(position=[1.2, 0.5, 0.3]).ignored_note())
-        Planar 2R (planar-2R) controls x and y only: the rest of the target is ignored, and the solutions miss it by 0.3 m in position
+        Planar 2R (planar-2R) controls x and y in the base plane only: the rest of the target is ignored, and the solutions miss it by 0.3 m in position
         """
         miss = self.ignored()
         if not miss:
             return None
         parts = [f"{v:.3g} {'m' if k == 'position' else 'rad'} in {k}" for k, v in miss.items()]
-        from .residual import IN_WORDS
+        from .geometry import CONTROLS_IN_WORDS
 
-        controls = IN_WORDS.get(self.geometry.controls, self.geometry.controls)
+        controls = CONTROLS_IN_WORDS.get(self.geometry.controls, self.geometry.controls)
         return (
             f"{self.robot.name} ({self.geometry.name}) controls {controls} only: the rest of the "
             f"target is ignored, and the solutions miss it by {' and '.join(parts)}"
