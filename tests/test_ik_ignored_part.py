@@ -55,3 +55,14 @@ def test_an_unreachable_planar_3r_target_speaks_of_the_wrist_point():
     reason = arm3.ik(position=[2.9, 0, 0], rpy=[0, 0, np.pi]).reason
     assert reason.startswith("the wrist point (target - a3 (cos phi, sin phi) = (3.9, 0) m, phi = 180 deg)")
     assert "out of reach by 1.9 m" in reason
+
+
+def test_an_unreachable_orientation_is_explained_in_words_not_codes():
+    """SCARA (xyz-yaw) asked for a tilted tool: the reason says what the class controls in words."""
+    from dhlab.ik.geometry import CONTROLS_IN_WORDS, Controls
+
+    assert set(CONTROLS_IN_WORDS) == set(Controls)
+    scara = dhlab.load_robot("scara")
+    sols = scara.ik(position=scara.fk([0.2, 0.3, 0.1, 0.2])[:3, 3], rpy=[3.14159, 0.5, 0.0])
+    assert not sols and "not reachable" in sols.reason
+    assert Controls.XYZ_YAW.in_words in sols.reason and "xyz-yaw" not in sols.reason
