@@ -61,7 +61,9 @@ TOLERANCE = 1e-6
 ROUNDING = 1e-3
 
 
-def check(name, answer, expected, *, atol=TOLERANCE, unordered=False, angles=False, apply=None, others=None) -> bool:
+def check(
+    name, answer, expected, *, atol=TOLERANCE, unordered=False, angles=False, apply=None, others=None, names=None
+) -> bool:
     """Print whether ``answer`` equals dhlab's ``expected``; return True when it does.
 
     Parameters
@@ -93,6 +95,9 @@ def check(name, answer, expected, *, atol=TOLERANCE, unordered=False, angles=Fal
         Right answers to other questions, by name (``{"the elbow-up solution": q_up}``): a
         wrong answer that equals one of them is told which one it is ("this is the
         elbow-up solution"), e.g. the other IK branch.
+    names : sequence of str, optional
+        Names of the entries of the answer's last axis (``["q1", "q2", "q3"]``), used instead of
+        their indices when an entry is off ("q2 is off by 0.2 rad").
 
     Returns
     -------
@@ -111,11 +116,14 @@ def check(name, answer, expected, *, atol=TOLERANCE, unordered=False, angles=Fal
     >>> check("q_down", [0.3, -1.2], [-0.9, 1.2], angles=True, others={"the elbow-up solution": [0.3, -1.2]})
     q_down: not yet right: your answer is the elbow-up solution, not the one asked for
     False
+    >>> check("target 1", [0.2, 1.0, 0.3], [0.2, 1.2, 0.3], angles=[False, True, False], names=["q1", "q2", "q3"])
+    target 1: not yet right: q2 is off by 0.2 rad (1 of 3 entries differ)
+    False
     >>> check("R", np.eye(2), np.eye(3))
     R: not yet right: expected shape (3, 3), got shape (2, 2)
     False
     """
-    right, message = _verdict(answer, expected, atol=atol, unordered=unordered, angles=angles, apply=apply)
+    right, message = _verdict(answer, expected, atol=atol, unordered=unordered, angles=angles, apply=apply, names=names)
     if not right and others and not _missing(answer):
         for label, value in others.items():
             if _verdict(answer, value, atol=atol, unordered=unordered, angles=angles, apply=apply)[0]:
@@ -143,7 +151,7 @@ def _is_labels(expected) -> bool:
     return isinstance(expected, (list, tuple)) and bool(expected) and all(isinstance(e, str) for e in expected)
 
 
-def _verdict(answer, expected, *, atol, unordered, angles, apply):
+def _verdict(answer, expected, *, atol, unordered, angles, apply, names=None):
     """``(right, message)`` for :func:`check`; the message never holds the expected value."""
     if _missing(answer):
         return False, f"{NOT_DONE} (write your answer in the cell above, then run this cell again)"
@@ -193,6 +201,8 @@ def _verdict(answer, expected, *, atol, unordered, angles, apply):
         where = f"row {k[0]} of your answer (matched to the nearest solution)" + (
             f", entry {list(map(int, k[1:]))}," if len(k) > 1 else ""
         )
+    elif names is not None and len(names) == diff.shape[-1]:
+        where = str(names[k[-1]]) + (f" of row {list(map(int, k[:-1]))}" if len(k) > 1 else "")
     else:
         where = f"entry {list(map(int, k))}"
     unit = " rad" if mask[k] else ""

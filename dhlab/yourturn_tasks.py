@@ -115,7 +115,8 @@ def _prp_ik(robot, targets):
         forward = next(s for s in sols if s.branch["reach"] == "forward")
         backward = [s.q for s in sols if s.branch["reach"] == "backward"]
         others = {"the backward solution (q3 < 0)": backward[0]} if backward else {}
-        parts[f"target {k}"] = (forward.q, {"angles": [False, True, False], "others": others})
+        options = {"angles": [False, True, False], "others": others, "names": ["q1", "q2", "q3"]}
+        parts[f"target {k}"] = (forward.q, options)
     return parts
 
 

@@ -102,7 +102,7 @@ def test_05_the_prp_ik_by_hand_and_the_cylindrical_formula_is_not_it(capsys, prp
     backward = {k: [q[0], q[1] + math.pi, -q[2]] for k, q in mine.items()}
     assert not check_task("05: the PRP's inverse kinematics", given={"robot": prp, "targets": TARGETS}, **backward)
     out = capsys.readouterr().out
-    assert "target 1: not yet right: entry [1] is off by 3.14 rad" in out
+    assert "target 1: not yet right: q2 is off by 3.14 rad" in out
     assert "target 3: not yet right: your answer is the backward solution" in out
 
 
