@@ -70,7 +70,20 @@ ROBOTS = [
 ]
 
 
+def three_parallel_arm():
+    """The arm of dhlab.ik.three_parallel's docstring (axes 2, 3, 4 parallel, other twists arbitrary)."""
+    return Robot.from_dh(
+        [0.1, 0.4, 0.35, 0.05, 0.07, 0.02],
+        [0.7, 0, math.pi, -1.1, 0.9, 0.3],
+        [0.2, 0.03, -0.05, 0.1, 0.12, 0.08],
+        [0, 0, 0, 0, 0, 0],
+        name="three-parallel arm",
+    )
+
+
 def robot_by_name(name):
+    if name == "three_parallel":
+        return three_parallel_arm()
     return shifted_puma() if name == "shifted" else dhlab.load_robot(name)
 
 
@@ -177,6 +190,7 @@ FAST_ROBOTS = [
     "ur5",
     "ur10",
     "offset_wrist_6r",
+    "three_parallel",
     "shifted",
     "obt",
 ]

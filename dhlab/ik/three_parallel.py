@@ -131,6 +131,8 @@ FREE = 1e-12  # |v x h| below this (unit vectors): v is on the axis h, the joint
 _EDGE = "at the edge of the workspace: the two elbow solutions coincide (theta3 from a tangent subproblem 3)"
 _TANGENT = "two solutions coincide (a tangent subproblem 4 for theta1 or theta5)"
 _THETA1_FREE = "shoulder singular (w and R_06 h6 on axis 1): theta1 is free; theta1 = 0 chosen"
+_TWO_PI = 2.0 * math.pi
+_TWO_PIS = (_TWO_PI,) * 6
 _THETA6_FREE = (
     "wrist singular (axis 6 parallel to axes 2, 3, 4): theta6 is free; theta6 chosen to put the planar "
     "arm half-way between stretched and folded"
@@ -276,7 +278,7 @@ def prepare(chain):
 
 
 class _Fast(NamedTuple):
-    """Constants of the scalar path (:func:`_rest`, :func:`_first_pairs`): the Rodrigues parts
+    """Constants of the scalar path (:func:`_candidates`, :func:`_first_pairs`): the Rodrigues parts
     (:func:`_parts`) of the constant vectors its steps rotate, and the parts of subproblem 6 that
     do not depend on the target."""
 
@@ -290,6 +292,10 @@ class _Fast(NamedTuple):
     first: tuple  # (u0, uc, us): h2 . R(-h1, q1) x = u0 . x + cos q1 uc . x + sin q1 us . x
     aligned: bool  # |h5 . h6 -+ h5 . h2| <= ALIGNED for a sign: axis 6 may line up with axes 2-4
     theta2: tuple  # (P0, P1, P2, Q0, Q1, Q2): SP1 for theta2 (step 4), see :func:`_theta2_parts`
+    b45: tuple  # p45 + (h5 . p56) h5: the constant part of p45 + R(h5, q5) p56
+    sp3_polar: (
+        tuple  # (phi, rho) = (atan2(B, A), hypot(A, B)) of the robot's subproblem 3 for theta3 (:func:`sinusoid`)
+    )
 
 
 def _fast_constants(k):
@@ -299,17 +305,20 @@ def _fast_constants(k):
     z = _sinusoid_terms(h5, _neg(k.p56), h2)
     u = _sinusoid_terms(h5, _neg(h6), h2)
     kh = _dot(h1, h2)
+    h5p56 = _parts(h5, k.p56)
     return _Fast(
         _parts(h1, h2),
         _parts(h5, h2),
         _parts(h5, e),
-        _parts(h5, k.p56),
+        h5p56,
         _cross(h2, e),
         _sub(e, tuple(_dot(h2, e) * v for v in h2)),
         ((k.d1 - z[0], -z[1], -z[2]), (-u[0], -u[1], -u[2])),
         ((kh * h1[0], kh * h1[1], kh * h1[2]), _sub(h2, tuple(kh * v for v in h1)), _cross(h1, h2)),
         any(abs(_dot(h5, h6) - sg * _dot(h5, h2)) <= ALIGNED for sg in (1.0, -1.0)),
         _theta2_parts(h2, k.p23, _parts(h3, k.p34)),
+        _add(k.p45, h5p56[:3]),
+        (math.atan2(k.sp3[1], k.sp3[0]), math.hypot(k.sp3[0], k.sp3[1])),
     )
 
 
@@ -457,83 +466,124 @@ def _free_theta6(k, q1, q5, w, R06):
     return _sp1(x, _turn(h5, -q5, _turn(h2, -q14, _turn(h1, -q1, _mv(R06, x)))), h6)
 
 
-def _rest(k, q1, q5, w, R06, labels, note, out):
-    """theta6, theta14, theta3, theta2, theta4 for one (theta1, theta5) pair (steps 2-4).
+def _candidates(k, pairs, w, R06, p, wrap):
+    """Steps 2-4 for every (theta1, theta5) pair, then the candidates as :func:`solve_rows` returns them
+    (offsets added, wrapped with ``wrap``, a flagged one kept only when :func:`_reaches` holds).
 
-    Written out on floats (the hot path): each rotation of a constant vector from its Rodrigues
-    parts (:class:`_Fast`), the others by Rodrigues' formula about the constant axis."""
+    Each pair: theta6 (SP1: :math:`R(h_6, \\theta_6)\\, v = R(h_5, -\\theta_5) h_2`, :math:`v = R_{06}^T R(h_1, \\theta_1) h_2`),
+    theta14 (SP1: :math:`e \\to R(h_1, -\\theta_1) R_{06} R(h_6, -\\theta_6) R(h_5, -\\theta_5) e` about h2), the
+    planar arm's y, theta3 (SP3), theta2 (SP1, :func:`_theta2_parts`) and theta4. Written out on floats
+    (the hot path): the robot's constants unpacked once per call, each rotation of a constant vector
+    from its Rodrigues parts (:class:`_Fast`), the others by Rodrigues' formula about the constant axis;
+    the special steps (theta6 free, subproblem 3 at or past a tangent) as in :func:`sinusoid` and
+    :func:`_free_theta6`."""
     f = k.fast
-    h1, h2, h6 = k.h[0], k.h[1], k.h[5]
-    c1, s1, c5, s5 = math.cos(q1), math.sin(q1), math.cos(q5), math.sin(q5)
-    r11, r12, r13, r21, r22, r23, r31, r32, r33 = R06
-    # v = R06^T R(h1, q1) h2
-    a = f.h1h2
-    x0, x1, x2 = a[0] + c1 * a[3] + s1 * a[6], a[1] + c1 * a[4] + s1 * a[7], a[2] + c1 * a[5] + s1 * a[8]
-    v = (r11 * x0 + r21 * x1 + r31 * x2, r12 * x0 + r22 * x1 + r32 * x2, r13 * x0 + r23 * x1 + r33 * x2)
-    if note == _THETA6_FREE or _on_axis(h6, v):
-        q6 = _free_theta6(k, q1, q5, w, R06)
-        note = note if note == _THETA6_FREE else "; ".join(s for s in (note, _THETA6_FREE) if s)
-    else:  # SP1: v -> R(h5, -q5) h2 about h6
-        a = f.h5h2
-        p0, p1, p2 = a[0] + c5 * a[3] - s5 * a[6], a[1] + c5 * a[4] - s5 * a[7], a[2] + c5 * a[5] - s5 * a[8]
-        kv = h6[0] * v[0] + h6[1] * v[1] + h6[2] * v[2]
-        q6 = math.atan2(
-            p0 * (h6[1] * v[2] - h6[2] * v[1])
-            + p1 * (h6[2] * v[0] - h6[0] * v[2])
-            + p2 * (h6[0] * v[1] - h6[1] * v[0]),
-            p0 * (v[0] - kv * h6[0]) + p1 * (v[1] - kv * h6[1]) + p2 * (v[2] - kv * h6[2]),
-        )
-    # R14e = R(h1, -q1) R06 R(h6, -q6) R(h5, -q5) e; theta14 by SP1 (e -> R14e about h2)
-    a = f.h5e
-    x0, x1, x2 = a[0] + c5 * a[3] - s5 * a[6], a[1] + c5 * a[4] - s5 * a[7], a[2] + c5 * a[5] - s5 * a[8]
-    c6, s6 = math.cos(q6), -math.sin(q6)
-    kx, u = h6[0] * x0 + h6[1] * x1 + h6[2] * x2, 1.0 - c6
-    x0, x1, x2 = (
-        c6 * x0 + s6 * (h6[1] * x2 - h6[2] * x1) + u * kx * h6[0],
-        c6 * x1 + s6 * (h6[2] * x0 - h6[0] * x2) + u * kx * h6[1],
-        c6 * x2 + s6 * (h6[0] * x1 - h6[1] * x0) + u * kx * h6[2],
-    )
-    x0, x1, x2 = r11 * x0 + r12 * x1 + r13 * x2, r21 * x0 + r22 * x1 + r23 * x2, r31 * x0 + r32 * x1 + r33 * x2
-    kx, u, ms1 = h1[0] * x0 + h1[1] * x1 + h1[2] * x2, 1.0 - c1, -s1
-    x0, x1, x2 = (
-        c1 * x0 + ms1 * (h1[1] * x2 - h1[2] * x1) + u * kx * h1[0],
-        c1 * x1 + ms1 * (h1[2] * x0 - h1[0] * x2) + u * kx * h1[1],
-        c1 * x2 + ms1 * (h1[0] * x1 - h1[1] * x0) + u * kx * h1[2],
-    )
-    a, ep = f.h2xe, f.e_perp
-    q14 = math.atan2(x0 * a[0] + x1 * a[1] + x2 * a[2], x0 * ep[0] + x1 * ep[1] + x2 * ep[2])
-    # y = R(h1, -q1) w - p12 - R(h2, q14) (p45 + R(h5, q5) p56)
-    a, p45 = f.h5p56, k.p45
-    b0 = p45[0] + a[0] + c5 * a[3] + s5 * a[6]
-    b1 = p45[1] + a[1] + c5 * a[4] + s5 * a[7]
-    b2 = p45[2] + a[2] + c5 * a[5] + s5 * a[8]
-    c14, s14 = math.cos(q14), math.sin(q14)
-    kx, u = h2[0] * b0 + h2[1] * b1 + h2[2] * b2, 1.0 - c14
-    b0, b1, b2 = (
-        c14 * b0 + s14 * (h2[1] * b2 - h2[2] * b1) + u * kx * h2[0],
-        c14 * b1 + s14 * (h2[2] * b0 - h2[0] * b2) + u * kx * h2[1],
-        c14 * b2 + s14 * (h2[0] * b1 - h2[1] * b0) + u * kx * h2[2],
-    )
-    w0, w1, w2 = w
-    kx, u = h1[0] * w0 + h1[1] * w1 + h1[2] * w2, 1.0 - c1
-    p12 = k.p12
-    y0 = c1 * w0 + ms1 * (h1[1] * w2 - h1[2] * w1) + u * kx * h1[0] - p12[0] - b0
-    y1 = c1 * w1 + ms1 * (h1[2] * w0 - h1[0] * w2) + u * kx * h1[1] - p12[1] - b1
-    y2 = c1 * w2 + ms1 * (h1[0] * w1 - h1[1] * w0) + u * kx * h1[2] - p12[2] - b2
-    A, B, C0 = k.sp3
-    yy = y0 * y0 + y1 * y1 + y2 * y2
-    q3s, exact = sinusoid(A, B, C0 - 0.5 * yy)  # SP3: |p23 + R3 p34| = |y|
-    if not exact:  # out of the planar arm's reach unless within the tolerance (then flagged and checked)
-        if not q3s or abs(_norm(_add(k.p23, _turn(k.h[2], q3s[0], k.p34))) - math.sqrt(yy)) > k.tol:
-            return
-    if not (exact and len(q3s) == 2):
-        note = "; ".join(s for s in (note, _EDGE) if s)
-    yp0, yp1, yp2, yq0, yq1, yq2 = (y0 * v[0] + y1 * v[1] + y2 * v[2] for v in f.theta2)
+    (h1x, h1y, h1z), (h2x, h2y, h2z), (h6x, h6y, h6z) = k.h[0], k.h[1], k.h[5]
+    a0, a1, a2, a3, a4, a5, a6, a7, a8 = f.h1h2
+    b0_, b1_, b2_, b3_, b4_, b5_, b6_, b7_, b8_ = f.h5h2
+    e0_, e1_, e2_, e3_, e4_, e5_, e6_, e7_, e8_ = f.h5e
+    _, _, _, g3, g4, g5, g6, g7, g8 = f.h5p56
+    g0, g1, g2 = f.b45
+    xa0, xa1, xa2 = f.h2xe
+    ep0, ep1, ep2 = f.e_perp
+    (P00, P01, P02), (P10, P11, P12), (P20, P21, P22), (Q00, Q01, Q02), (Q10, Q11, Q12), (Q20, Q21, Q22) = f.theta2
+    p120, p121, p122 = k.p12
+    A3, B3, C30 = k.sp3
+    phi3, rho3 = f.sp3_polar
     s3, s4 = k.s3, k.s4
-    for q3, sign in zip(q3s, "+-"):  # theta2 by SP1: p23 + R(h3, q3) p34 -> y about h2 (_theta2_parts)
-        c3, sn3 = math.cos(q3), math.sin(q3)
-        q2 = math.atan2(yp0 + c3 * yp1 + sn3 * yp2, yq0 + c3 * yq1 + sn3 * yq2)
-        out.append(((q1, q2, q3, s4 * (q14 - q2 - s3 * q3), q5, q6), dict(labels, elbow=sign), note))
+    r11, r12, r13, r21, r22, r23, r31, r32, r33 = R06
+    w0, w1, w2 = w
+    kw = h1x * w0 + h1y * w1 + h1z * w2  # h1 . w and h1 x w: the same for every pair
+    xw0, xw1, xw2 = h1y * w2 - h1z * w1, h1z * w0 - h1x * w2, h1x * w1 - h1y * w0
+    off = k.offsets
+    shifted = any(off)
+    cos, sin, atan2, sqrt, rem = math.cos, math.sin, math.atan2, math.sqrt, math.remainder
+    out = []
+    for q1, q5, labels, note in pairs:
+        c1, s1, c5, s5 = cos(q1), sin(q1), cos(q5), sin(q5)
+        # v = R06^T R(h1, q1) h2
+        x0, x1, x2 = a0 + c1 * a3 + s1 * a6, a1 + c1 * a4 + s1 * a7, a2 + c1 * a5 + s1 * a8
+        v0, v1, v2 = r11 * x0 + r21 * x1 + r31 * x2, r12 * x0 + r22 * x1 + r32 * x2, r13 * x0 + r23 * x1 + r33 * x2
+        n = sqrt(v0 * v0 + v1 * v1 + v2 * v2)
+        cx0, cx1, cx2 = h6y * v2 - h6z * v1, h6z * v0 - h6x * v2, h6x * v1 - h6y * v0  # h6 x v
+        if note == _THETA6_FREE or n == 0.0 or sqrt(cx0 * cx0 + cx1 * cx1 + cx2 * cx2) <= FREE * n:
+            q6 = _free_theta6(k, q1, q5, w, R06)  # v on axis 6: theta6 free
+            note = note if note == _THETA6_FREE else "; ".join(s for s in (note, _THETA6_FREE) if s)
+        else:  # SP1: v -> R(h5, -q5) h2 about h6
+            p0, p1, p2 = b0_ + c5 * b3_ - s5 * b6_, b1_ + c5 * b4_ - s5 * b7_, b2_ + c5 * b5_ - s5 * b8_
+            kv = h6x * v0 + h6y * v1 + h6z * v2
+            q6 = atan2(
+                p0 * cx0 + p1 * cx1 + p2 * cx2,
+                p0 * (v0 - kv * h6x) + p1 * (v1 - kv * h6y) + p2 * (v2 - kv * h6z),
+            )
+        # R14e = R(h1, -q1) R06 R(h6, -q6) R(h5, -q5) e; theta14 by SP1 (e -> R14e about h2)
+        x0, x1, x2 = e0_ + c5 * e3_ - s5 * e6_, e1_ + c5 * e4_ - s5 * e7_, e2_ + c5 * e5_ - s5 * e8_
+        c6, s6 = cos(q6), -sin(q6)
+        kx, u = h6x * x0 + h6y * x1 + h6z * x2, 1.0 - c6
+        x0, x1, x2 = (
+            c6 * x0 + s6 * (h6y * x2 - h6z * x1) + u * kx * h6x,
+            c6 * x1 + s6 * (h6z * x0 - h6x * x2) + u * kx * h6y,
+            c6 * x2 + s6 * (h6x * x1 - h6y * x0) + u * kx * h6z,
+        )
+        x0, x1, x2 = r11 * x0 + r12 * x1 + r13 * x2, r21 * x0 + r22 * x1 + r23 * x2, r31 * x0 + r32 * x1 + r33 * x2
+        kx, u, ms1 = h1x * x0 + h1y * x1 + h1z * x2, 1.0 - c1, -s1
+        x0, x1, x2 = (
+            c1 * x0 + ms1 * (h1y * x2 - h1z * x1) + u * kx * h1x,
+            c1 * x1 + ms1 * (h1z * x0 - h1x * x2) + u * kx * h1y,
+            c1 * x2 + ms1 * (h1x * x1 - h1y * x0) + u * kx * h1z,
+        )
+        q14 = atan2(x0 * xa0 + x1 * xa1 + x2 * xa2, x0 * ep0 + x1 * ep1 + x2 * ep2)
+        # y = R(h1, -q1) w - p12 - R(h2, q14) (p45 + R(h5, q5) p56)
+        b0, b1, b2 = g0 + c5 * g3 + s5 * g6, g1 + c5 * g4 + s5 * g7, g2 + c5 * g5 + s5 * g8
+        c14, s14 = cos(q14), sin(q14)
+        kx, u14 = h2x * b0 + h2y * b1 + h2z * b2, 1.0 - c14
+        b0, b1, b2 = (
+            c14 * b0 + s14 * (h2y * b2 - h2z * b1) + u14 * kx * h2x,
+            c14 * b1 + s14 * (h2z * b0 - h2x * b2) + u14 * kx * h2y,
+            c14 * b2 + s14 * (h2x * b1 - h2y * b0) + u14 * kx * h2z,
+        )
+        uk = u * kw
+        y0 = c1 * w0 + ms1 * xw0 + uk * h1x - p120 - b0
+        y1 = c1 * w1 + ms1 * xw1 + uk * h1y - p121 - b1
+        y2 = c1 * w2 + ms1 * xw2 + uk * h1z - p122 - b2
+        yy = y0 * y0 + y1 * y1 + y2 * y2
+        C = C30 - 0.5 * yy  # SP3: |p23 + R3 p34| = |y| (sinusoid with the robot's phi and rho)
+        ac = abs(C)
+        gap = (rho3 - ac) * (rho3 + ac)
+        half = atan2(sqrt(gap), C) if gap >= 0.0 and rho3 != 0.0 else 0.0
+        if half != 0.0:  # two exact roots (the common case)
+            q3s = (phi3 + half, phi3 - half)
+        else:
+            q3s, exact = sinusoid(A3, B3, C)
+            if not exact:  # out of the planar arm's reach unless within the tolerance (then flagged and checked)
+                if not q3s or abs(_norm(_add(k.p23, _turn(k.h[2], q3s[0], k.p34))) - sqrt(yy)) > k.tol:
+                    continue
+            if not (exact and len(q3s) == 2):
+                note = "; ".join(s for s in (note, _EDGE) if s)
+        yp0 = y0 * P00 + y1 * P01 + y2 * P02
+        yp1 = y0 * P10 + y1 * P11 + y2 * P12
+        yp2 = y0 * P20 + y1 * P21 + y2 * P22
+        yq0 = y0 * Q00 + y1 * Q01 + y2 * Q02
+        yq1 = y0 * Q10 + y1 * Q11 + y2 * Q12
+        yq2 = y0 * Q20 + y1 * Q21 + y2 * Q22
+        if wrap and not shifted:
+            f1, f5, f6 = rem(q1, _TWO_PI), rem(q5, _TWO_PI), rem(q6, _TWO_PI)
+        for q3, sign in zip(q3s, "+-"):  # theta2 by SP1: p23 + R(h3, q3) p34 -> y about h2 (_theta2_parts)
+            c3, sn3 = cos(q3), sin(q3)
+            q2 = atan2(yp0 + c3 * yp1 + sn3 * yp2, yq0 + c3 * yq1 + sn3 * yq2)
+            q4 = s4 * (q14 - q2 - s3 * q3)
+            if note is not None and not _reaches(k, (q1, q2, q3, q4, q5, q6), R06, p):
+                continue  # a least-squares step that does not reach the target
+            if shifted:
+                values = list(map(add, (q1, q2, q3, q4, q5, q6), off))
+                if wrap:
+                    values = list(map(rem, values, _TWO_PIS))
+            elif wrap:
+                values = [f1, rem(q2, _TWO_PI), rem(q3, _TWO_PI), rem(q4, _TWO_PI), f5, f6]
+            else:
+                values = [q1, q2, q3, q4, q5, q6]
+            out.append((values, {**labels, "elbow": sign}, note))
+    return out
 
 
 def solve(consts, T):
@@ -584,17 +634,7 @@ def solve_rows(consts, rows, wrap=False):
     w = _sub(_sub(p, k.p01), _mv(R06, k.p6T))
     v6 = _mv(R06, k.h[5])
     pairs, reason = _first_pairs(k, w, v6)
-    raw = []
-    for q1, q5, labels, note in pairs:
-        _rest(k, q1, q5, w, R06, labels, note, raw)
-    off = k.offsets
-    out = []
-    rem, two_pis = math.remainder, (2.0 * math.pi,) * 6
-    for q, labels, note in raw:
-        if note is not None and not _reaches(k, q, R06, p):
-            continue  # a least-squares step that does not reach the target
-        values = list(map(add, q, off)) if any(off) else list(q)
-        out.append((list(map(rem, values, two_pis)) if wrap else values, labels, note))
+    out = _candidates(k, pairs, w, R06, p, wrap)
     if out:
         return out, None
     return (
