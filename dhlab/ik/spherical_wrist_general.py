@@ -127,6 +127,7 @@ __all__ = [
     "branches",
 ]
 
+_TWO_PI = 2.0 * math.pi
 NEAR_SINGULAR = 1e-3  # |(w13, w23)| below this: theta6 from the whole wrist matrix (step 3)
 ACCEPT = 1e-10  # a positioning-arm solution is kept when it puts the wrist centre within ACCEPT x scale of p_c
 
@@ -167,6 +168,9 @@ class WristArm:
     sp5_w: tuple  # subproblem 5's terms of w = (o3 - o2) + R(h3, q3)(c0 - o3), constant (general case only)
     tol: float  # acceptance tolerance for the wrist centre (metres)
     sp5_fast: tuple = None  # general case: o1 - o2, o3 - o2 and the Rodrigues parts (a, b, c) of R(h3, q3)(c0 - o3)
+    sp5_dots: tuple = (
+        None  # general case: k1 . h2, h2 . p0, k1 . p0, p0 . p0 (k1 = -h1, p0 = o1 - o2), see _arm_general
+    )
 
 
 def _wrist_rules(chain):
@@ -337,7 +341,14 @@ def prepare(chain):
         _sp5_terms(_sub(o[2], o[1]), _sub(c0, o[2]), H[2], H[1]) if case == GENERAL else None,
         ACCEPT * scale,
         (_sub(o[0], o[1]), _sub(o[2], o[1]), _parts(H[2], _sub(c0, o[2]))) if case == GENERAL else None,
+        _sp5_dots(H[0], H[1], _sub(o[0], o[1])) if case == GENERAL else None,
     )
+
+
+def _sp5_dots(h1, h2, p0):
+    """The dot products of subproblem 5's first terms that do not depend on the target (:attr:`WristArm.sp5_dots`)."""
+    k1 = (-h1[0], -h1[1], -h1[2])
+    return _dot(k1, h2), _dot(h2, p0), _dot(k1, p0), _dot(p0, p0)
 
 
 def _parts(h, x):
@@ -515,35 +526,69 @@ def _arm_general(k, pc):
     p0, p2, parts = k.sp5_fast
     p1 = _sub(pc, o1)
     k1 = (-h1[0], -h1[1], -h1[2])
+    # subproblem 5's first terms (subproblems._sp5_terms) with the robot's dot products from prepare
+    k12, k2p0, k1p0, p0p0 = k.sp5_dots
+    kp = k1[0] * p1[0] + k1[1] * p1[1] + k1[2] * p1[2]  # k1 . p1 and k1 x p1: shared with theta2 below
+    x0, x1, x2 = k1[1] * p1[2] - k1[2] * p1[1], k1[2] * p1[0] - k1[0] * p1[2], k1[0] * p1[1] - k1[1] * p1[0]
+    b = kp * k1p0
+    first = (
+        (
+            kp * k12 + k2p0,
+            (h2[0] * p1[0] + h2[1] * p1[1] + h2[2] * p1[2]) - kp * k12,
+            h2[0] * x0 + h2[1] * x1 + h2[2] * x2,
+        ),
+        (
+            p0p0 + (p1[0] * p1[0] + p1[1] * p1[1] + p1[2] * p1[2]) + 2.0 * b,
+            2.0 * ((p0[0] * p1[0] + p0[1] * p1[1] + p0[2] * p1[2]) - b),
+            2.0 * (p0[0] * x0 + p0[1] * x1 + p0[2] * x2),
+        ),
+    )
     try:
-        pairs = _two_sinusoids(_sp5_terms(p0, p1, k1, h2), k.sp5_w, "sp5")
+        pairs = _two_sinusoids(first, k.sp5_w, "sp5")
         if any(d for _, _, d in pairs):  # a near-double root: subproblem 5 checks its equation
             sols = _sp5(p0, p1, p2, _sub(k.c0, o3), k1, h2, h3, k.sp5_w)
         else:
-            sols = [(t1, _sp5_theta2(p0, p1, p2, parts, k1, h2, t1, t3), t3) for t1, t3, _ in pairs]
+            sols = _sp5_theta2(p0, p1, p2, parts, k1, h2, pairs, kp, (x0, x1, x2))
     except ValueError:  # a degenerate instance of this target: no isolated solutions
         return []
     sols.sort(key=lambda s: math.remainder(s[0], 2 * math.pi))
-    return [(q1, q2, q3, {"arm": str(i + 1)}, None) for i, (q1, q2, q3) in enumerate(sols)]
+    return [(q1, q2, q3, {"arm": _ARM_LABELS[i]}, None) for i, (q1, q2, q3) in enumerate(sols)]
 
 
-def _sp5_theta2(p0, p1, p2, parts, k1, h2, t1, t3):
-    """Subproblem 5's theta2 (:func:`dhlab.ik.subproblems._sp5`) written out: SP1 turning
-    :math:`w = p_2 + R(h_3, t_3) p_3` (from its Rodrigues parts) onto :math:`u = p_0 + R(k_1, t_1) p_1` about h2."""
-    c, s = math.cos(t1), math.sin(t1)
-    kp, v = k1[0] * p1[0] + k1[1] * p1[1] + k1[2] * p1[2], 1.0 - c
-    u0 = p0[0] + c * p1[0] + s * (k1[1] * p1[2] - k1[2] * p1[1]) + v * kp * k1[0]
-    u1 = p0[1] + c * p1[1] + s * (k1[2] * p1[0] - k1[0] * p1[2]) + v * kp * k1[1]
-    u2 = p0[2] + c * p1[2] + s * (k1[0] * p1[1] - k1[1] * p1[0]) + v * kp * k1[2]
-    c, s = math.cos(t3), math.sin(t3)
-    w0 = p2[0] + parts[0] + c * parts[3] + s * parts[6]
-    w1 = p2[1] + parts[1] + c * parts[4] + s * parts[7]
-    w2 = p2[2] + parts[2] + c * parts[5] + s * parts[8]
-    kw = h2[0] * w0 + h2[1] * w1 + h2[2] * w2
-    return math.atan2(
-        u0 * (h2[1] * w2 - h2[2] * w1) + u1 * (h2[2] * w0 - h2[0] * w2) + u2 * (h2[0] * w1 - h2[1] * w0),
-        u0 * (w0 - kw * h2[0]) + u1 * (w1 - kw * h2[1]) + u2 * (w2 - kw * h2[2]),
-    )
+_ARM_LABELS = ("1", "2", "3", "4")
+
+
+def _sp5_theta2(p0, p1, p2, parts, k1, h2, pairs, kp, x):
+    """Subproblem 5's theta2 (:func:`dhlab.ik.subproblems._sp5`) written out, for each (t1, t3) of ``pairs``:
+    SP1 turning :math:`w = p_2 + R(h_3, t_3) p_3` (from its Rodrigues parts) onto :math:`u = p_0 + R(k_1, t_1) p_1`
+    about h2. ``kp`` = :math:`k_1 \\cdot p_1` and ``x`` = :math:`k_1 \\times p_1` (the same for every pair).
+    Returns the (t1, theta2, t3) rows."""
+    cos, sin = math.cos, math.sin
+    k10, k11, k12 = k1
+    p10, p11, p12 = p1
+    x0, x1, x2 = x
+    g0, g1, g2 = p0
+    h20, h21, h22 = h2
+    a0, a1, a2 = p2[0] + parts[0], p2[1] + parts[1], p2[2] + parts[2]
+    _, _, _, b0, b1, b2, c0, c1, c2 = parts
+    out = []
+    for t1, t3, _ in pairs:
+        c, s = cos(t1), sin(t1)
+        vk = (1.0 - c) * kp
+        u0 = g0 + c * p10 + s * x0 + vk * k10
+        u1 = g1 + c * p11 + s * x1 + vk * k11
+        u2 = g2 + c * p12 + s * x2 + vk * k12
+        c, s = cos(t3), sin(t3)
+        w0 = a0 + c * b0 + s * c0
+        w1 = a1 + c * b1 + s * c1
+        w2 = a2 + c * b2 + s * c2
+        kw = h20 * w0 + h21 * w1 + h22 * w2
+        q2 = math.atan2(
+            u0 * (h21 * w2 - h22 * w1) + u1 * (h22 * w0 - h20 * w2) + u2 * (h20 * w1 - h21 * w0),
+            u0 * (w0 - kw * h20) + u1 * (w1 - kw * h21) + u2 * (w2 - kw * h22),
+        )
+        out.append((t1, q2, t3))
+    return out
 
 
 _ARM = {
@@ -563,41 +608,12 @@ _WRIST_SINGULAR = (
 )
 
 
-def _wrist(k, W, base, out, labels, note):
-    """Append the wrist solutions for :math:`W = R_{36} R_x(-\\alpha_6)` (9 floats, row by row); see step 3.
-
-    ``base`` holds the DH angles theta1..theta3 (or d3). Returns False when the wrist cannot reach W.
-    """
-    w11, w12, w13, w21, w22, w23, w31, w32, w33 = W
-    ca4, sa4, ca5, sa5 = k.wrist
-    c5 = (ca4 * ca5 - w33) / (sa4 * sa5)  # SP4: the (3, 3) entry fixes cos theta5
-    y = -(ca4 * sa5 * c5 + sa4 * ca5)
-    rho = math.hypot(w13, w23)
-    sing = note
-    if rho < WRIST_SINGULAR:  # axis 6 in line with axis 4: theta4 = 0, theta6 from the rest (SP1)
-        t5 = math.atan2(0.0, c5)
-        n = rotate_back(rotate_back(W, 1.0, 0.0, ca4, sa4), math.cos(t5), math.sin(t5), ca5, sa5)
-        sing = "; ".join(s for s in (note, _WRIST_SINGULAR) if s)
-        out.append((base + [0.0, t5, math.atan2(n[3], n[0])], dict(labels, wrist="noflip"), sing))
-        return True
-    ay = abs(y)
-    gap = (rho - ay) * (rho + ay)  # (sin(alpha5) sin(theta5))^2
-    if gap < -1e-15:
-        return False
-    x = math.sqrt(gap) if gap > 0.0 else 0.0
-    phi = math.atan2(w23, w13)
-    for xs in (x, -x) if x > 0.0 else (x,):
-        s5 = xs / sa5
-        t5 = math.atan2(s5, c5)
-        t4 = phi - math.atan2(y, xs)  # SP1: Rz(theta4) turns (x, y) onto (w13, w23)
-        if rho > NEAR_SINGULAR:
-            r1, r2 = s5 * sa4, ca5 * c5 * sa4 + sa5 * ca4  # row 3 of W = (r1, r2, r3) Rz(theta6) (SP1)
-            t6 = math.atan2(r2 * w31 - r1 * w32, r1 * w31 + r2 * w32)
-        else:  # near the singularity theta4 is inaccurate: theta6 from all of W, which compensates it
-            n = rotate_back(rotate_back(W, math.cos(t4), math.sin(t4), ca4, sa4), math.cos(t5), math.sin(t5), ca5, sa5)
-            t6 = math.atan2(n[3], n[0])
-        out.append((base + [t4, t5, t6], dict(labels, wrist="noflip" if s5 > 0.0 else "flip"), sing))
-    return True
+def _wrist_singular(W, c5, ca4, sa4, ca5, sa5):
+    """theta5 and theta6 of the wrist-singular representative (axis 6 in line with axis 4: theta4 = 0),
+    theta6 from the rest (SP1); W as in step 3 (9 floats, row by row)."""
+    t5 = math.atan2(0.0, c5)
+    n = rotate_back(rotate_back(W, 1.0, 0.0, ca4, sa4), math.cos(t5), math.sin(t5), ca5, sa5)
+    return t5, math.atan2(n[3], n[0])
 
 
 def solve(consts, T):
@@ -629,48 +645,88 @@ def solve_rows(consts, rows, wrap=False):
     >>> len(rows) == len(solve(c, T)[0]), all(np.allclose(arm.fk(values), T, atol=1e-9) for values, _, _ in rows)
     (True, True)
     """
-    out, reason = _solve_rows(consts, rows)
-    if wrap:
-        rem, two_pi = math.remainder, 2.0 * math.pi
-        if consts.case == PRISMATIC:  # d3 is no angle: it stays as it is
-            out = [([rem(v, two_pi) if j != 2 else v for j, v in enumerate(q)], br, sing) for q, br, sing in out]
-        else:
-            out = [([rem(v, two_pi) for v in q], branch, sing) for q, branch, sing in out]
-    return out, reason
-
-
-def _solve_rows(k, rows):
+    k = consts
     (r11, r12, r13, px), (r21, r22, r23, py), (r31, r32, r33, pz), _ = rows
-    b = k.b
+    b0, b1, b2 = k.b
     pc = (
-        px - (r11 * b[0] + r12 * b[1] + r13 * b[2]),
-        py - (r21 * b[0] + r22 * b[1] + r23 * b[2]),
-        pz - (r31 * b[0] + r32 * b[1] + r33 * b[2]),
+        px - (r11 * b0 + r12 * b1 + r13 * b2),
+        py - (r21 * b0 + r22 * b1 + r23 * b2),
+        pz - (r31 * b0 + r32 * b1 + r33 * b2),
     )
     arm = _ARM[k.case](k, pc)
-    Rb = rotated_target((r11, r12, r13, r21, r22, r23, r31, r32, r33), k.cb, k.sb)
+    # step 3 written out on floats (the hot path): Rb = R Rx(-alpha6) (wrist.rotated_target), then
+    # M1, M2 and W = (Rz(theta_i) Rx(alpha_i))^T ... Rb (wrist.rotate_back), W only in the entries
+    # the wrist needs unless it is (nearly) singular
+    cb, sb = k.cb, k.sb
+    m12, m13 = cb * r12 - sb * r13, sb * r12 + cb * r13
+    m22, m23 = cb * r22 - sb * r23, sb * r22 + cb * r23
+    m32, m33 = cb * r32 - sb * r33, sb * r32 + cb * r33
     (ca1, sa1), (ca2, sa2), (ca3, sa3) = k.twists
-    off = k.offsets
-    cos, sin = math.cos, math.sin
+    ca4, sa4, ca5, sa5 = k.wrist
+    k45, s45, ca4sa5, sa4ca5 = ca4 * ca5, sa4 * sa5, ca4 * sa5, sa4 * ca5
+    o1, o2, o3 = k.offsets[:3]
+    prismatic = k.case == PRISMATIC
+    cos, sin, atan2, hypot, sqrt, rem = math.cos, math.sin, math.atan2, math.hypot, math.sqrt, math.remainder
+    tol = k.tol
     out = []
     reached = False
     last = None
     for q1, q2, q3, labels, note in arm:
         if note is not None:  # an edge or singular solution: check it reaches p_c (subproblem 5 checks its own)
-            if _norm(_sub(_arm_point(k, q1, q2, q3), pc)) > k.tol:
+            if _norm(_sub(_arm_point(k, q1, q2, q3), pc)) > tol:
                 continue
         reached = True
-        t1, t2, t3 = q1 + off[0], q2 + off[1], q3 + off[2]
-        if t1 != last:
-            M1 = rotate_back(Rb, cos(t1), sin(t1), ca1, sa1)
+        t1, t2, t3 = q1 + o1, q2 + o2, q3 + o3
+        if t1 != last:  # M1 = (Rz(theta1) Rx(alpha1))^T Rb
+            c, s = cos(t1), sin(t1)
+            u1, u2, u3 = c * r21 - s * r11, c * m22 - s * m12, c * m23 - s * m13
+            n11, n12, n13 = c * r11 + s * r21, c * m12 + s * m22, c * m13 + s * m23
+            n21, n22, n23 = ca1 * u1 + sa1 * r31, ca1 * u2 + sa1 * m32, ca1 * u3 + sa1 * m33
+            n31, n32, n33 = ca1 * r31 - sa1 * u1, ca1 * m32 - sa1 * u2, ca1 * m33 - sa1 * u3
             last = t1
-        M2 = rotate_back(M1, cos(t2), sin(t2), ca2, sa2)
-        W = (
-            rotate_back(M2, k.c3, k.s3, ca3, sa3)
-            if k.case == PRISMATIC
-            else rotate_back(M2, cos(t3), sin(t3), ca3, sa3)
-        )
-        _wrist(k, W, [t1, t2, t3], out, labels, note)
+        c, s = cos(t2), sin(t2)  # M2 = (Rz(theta2) Rx(alpha2))^T M1
+        u1, u2, u3 = c * n21 - s * n11, c * n22 - s * n12, c * n23 - s * n13
+        l11, l12, l13 = c * n11 + s * n21, c * n12 + s * n22, c * n13 + s * n23
+        l21, l22, l23 = ca2 * u1 + sa2 * n31, ca2 * u2 + sa2 * n32, ca2 * u3 + sa2 * n33
+        l31, l32, l33 = ca2 * n31 - sa2 * u1, ca2 * n32 - sa2 * u2, ca2 * n33 - sa2 * u3
+        c3, s3 = (k.c3, k.s3) if prismatic else (cos(t3), sin(t3))  # W = (Rz(theta3) Rx(alpha3))^T M2
+        u1, u2, u3 = c3 * l21 - s3 * l11, c3 * l22 - s3 * l12, c3 * l23 - s3 * l13
+        w13, w23, w33 = c3 * l13 + s3 * l23, ca3 * u3 + sa3 * l33, ca3 * l33 - sa3 * u3
+        w31, w32 = ca3 * l31 - sa3 * u1, ca3 * l32 - sa3 * u2
+        # the wrist (step 3): SP4 for cos theta5, the two signs of sin theta5, SP1 for theta4 and theta6
+        c5 = (k45 - w33) / s45
+        y = -(ca4sa5 * c5 + sa4ca5)
+        rho = hypot(w13, w23)
+        if wrap:
+            f1, f2, f3 = rem(t1, _TWO_PI), rem(t2, _TWO_PI), t3 if prismatic else rem(t3, _TWO_PI)
+        if not rho > NEAR_SINGULAR:  # all of W: for theta6 from it, or the singular representative
+            W = rotate_back((l11, l12, l13, l21, l22, l23, l31, l32, l33), c3, s3, ca3, sa3)
+            if rho < WRIST_SINGULAR:  # axis 6 in line with axis 4: theta4 = 0, theta6 from the rest (SP1)
+                t5, t6 = _wrist_singular(W, c5, ca4, sa4, ca5, sa5)
+                sing = "; ".join(s for s in (note, _WRIST_SINGULAR) if s)
+                values = [f1, f2, f3, 0.0, rem(t5, _TWO_PI), rem(t6, _TWO_PI)] if wrap else [t1, t2, t3, 0.0, t5, t6]
+                out.append((values, {**labels, "wrist": "noflip"}, sing))
+                continue
+        ay = abs(y)
+        gap = (rho - ay) * (rho + ay)  # (sin(alpha5) sin(theta5))^2
+        if gap < -1e-15:
+            continue  # the wrist cannot reach this orientation
+        x = sqrt(gap) if gap > 0.0 else 0.0
+        phi = atan2(w23, w13)
+        for xs in (x, -x) if x > 0.0 else (x,):
+            s5 = xs / sa5
+            t5 = atan2(s5, c5)
+            t4 = phi - atan2(y, xs)  # SP1: Rz(theta4) turns (x, y) onto (w13, w23)
+            if rho > NEAR_SINGULAR:
+                r1, r2 = s5 * sa4, ca5 * c5 * sa4 + sa5 * ca4  # row 3 of W = (r1, r2, r3) Rz(theta6) (SP1)
+                t6 = atan2(r2 * w31 - r1 * w32, r1 * w31 + r2 * w32)
+            else:  # near the singularity theta4 is inaccurate: theta6 from all of W, which compensates it
+                n = rotate_back(rotate_back(W, cos(t4), sin(t4), ca4, sa4), cos(t5), sin(t5), ca5, sa5)
+                t6 = atan2(n[3], n[0])
+            values = (
+                [f1, f2, f3, rem(t4, _TWO_PI), rem(t5, _TWO_PI), rem(t6, _TWO_PI)] if wrap else [t1, t2, t3, t4, t5, t6]
+            )
+            out.append((values, {**labels, "wrist": "noflip" if s5 > 0.0 else "flip"}, note))
     if out:
         return out, None
     if not reached:
