@@ -522,24 +522,25 @@ def _two_sinusoids(first, second, name):
     # tan-half-angle tau: c = (1 - tau^2)/(1 + tau^2), s = 2 tau/(1 + tau^2), times (1 + tau^2)^2
     coeffs = (A11 - 2 * q1 + K, 4 * q2 - 4 * A12, -2 * A11 + 4 * A22 + 2 * K, 4 * A12 + 4 * q2, A11 + 2 * q1 + K)
     out = []
+    atan, cos, sin, hypot, atan2 = math.atan, math.cos, math.sin, math.hypot, math.atan2
     for tau, im in _quartic_real(*coeffs):
         if im > REAL_ROOT_TOL * (1.0 + abs(tau)):
             continue
-        t = phi + 2.0 * math.atan(tau)
-        c, s = math.cos(t), math.sin(t)
+        t = phi + 2.0 * atan(tau)
+        c, s = cos(t), sin(t)
         cu, su = m0 + n11 * c + n12 * s, m1 + n21 * c + n22 * s
-        norm = math.hypot(cu, su)
+        norm = hypot(cu, su)
         gap = abs(norm - 1.0)
         if gap > 1e-6:  # a complex pair's real part, not a root: no solution
             continue
-        other = math.atan2(su, cu)
+        other = atan2(su, cu)
         if free_first:  # (the cos and sin of both angles for the first Newton step: c, s and (cu, su) / |(cu, su)|)
             t1, t2, c1, s1, c2, s2 = t, other, c, s, cu / norm, su / norm
         else:
             t1, t2, c1, s1, c2, s2 = other, t, cu / norm, su / norm, c, s
         for step in range(NEWTON_STEPS):  # polish: Newton steps on the two original equations in (t1, t2)
             if step:
-                c1, s1, c2, s2 = math.cos(t1), math.sin(t1), math.cos(t2), math.sin(t2)
+                c1, s1, c2, s2 = cos(t1), sin(t1), cos(t2), sin(t2)
             F1 = a0 + a1 * c1 + a2 * s1 - (g0 + g1 * c2 + g2 * s2)
             F2 = b0 + b1 * c1 + b2 * s1 - (e0 + e1 * c2 + e2 * s2)
             J11, J12 = a2 * c1 - a1 * s1, g1 * s2 - g2 * c2
