@@ -518,18 +518,19 @@ def _arm_parallel_12(k, pc):
 
 def _arm_general(k, pc):
     (h1, h2, h3), (o1, _, o3) = k.h[:3], k.o
-    if _axis1_free(k, pc):
+    p1 = _sub(pc, o1)
+    k1 = (-h1[0], -h1[1], -h1[2])
+    x0, x1, x2 = k1[1] * p1[2] - k1[2] * p1[1], k1[2] * p1[0] - k1[0] * p1[2], k1[0] * p1[1] - k1[1] * p1[0]
+    if math.sqrt(x0 * x0 + x1 * x1 + x2 * x2) <= k.tol:  # _axis1_free: |k1 x p1| = |h1 x (pc - o1)|
         return [
             s[:3] + ({"arm": "1" if s[3]["elbow"] == "+" else "2"}, s[4])
             for s in _last_two(k, pc, -k.offsets[0], {}, _ON_AXIS1)
         ]
     p0, p2, parts = k.sp5_fast
-    p1 = _sub(pc, o1)
-    k1 = (-h1[0], -h1[1], -h1[2])
-    # subproblem 5's first terms (subproblems._sp5_terms) with the robot's dot products from prepare
+    # subproblem 5's first terms (subproblems._sp5_terms) with the robot's dot products from prepare;
+    # k1 . p1 and k1 x p1 (above) are shared with theta2 below
     k12, k2p0, k1p0, p0p0 = k.sp5_dots
-    kp = k1[0] * p1[0] + k1[1] * p1[1] + k1[2] * p1[2]  # k1 . p1 and k1 x p1: shared with theta2 below
-    x0, x1, x2 = k1[1] * p1[2] - k1[2] * p1[1], k1[2] * p1[0] - k1[0] * p1[2], k1[0] * p1[1] - k1[1] * p1[0]
+    kp = k1[0] * p1[0] + k1[1] * p1[1] + k1[2] * p1[2]
     b = kp * k1p0
     first = (
         (

@@ -400,24 +400,25 @@ def _first_pairs(k, w, v6):
             for q5, s in zip(q5s, "+-")
         ], None
     if k.case == GENERAL:
-        u0, uc, us = k.fast.first  # the sinusoids of theta1 in (b) and (a), from their constant parts
+        # the sinusoids of theta1 in (b) and (a), from their constant parts (u0, uc, us) . w and . v6
+        (u0x, u0y, u0z), (ucx, ucy, ucz), (usx, usy, usz) = k.fast.first
+        w0, w1, w2 = w
+        x0, x1, x2 = v6
         first = (
-            (_dot(u0, w), _dot(uc, w), _dot(us, w)),
-            (_dot(u0, v6), _dot(uc, v6), _dot(us, v6)),
+            (u0x * w0 + u0y * w1 + u0z * w2, ucx * w0 + ucy * w1 + ucz * w2, usx * w0 + usy * w1 + usz * w2),
+            (u0x * x0 + u0y * x1 + u0z * x2, ucx * x0 + ucy * x1 + ucz * x2, usx * x0 + usy * x1 + usz * x2),
         )
         try:
             found = _two_sinusoids(first, k.fast.second, "sp6")
             if any(f[2] for f in found):  # a near-double root: subproblem 6 checks its equations
                 found = _sp6((h2, h2, h2, h2), (_neg(h1), h5, _neg(h1), h5), (w, _neg(k.p56), v6, _neg(h6)), k.d1, 0.0)
-            else:
-                found = [f[:2] for f in found]
         except ValueError:
             return [], "a degenerate pose: subproblem 6 has a continuum of (theta1, theta5); no isolated solution"
-        pairs = [(q1, q5, None) for q1, q5 in found]
+        pairs = [(f[0], f[1], None) for f in found]
         if k.fast.aligned:  # axis 6 can line up with axes 2-4 (the h5, h6 part of the condition holds)
             pairs += _aligned_pairs(k, w, v6, found)
         pairs.sort(key=lambda s: math.remainder(s[0], 2 * math.pi))
-        return [(q1, q5, {"arm": str(i + 1)}, note) for i, (q1, q5, note) in enumerate(pairs)], None
+        return [(q1, q5, {"arm": _ARM_LABELS[i]}, note) for i, (q1, q5, note) in enumerate(pairs)], None
     out = []
     d = k.d1 + _dot(h2, k.p56)  # h2 . R5 p56 = h2 . p56 when p56 is on axis 5
     A, B, C = _sp4_coefficients(h2, w, _neg(h1), d)
@@ -428,6 +429,9 @@ def _first_pairs(k, w, v6):
         note = None if exact1 and exact5 and len(q1s) == 2 and len(q5s) == 2 else _TANGENT
         out += [(q1, q5, {"shoulder": s1, "wrist": s5}, note) for q5, s5 in zip(q5s, "+-")]
     return out, None
+
+
+_ARM_LABELS = ("1", "2", "3", "4", "5", "6")  # up to 4 pairs of subproblem 6 and 2 aligned ones
 
 
 def _aligned_pairs(k, w, v6, pairs):
@@ -631,8 +635,14 @@ def solve_rows(consts, rows, wrap=False):
         r31 * t21 + r32 * t22 + r33 * t23,
         r31 * t31 + r32 * t32 + r33 * t33,
     )
-    w = _sub(_sub(p, k.p01), _mv(R06, k.p6T))
-    v6 = _mv(R06, k.h[5])
+    (p01x, p01y, p01z), (ax, ay, az), (hx, hy, hz) = k.p01, k.p6T, k.h[5]
+    m11, m12, m13, m21, m22, m23, m31, m32, m33 = R06
+    w = (  # p - p01 - R06 p6T
+        px - p01x - (m11 * ax + m12 * ay + m13 * az),
+        py - p01y - (m21 * ax + m22 * ay + m23 * az),
+        pz - p01z - (m31 * ax + m32 * ay + m33 * az),
+    )
+    v6 = (m11 * hx + m12 * hy + m13 * hz, m21 * hx + m22 * hy + m23 * hz, m31 * hx + m32 * hy + m33 * hz)
     pairs, reason = _first_pairs(k, w, v6)
     out = _candidates(k, pairs, w, R06, p, wrap)
     if out:
