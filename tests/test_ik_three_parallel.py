@@ -125,11 +125,14 @@ def test_a_table_that_breaks_a_rule_is_not_recognised_and_says_which():
     assert not ok and any("axes 2 and 3 are one line" in r for r in reasons)
 
 
-@pytest.mark.parametrize("intersecting", [False, True], ids=["sp6", "axes-5-6-intersecting"])
-def test_the_wrist_singular_pose_axis_6_parallel_to_axes_2_3_4_is_flagged_and_fk_exact(intersecting):
-    """Axis 6 parallel to axes 2-4: a planar 4R self-motion, theta6 free. Built in POE with h5 perpendicular
-    to h2 so that some theta5 turns h6 onto h2."""
-    rng = np.random.default_rng(5)
+def aligned_arm_and_pose(seed, intersecting=False):
+    """An arm and a pose where axis 6 lies along axes 2-4 (theta6 free). Built in POE with h5
+    perpendicular to h2 so that some theta5 turns h6 onto h2 (found by SP1; the DH offset of joint 5
+    shifted in)."""
+    from dhlab.ik.subproblems import sp1
+    from dhlab.poe import poe_from_robot
+
+    rng = np.random.default_rng(seed)
     H, P = _units(rng, 6), rng.uniform(-1, 1, (3, 7))
     if intersecting:
         P[:, 5] = 0.0
@@ -139,21 +142,40 @@ def test_the_wrist_singular_pose_axis_6_parallel_to_axes_2_3_4_is_flagged_and_fk
     h6 = np.cross(H[:, 4], rng.normal(size=3))  # perpendicular to h5, so R5(t) h6 sweeps through h2
     H[:, 5] = h6 / np.linalg.norm(h6)
     robot = robot_from_poe(POE(H, P, np.eye(3), "RRRRRR"))
-    assert robot.geometry.name == CLASS
-    assert prepare(chain_from_robot(robot)).case == (INTERSECTING if intersecting else GENERAL)
-    # theta5 that turns h6 onto h2 (POE angle), found by SP1; the DH offset of joint 5 shifted in
-    from dhlab.ik.subproblems import sp1
-    from dhlab.poe import poe_from_robot
-
     arm = poe_from_robot(robot)
     t5, exact = sp1(arm.H[:, 5], arm.H[:, 1], arm.H[:, 4])
     assert exact
     q = rng.uniform(-np.pi, np.pi, 6)
     q[4] = t5
-    T = robot.fk(q)
+    return robot, robot.fk(q)
+
+
+@pytest.mark.parametrize("intersecting", [False, True], ids=["sp6", "axes-5-6-intersecting"])
+def test_the_wrist_singular_pose_axis_6_parallel_to_axes_2_3_4_is_flagged_and_fk_exact(intersecting):
+    """Axis 6 parallel to axes 2-4: a planar 4R self-motion, theta6 free (see :func:`aligned_arm_and_pose`)."""
+    robot, T = aligned_arm_and_pose(5, intersecting)
+    assert robot.geometry.name == CLASS
+    assert prepare(chain_from_robot(robot)).case == (INTERSECTING if intersecting else GENERAL)
     sols = robot.ik(T, limits=False)
     assert len(sols) >= 1
     assert all(residual(robot, s.q, T)[0] < 1e-9 for s in sols)
     assert any(s.singular and "theta6 is free" in s.singular for s in sols)
     batch = robot.ik_batch(T[None], limits=False)  # the batch takes this pose from the scalar path
     assert batch.valid[0].sum() == len(sols) and bool(batch.singular[0].any())
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_at_the_aligned_wrist_the_subproblem_6_twins_of_the_flagged_pair_are_dropped(seed):
+    """Where axis 6 lines up with axes 2-4, subproblem 6 has a double root that rounding splits into
+    unflagged twins about 1e-8 rad from the flagged theta6-free pair: only the flagged family member is
+    returned (no unflagged solution within COINCIDE of a flagged one), every solution FK-exact, ik_batch
+    the same count. (Before the fix the twins stayed: 4 and 6 solutions for seeds 0 and 2.)"""
+    robot, T = aligned_arm_and_pose(seed)
+    sols = robot.ik(T, limits=False)
+    flagged = [s for s in sols if s.singular and "theta6 is free" in s.singular]
+    assert flagged
+    for s in sols:
+        assert residual(robot, s.q, T)[0] < 1e-9
+        if not s.singular:
+            assert all(joint_distance(s.q, f.q, robot.is_prismatic) > 1e-6 for f in flagged)
+    assert robot.ik_batch(T[None], limits=False).valid[0].sum() == len(sols)

@@ -416,7 +416,8 @@ def _first_pairs(k, w, v6):
             return [], "a degenerate pose: subproblem 6 has a continuum of (theta1, theta5); no isolated solution"
         pairs = [(f[0], f[1], None) for f in found]
         if k.fast.aligned:  # axis 6 can line up with axes 2-4 (the h5, h6 part of the condition holds)
-            pairs += _aligned_pairs(k, w, v6, found)
+            aligned = _aligned_pairs(k, w, v6, pairs)  # (drops from pairs the SP6 pairs it stands for)
+            pairs += aligned
         pairs.sort(key=lambda s: math.remainder(s[0], 2 * math.pi))
         return [(q1, q5, {"arm": _ARM_LABELS[i]}, note) for i, (q1, q5, note) in enumerate(pairs)], None
     out = []
