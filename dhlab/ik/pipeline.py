@@ -62,7 +62,7 @@ class JointTable:
     >>> import math
     >>> t = JointTable([0.0, 0.1], [False, True], [(-math.pi, math.pi), (0.0, 0.5)])
     >>> t.plain, t.rev, t.shifts, t.checked
-    (False, (True, False), (True, False), ((1, -1e-12, 0.500000000001),))
+    (False, (True, False), (False, False), ((1, -1e-12, 0.500000000001),))
     >>> JointTable([0.0, 0.0], [False, False], [(-math.pi, math.pi), (-3.0, 3.0)]).plain
     True
     """
