@@ -552,11 +552,24 @@ def _arm_general(k, pc):
             sols = _sp5_theta2(p0, p1, p2, parts, k1, h2, pairs, kp, (x0, x1, x2))
     except ValueError:  # a degenerate instance of this target: no isolated solutions
         return []
-    sols.sort(key=lambda s: math.remainder(s[0], 2 * math.pi))
+    sols.sort(key=_theta1_key)
     return [(q1, q2, q3, {"arm": _ARM_LABELS[i]}, None) for i, (q1, q2, q3) in enumerate(sols)]
 
 
 _ARM_LABELS = ("1", "2", "3", "4")
+
+
+def _theta1_key(row):
+    """The sort key of the quartic's arm solutions (and three-parallel's pairs): theta1 (``row[0]``)
+    wrapped to (-pi, pi], the order of the ``arm`` labels.
+
+    >>> [_theta1_key(r) for r in [(0.5, 1.0), (7.0, 1.0)]] == [0.5, 7.0 - 2 * math.pi]
+    True
+    """
+    return _remainder(row[0], _TWO_PI)
+
+
+_remainder = math.remainder
 
 
 def _sp5_theta2(p0, p1, p2, parts, k1, h2, pairs, kp, x):

@@ -90,6 +90,7 @@ from .spherical_wrist_general import (
     _reorder,
     _sinusoid_cs_b,
     _sp1_yx_b,
+    _theta1_key,
     _theta1_order,
     _turn_parts,
 )
@@ -418,7 +419,7 @@ def _first_pairs(k, w, v6):
         if k.fast.aligned:  # axis 6 can line up with axes 2-4 (the h5, h6 part of the condition holds)
             aligned = _aligned_pairs(k, w, v6, pairs)  # (drops from pairs the SP6 pairs it stands for)
             pairs += aligned
-        pairs.sort(key=lambda s: math.remainder(s[0], 2 * math.pi))
+        pairs.sort(key=_theta1_key)
         return [(q1, q5, {"arm": _ARM_LABELS[i]}, note) for i, (q1, q5, note) in enumerate(pairs)], None
     out = []
     d = k.d1 + _dot(h2, k.p56)  # h2 . R5 p56 = h2 . p56 when p56 is on axis 5
