@@ -524,7 +524,8 @@ def _two_sinusoids(first, second, name):
     out = []
     atan, cos, sin, hypot, atan2 = math.atan, math.cos, math.sin, math.hypot, math.atan2
     for tau, im in _quartic_real(*coeffs):
-        if im > REAL_ROOT_TOL * (1.0 + abs(tau)):
+        size_tau = 1.0 + abs(tau)
+        if im > REAL_ROOT_TOL * size_tau:
             continue
         t = phi + 2.0 * atan(tau)
         c, s = cos(t), sin(t)
@@ -550,7 +551,7 @@ def _two_sinusoids(first, second, name):
                 break  # a double root: Newton would not help
             t1 -= (F1 * J22 - F2 * J12) / det
             t2 -= (J11 * F2 - J21 * F1) / det
-        doubtful = im > 1e-12 * (1.0 + abs(tau)) or gap > 1e-9
+        doubtful = im > 1e-12 * size_tau or gap > 1e-9
         out.append((t1, t2, doubtful))
     return out
 

@@ -392,7 +392,11 @@ def _reaches(k, q, R06, p):
 def _first_pairs(k, w, v6):
     """(theta1, theta5, labels, note) from (a) and (b); ``[]`` and a reason when there is none."""
     h1, h2, h5, h6 = k.h[0], k.h[1], k.h[4], k.h[5]
-    if _on_axis(h1, w) and _on_axis(h1, v6):  # neither projection depends on theta1
+    w0, w1, w2 = w
+    n = math.sqrt(w0 * w0 + w1 * w1 + w2 * w2)  # _on_axis(h1, w), written out
+    c0, c1, c2 = h1[1] * w2 - h1[2] * w1, h1[2] * w0 - h1[0] * w2, h1[0] * w1 - h1[1] * w0
+    if (n == 0.0 or math.sqrt(c0 * c0 + c1 * c1 + c2 * c2) <= FREE * n) and _on_axis(h1, v6):
+        # neither projection depends on theta1
         q1 = -k.offsets[0]
         A, B, C = _sp4_coefficients(h2, h6, h5, _dot(h2, v6))
         q5s, exact = sinusoid(A, B, C)
@@ -403,7 +407,6 @@ def _first_pairs(k, w, v6):
     if k.case == GENERAL:
         # the sinusoids of theta1 in (b) and (a), from their constant parts (u0, uc, us) . w and . v6
         (u0x, u0y, u0z), (ucx, ucy, ucz), (usx, usy, usz) = k.fast.first
-        w0, w1, w2 = w
         x0, x1, x2 = v6
         first = (
             (u0x * w0 + u0y * w1 + u0z * w2, ucx * w0 + ucy * w1 + ucz * w2, usx * w0 + usy * w1 + usz * w2),
