@@ -19,7 +19,7 @@ True
 wrist centre: not yet right: entry [2] is off by 0.1 (1 of 3 entries differ)
 False
 >>> check("q1", 90.0, np.pi / 2, angles=True)
-q1: not yet right: the value is off by 0.465 rad; it looks like degrees: dhlab works in radians (np.radians(...))
+q1: not yet right; it looks like degrees: dhlab works in radians (np.radians(...))
 False
 >>> check("both theta1", [[3.0], [0.1]], [[0.1], [3.0]], unordered=True, angles=True)
 both theta1: correct
@@ -119,6 +119,12 @@ def check(
     >>> check("target 1", [0.2, 1.0, 0.3], [0.2, 1.2, 0.3], angles=[False, True, False], names=["q1", "q2", "q3"])
     target 1: not yet right: q2 is off by 0.2 rad (1 of 3 entries differ)
     False
+    >>> check("z_ready", 1535.4, 1.5354)
+    z_ready: not yet right: the value is off by 1.53e+03; it looks like millimetres: dhlab works in metres
+    False
+    >>> check("the class", "elbow 3R", "elbow-3R")
+    the class: not yet right: your answer ('elbow 3R') is not the right name; write names exactly as dhlab.classify prints them: lower case, words joined by hyphens
+    False
     >>> check("R", np.eye(2), np.eye(3))
     R: not yet right: expected shape (3, 3), got shape (2, 2)
     False
@@ -207,10 +213,21 @@ def _verdict(answer, expected, *, atol, unordered, angles, apply, names=None):
         where = f"entry {list(map(int, k))}"
     unit = " rad" if mask[k] else ""
     count = f" ({int(np.sum(diff > atol))} of {diff.size} entries differ)" if diff.ndim else ""
+    hint = _degrees_hint(got, mask)
+    if hint and not diff.ndim:  # the difference of a degrees value modulo 2 pi says nothing
+        return False, "not yet right" + hint
     text = f"not yet right: {where} is off by {float(diff[k]):.3g}{unit}{count}"
     if float(diff.max()) < ROUNDING:
         text += "; that is close: it looks like rounding, so keep the full-precision value (no rounded numbers)"
-    return False, text + _degrees_hint(got, mask)
+    return False, text + (hint or _millimetres_hint(got, want, mask))
+
+
+def _millimetres_hint(got, want, mask) -> str:
+    """A sentence when the (length) answer is 1000 times dhlab's value: millimetres for metres."""
+    lengths = ~mask & (np.abs(want) > 1e-9)
+    if not np.any(lengths) or not np.allclose(got[lengths], 1000.0 * want[lengths], rtol=1e-3):
+        return ""
+    return "; it looks like millimetres: dhlab works in metres"
 
 
 def _numbers(answer):
@@ -287,7 +304,11 @@ def _labels(answer, expected):
     k = wrong[0]
     where = "your answer" if one else f"entry [{k}]"
     count = "" if one else f" ({len(wrong)} of {len(want)} names differ)"
-    return False, f"not yet right: {where} ({got[k]!r}) is not the right name{count}"
+    spelled = [k for k in wrong if got[k].strip().lower().replace(" ", "-") == want[k].lower()]
+    spelling = (
+        "; write names exactly as dhlab.classify prints them: lower case, words joined by hyphens" if spelled else ""
+    )
+    return False, f"not yet right: {where} ({got[k]!r}) is not the right name{count}{spelling}"
 
 
 # --- tasks: the expected values of the notebooks' "your turn" cells, kept out of the notebooks ---

@@ -108,7 +108,7 @@ def test_degrees_for_radians_are_pointed_out_and_named(capsys):
     assert not check("q", [30.0, 45.0], np.radians([30.0, 45.0]), angles=True)
     assert "entries [0], [1] look like degrees" in said(capsys)
     assert not check("q1", 90.0, math.pi / 2, angles=True)
-    assert "the value is off by 0.465 rad; it looks like degrees" in said(capsys)
+    assert "q1: not yet right; it looks like degrees" in said(capsys)
 
 
 def test_only_the_marked_entries_are_angles():
