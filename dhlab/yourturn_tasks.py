@@ -12,6 +12,8 @@ True
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 
 from .dh import standard_link
@@ -20,6 +22,16 @@ from .transforms import rotx, rotz
 from .yourturn import task
 
 # Sections by notebook: keep each notebook's tasks in its own section (00 ... 13).
+
+
+def _degrees_slip(call: str) -> str:
+    """The name, for :func:`dhlab.yourturn.check`'s ``others``, of an answer typed with degrees in ``call``.
+
+    >>> _degrees_slip("np.cos(20)")
+    'what np.cos(20) gives: np.cos and np.sin take radians (write np.cos(np.radians(20)))'
+    """
+    fixed = re.sub(r"\((-?[0-9.]+)\)", r"(np.radians(\1))", call)
+    return f"what {call} gives: np.cos and np.sin take radians (write {fixed})"
 
 # --- 00 ---
 
@@ -36,7 +48,15 @@ def _puma_height_at_ready():
 @task("01: Rz(30 deg) Rx(90 deg) by hand")
 def _rotation_by_hand():
     R = rotz(np.radians(30.0)) @ rotx(np.radians(90.0))
-    return {"R_mine": (R, {}), "z1_in_0": (R[:, 2], {"atol": 1e-3})}
+    slips = {  # the same product with one or both angles typed in degrees into np.cos/np.sin
+        _degrees_slip("np.cos(30)"): rotz(30.0) @ rotx(np.radians(90.0)),
+        _degrees_slip("np.cos(90)"): rotz(np.radians(30.0)) @ rotx(90.0),
+        _degrees_slip("np.cos(30) and np.cos(90)"): rotz(30.0) @ rotx(90.0),
+    }
+    return {
+        "R_mine": (R, {"others": slips}),
+        "z1_in_0": (R[:, 2], {"atol": 1e-3, "others": {k: v[:, 2] for k, v in slips.items()}}),
+    }
 
 
 # --- 02 ---
@@ -85,7 +105,12 @@ def _dh_row_back():
 def _planar_fk_by_hand():
     arm = Robot.from_dh(a=[0.8, 0.5], alpha=[0, 0], d=[0, 0], theta=[0, 0])
     x, y = arm.fk(np.radians([20.0, -70.0]))[:2, 3]
-    return {"x_mine": (x, {}), "y_mine": (y, {})}
+    a1, a2 = arm.a
+    xd, yd = a1 * np.cos(20.0) + a2 * np.cos(-50.0), a1 * np.sin(20.0) + a2 * np.sin(-50.0)  # degrees as radians
+    return {
+        "x_mine": (x, {"others": {_degrees_slip("np.cos(20)"): xd}}),
+        "y_mine": (y, {"others": {_degrees_slip("np.sin(20)"): yd}}),
+    }
 
 
 # --- 04 ---
@@ -129,7 +154,12 @@ def _scara_inner_radius(robot):
     lo, hi = robot.limits[1]
     folds = [lo, hi] + [v for v in (-np.pi, np.pi) if lo <= v <= hi]
     radius = min(float(np.hypot(*robot.fk([0.0, q2, 0.0, 0.0])[:2, 3])) for q2 in folds)
-    return {"r_inner": (radius, {})}
+    a1, a2, limit = float(robot.a[0]), float(robot.a[1]), round(float(np.degrees(hi)))
+    slips = {  # the law of cosines with the limit (or the inner angle 180 - limit) typed in degrees
+        _degrees_slip(f"np.cos({limit})"): np.sqrt(a1**2 + a2**2 + 2 * a1 * a2 * np.cos(limit)),
+        _degrees_slip(f"np.cos({180 - limit})"): np.sqrt(a1**2 + a2**2 - 2 * a1 * a2 * np.cos(180 - limit)),
+    }
+    return {"r_inner": (radius, {"others": slips})}
 
 
 # --- 07 ---

@@ -113,3 +113,25 @@ def test_06_the_scaras_inner_radius_by_the_law_of_cosines(capsys):
     assert check_task("06: the SCARA's inner radius", given={"robot": scara}, r_inner=r)
     assert not check_task("06: the SCARA's inner radius", given={"robot": scara}, r_inner=abs(a1 - a2))
     assert "r_inner: not yet right" in capsys.readouterr().out
+
+
+def test_degrees_typed_into_np_cos_are_named_in_01_03_and_06(capsys):
+    # each answer computed here as a student would with degree numbers in np.cos/np.sin
+    R = _rz(30) @ _rx(90)
+    assert not check_task("01: Rz(30 deg) Rx(90 deg) by hand", R_mine=R, z1_in_0=np.round(R[:, 2], 3))
+    R1 = _rz(30) @ _rx(math.radians(90))
+    assert not check_task("01: Rz(30 deg) Rx(90 deg) by hand", R_mine=R1, z1_in_0=R1[:, 2])
+    xd = 0.8 * math.cos(20) + 0.5 * math.cos(20 - 70)
+    yd = 0.8 * math.sin(20) + 0.5 * math.sin(20 - 70)
+    assert not check_task("03: a 2R arm's tool point by hand", x_mine=xd, y_mine=yd)
+    scara = dhlab.load_robot("scara")
+    a1, a2 = scara.a[0], scara.a[1]
+    r88 = math.sqrt(a1 * a1 + a2 * a2 + 2 * a1 * a2 * math.cos(88))
+    r92 = math.sqrt(a1 * a1 + a2 * a2 - 2 * a1 * a2 * math.cos(180 - 88))  # the inner angle
+    assert not check_task("06: the SCARA's inner radius", given={"robot": scara}, r_inner=r88)
+    assert not check_task("06: the SCARA's inner radius", given={"robot": scara}, r_inner=r92)
+    out = capsys.readouterr().out.splitlines()
+    assert len(out) == 8 and all("take radians" in line for line in out), out
+    assert "np.cos(30) and np.cos(90)" in out[0] and "np.cos(30) gives" in out[2]
+    assert out[4].startswith("x_mine") and "np.cos(np.radians(20))" in out[4]
+    assert "np.cos(88)" in out[6] and "np.cos(92)" in out[7]
