@@ -87,7 +87,7 @@ def prp():
     )  # fmt: skip
 
 
-TARGETS = [[0.3, 0.2, 0.7], [-0.25, -0.4, 0.6], [0.0, -0.35, 0.9]]
+TARGETS = [[0.15, -0.45, 0.8], [-0.25, -0.4, 0.6], [0.0, -0.35, 0.9]]
 
 
 def test_05_the_prp_ik_by_hand_and_the_cylindrical_formula_is_not_it(capsys, prp):
@@ -135,3 +135,18 @@ def test_degrees_typed_into_np_cos_are_named_in_01_03_and_06(capsys):
     assert "np.cos(30) and np.cos(90)" in out[0] and "np.cos(30) gives" in out[2]
     assert out[4].startswith("x_mine") and "np.cos(np.radians(20))" in out[4]
     assert "np.cos(88)" in out[6] and "np.cos(92)" in out[7]
+
+
+def test_05_the_check_targets_are_not_shown_elsewhere_in_the_notebook():
+    import json
+    import re
+    from pathlib import Path
+
+    nb = json.loads((Path(__file__).resolve().parents[1] / "notebooks" / "05_prismatic_robots.ipynb").read_text())
+    cells = ["".join(c["source"]) for c in nb["cells"]]
+    check = next(k for k, s in enumerate(cells) if 'check_task("05' in s)
+    targets = re.search(r"targets = (\[\[.*\]\])", cells[check]).group(1)
+    assert json.loads(targets) == TARGETS  # the test checks the notebook's targets
+    others = "\n".join(s for k, s in enumerate(cells) if k != check).replace(" ", "")
+    shown = [p for p in TARGETS if ",".join(str(v) for v in p) in others]
+    assert not shown, f"check targets also drawn or printed in the notebook: {shown}"
