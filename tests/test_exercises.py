@@ -249,3 +249,20 @@ def test_importing_dhlab_grading_stays_light():
     code = "import sys, dhlab.grading; print(sorted({'pandas', 'sympy', 'matplotlib', 'pybullet', 'meshcat'} & set(sys.modules)))"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "[]"
+
+
+def test_every_exercise_notebook_has_cell_ids_and_validates_without_warnings():
+    import warnings
+
+    import nbformat
+
+    paths = sorted(EXERCISE_DIR.glob("ex*.ipynb")) + sorted((EXERCISE_DIR / "solutions").glob("ex*.ipynb"))
+    assert len(paths) == 2 * len(EXERCISES)
+    for path in paths:
+        raw = path.read_text(encoding="utf-8")
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")  # MissingIDFieldWarning, on every read including dhlab grade's
+            nbformat.validate(nbformat.reads(raw, as_version=4))
+        stored = json.loads(raw)["cells"]  # the ids are in the file, not made up when read
+        ids = [c.get("id") for c in stored]
+        assert None not in ids and len(set(ids)) == len(ids), path.name
