@@ -33,6 +33,7 @@ def _degrees_slip(call: str) -> str:
     fixed = re.sub(r"\((-?[0-9.]+)\)", r"(np.radians(\1))", call)
     return f"what {call} gives: np.cos and np.sin take radians (write {fixed})"
 
+
 # --- 00 ---
 
 

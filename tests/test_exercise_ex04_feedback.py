@@ -5,6 +5,7 @@ backward as the PRP solver does."""
 
 import json
 import math
+import re
 from pathlib import Path
 
 import numpy as np
@@ -78,3 +79,46 @@ def test_ex11_names_the_roots_as_the_prp_solver_does():
     for q in ([0.2, 0.3, 0.4], [0.1, -2.0, 0.25], [0.3, 1.0, 0.0]):
         for s in arm.ik(position=ex11.prp_fk(q), limits=False):
             assert ex11.reach(s.q).split()[0] == s.branch["reach"]
+
+
+def test_degrees_typed_rounded_are_named_for_ik_2r_elbow():
+    # a student's answer in degrees as typed or printed: [64.28, 71.41], [292.7, -180.0]
+    ns = solution_namespace("ex04_planar_2r")
+    good = ns["ik_2r_elbow"]
+    named = 0
+    for decimals in (2, 1):
+        for case in ex04._branch_cases(np.random.default_rng(1)):
+            q = good(*case.args)
+            if q is None:
+                continue
+            got = list(np.round(np.degrees(q), decimals))
+            if np.max(np.abs(got)) <= 2 * math.pi:
+                continue
+            text = ex04._compare_elbow(got, case)
+            assert text is not None and "look like degrees" in text, (decimals, case.show, got, text)
+            named += 1
+    assert named >= 10
+    # an angle off by 1 degree, not by rounding, is not called degrees
+    q = ex04.ik_2r(1.0, 0.7)[0]
+    assert not ex04.typed_in_degrees(np.degrees(q) + [1.0, 0.0], 1.0, 0.7)
+
+
+def test_repeated_vectors_for_an_unreachable_target_are_counted_as_they_came():
+    from dhlab.grading._exercise import Case, compare_solution_set
+
+    compare = compare_solution_set([True, True])
+    text = compare([[0.1, 0.2], [0.1, 0.2]], Case((3.0, 0.0), []))
+    assert "but 2 came back (1 distinct): return []" in text
+    assert "but 1 came back: return []" in compare([[0.1, 0.2]], Case((3.0, 0.0), []))
+
+
+def test_feedback_shows_no_negative_zeros():
+    from dhlab.grading._exercise import fmt
+
+    assert fmt([-1e-17, 0.0, 0.7]) == "[0. , 0. , 0.7]" and fmt(-0.0) == "0"
+    assert ex04._where(-1e-17, -0.0) == "x = 0.000000, y = 0.000000"
+    shows = [
+        c.show for ex in (ex04.EXERCISE, ex11.EXERCISE) for seed in (None, 1, 2, 3) for cs in ex.cases(seed).values() for c in cs
+    ]  # fmt: skip
+    negative_zero = re.compile(r"-0\.0*(?![0-9]*[1-9])\b|-0\.(?=[,\] ])")
+    assert len(shows) > 200 and not [s for s in shows if negative_zero.search(s)]

@@ -162,11 +162,15 @@ class Exercise:
 
 # --------------------------------------------------------------------------- formatting
 def fmt(x, limit=300) -> str:
-    """A short, readable rendering of a value for feedback (numbers to 4 decimals)."""
+    """A short, readable rendering of a value for feedback (numbers to 4 decimals, no negative zeros).
+
+    >>> fmt([-1e-17, 0.0, 0.7]), fmt(-0.0)
+    ('[0. , 0. , 0.7]', '0')
+    """
     if x is None or isinstance(x, (bool, str)):
         text = repr(x)
     elif isinstance(x, (int, float, np.floating, np.integer)):
-        text = f"{float(x):.6g}"
+        text = f"{float(x) + 0.0:.6g}"  # + 0.0: no "-0"
     elif isinstance(x, dict):
         text = "{" + ", ".join(f"{k!r}: {fmt(v, limit)}" for k, v in x.items()) + "}"
     else:
@@ -176,7 +180,12 @@ def fmt(x, limit=300) -> str:
                 text = "[] (nothing)"
             else:
                 text = np.array2string(
-                    arr, precision=4, suppress_small=True, separator=", ", max_line_width=10_000, floatmode="maxprec"
+                    np.round(arr, 4) + 0.0,  # no "-0." for a tiny negative number
+                    precision=4,
+                    suppress_small=True,
+                    separator=", ",
+                    max_line_width=10_000,
+                    floatmode="maxprec",
                 )
         except (TypeError, ValueError):
             if isinstance(x, (list, tuple)):
@@ -399,7 +408,11 @@ def compare_solution_set(revolute, tol=1e-6, name=None, residual=None, family=No
         G = _unique(as_solutions(got, n), revolute, tol)
         E = _unique([np.asarray(e, dtype=float) for e in case.expected], revolute, tol)
         if not E:
-            return None if not G else f"there is no solution here, but {len(G)} came back: return []"
+            if not G:
+                return None
+            raw = len(as_solutions(got, n))
+            came = f"{raw} came back" + (f" ({len(G)} distinct)" if raw != len(G) else "")
+            return f"there is no solution here, but {came}: return []"
         if family is not None and family(case) and residual is not None:
             off = [(g, residual(g, case)) for g in G]
             bad = [(g, r) for g, r in off if r]

@@ -26,7 +26,6 @@ from .._exercise import (
     compare_optional_solution,
     compare_scalar,
     compare_solution_set,
-    looks_like_degrees,
     unique_solutions,
     wrap,
 )
@@ -119,6 +118,35 @@ def lands(q, case):
     return None if miss <= 1e-6 else f"FK of your answer lands {miss:.3g} m from the target"
 
 
+def _where(x, y) -> str:
+    """The target as the feedback shows it, without negative zeros.
+
+    >>> _where(-1e-17, 0.7)
+    'x = 0.000000, y = 0.700000'
+    """
+    return f"x = {round(x, 6) + 0.0:.6f}, y = {round(y, 6) + 0.0:.6f}"
+
+
+#: How far typed degrees (rounded to 0.1 degree) may be from a solution and still be named degrees.
+DEGREES_TYPED = math.radians(0.05) * math.sqrt(2)
+
+
+def typed_in_degrees(q, x, y) -> bool:
+    """True when ``q`` is a solution for (x, y) written in degrees, as typed: rounded to 0.1 degree.
+
+    Stricter tolerances miss a student's ``[64.28, 71.41]``; an angle beyond 2 pi is required.
+
+    >>> q = ik_2r(1.0, 0.7)[1]
+    >>> typed_in_degrees(np.round(np.degrees(q), 1), 1.0, 0.7), typed_in_degrees(q, 1.0, 0.7)
+    (True, False)
+    """
+    q = np.asarray(q, dtype=float).reshape(-1)
+    if q.size != 2 or not np.all(np.isfinite(q)) or np.max(np.abs(q)) <= 2 * math.pi:
+        return False
+    back = np.radians(q)
+    return any(float(np.hypot(*wrap(back - np.asarray(s)))) <= DEGREES_TYPED for s in ik_2r(x, y))
+
+
 def _targets(rng):
     """(x, y, label) targets: random reachable ones and every edge case."""
     out = []
@@ -138,10 +166,7 @@ def _targets(rng):
 
 
 def _cos_cases(rng):
-    return [
-        Case((float(x), float(y)), cos_q2(x, y), label=lab, show=f"x = {x:.6f}, y = {y:.6f}")
-        for x, y, lab in _targets(rng)
-    ]
+    return [Case((float(x), float(y)), cos_q2(x, y), label=lab, show=_where(x, y)) for x, y, lab in _targets(rng)]
 
 
 def _ik_cases(rng):
@@ -154,7 +179,7 @@ def _ik_cases(rng):
             if "singular" in lab
             else "use atan2, never acos/asin alone, and return both signs of s2"
         )
-        cases.append(Case((float(x), float(y)), ik_2r(x, y), label=lab, show=f"x = {x:.6f}, y = {y:.6f}", hint=hint))
+        cases.append(Case((float(x), float(y)), ik_2r(x, y), label=lab, show=_where(x, y), hint=hint))
     return cases
 
 
@@ -182,12 +207,12 @@ def _compare_elbow(got, case):
     side = case.args[2]
     wanted = "sin q2 >= 0" if side == "down" else "sin q2 <= 0"
     for other in ik_2r(*case.args[:2]):
-        for g, unit in ((q, ""), (np.radians(q), "; " + DEGREES_HINT)):
+        for g, unit, tol in ((q, "", 1e-6), (np.radians(q), "; " + DEGREES_HINT, DEGREES_TYPED)):
             d = np.abs(np.asarray(wrap(g - np.asarray(other)), dtype=float))
-            if float(d.max()) <= 1e-6 and elbow(other) != side:
+            if float(d.max()) <= tol and elbow(other) != side and (not unit or typed_in_degrees(q, *case.args[:2])):
                 got_side = f"{elbow(other)!r}, sin q2 {'<=' if elbow(other) == 'up' else '>='} 0"
                 return f"you returned the other elbow ({got_side}); this case asks for elbow {side!r} ({wanted})" + unit
-    if DEGREES_HINT not in text and looks_like_degrees([q], ik_2r(*case.args[:2]), [True, True]):
+    if DEGREES_HINT not in text and typed_in_degrees(q, *case.args[:2]):
         text += "; " + DEGREES_HINT
     return text
 
@@ -202,7 +227,7 @@ def _branch_cases(rng):
                 (float(x), float(y), side),
                 sols[0] if sols else None,
                 label=lab,
-                show=f"x = {x:.6f}, y = {y:.6f}, elbow = {side!r}",
+                show=f"{_where(x, y)}, elbow = {side!r}",
                 hint="clip c2 to [-1, 1]; here sin q2 = 0: the arm is straight or folded (dhlab names this one "
                 "solution elbow 'straight' or 'folded'), and it is the answer for elbow 'up' and for 'down'"
                 if "singular" in lab
