@@ -122,3 +122,35 @@ def test_feedback_shows_no_negative_zeros():
     ]  # fmt: skip
     negative_zero = re.compile(r"-0\.0*(?![0-9]*[1-9])\b|-0\.(?=[,\] ])")
     assert len(shows) > 200 and not [s for s in shows if negative_zero.search(s)]
+
+
+def test_the_practice_check_hides_dhlab_ik_as_the_sandbox_does():
+    import sys
+
+    ik_before = sys.modules["dhlab.ik"]
+    arm = dhlab.Robot.from_dh(a=[ex04.A1, ex04.A2], alpha=[0, 0], d=[0, 0], theta=[0, 0])
+
+    def by_the_solver(x, y):
+        return [s.q.tolist() for s in arm.ik(position=[x, y, 0.0])]
+
+    ns = solution_namespace("ex04_planar_2r")
+    ns["ik_2r"] = by_the_solver
+    assert len(by_the_solver(1.0, 0.7)) == 2  # outside the check, dhlab.ik solves it
+    fb = _feedback(check("ex04", ns), "ik_2r")
+    assert any("dhlab.ik is not available while ex04 is graded" in f for f in fb), fb
+    assert sys.modules["dhlab.ik"] is ik_before and dhlab.ik is ik_before and ns["ik_2r"] is by_the_solver
+    assert len(by_the_solver(1.0, 0.7)) == 2  # and afterwards again
+
+    ns = solution_namespace("ex11_prp")
+    prp = ns["prp"]
+    ns["prp_ik"] = lambda p: [s.q.tolist() for s in prp.ik(position=p, limits=False)]
+    fb = _feedback(check("ex11", ns), "prp_ik")
+    assert any("dhlab.ik is not available while ex11 is graded" in f for f in fb), fb
+
+
+def test_the_practice_check_of_every_solution_still_gives_full_marks():
+    from dhlab.grading import EXERCISES
+
+    for ex in EXERCISES.values():
+        report = check(ex.id, solution_namespace(ex.notebook))
+        assert report.score == report.max_score, (ex.id, str(report))

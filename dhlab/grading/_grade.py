@@ -341,7 +341,10 @@ def check(exercise: str, namespace: dict, case_timeout: float = 5.0):
     ex = get_exercise(exercise)
     cases = ex.cases()
     records = []
-    with hidden_as_in_the_sandbox(ex.hidden_functions, namespace):
+    with (
+        hidden_as_in_the_sandbox(ex.hidden_functions, namespace),
+        absent_as_in_the_sandbox(ex.dhlab_modules, namespace),
+    ):
         call_cases(namespace, _jobs(ex, cases), case_timeout, records.append)
     report = _report(ex, None, records, None, cases)
     allowed = sandbox_modules_text(ex)
@@ -403,6 +406,77 @@ def hidden_as_in_the_sandbox(hidden_functions, namespace):
     finally:
         for module, function, obj in removed:
             setattr(module, function, obj)
+        namespace.update(popped)
+
+
+#: The dhlab packages whose absence from a sandbox the practice check reproduces: the solvers.
+SOLVER_PACKAGES = ("ik",)
+
+
+class _Absent:
+    """A meta-path finder that finds nothing under ``prefixes``: the import fails as in the sandbox."""
+
+    def __init__(self, prefixes):
+        self.prefixes = tuple(prefixes)
+
+    def find_spec(self, name, path=None, target=None):
+        if any(name == p or name.startswith(p + ".") for p in self.prefixes):
+            raise ModuleNotFoundError(f"No module named {name!r}", name=name)
+        return None
+
+
+def _defined_in(value) -> str:
+    """The module a notebook's value comes from (``""`` when it does not say)."""
+    try:
+        return str(getattr(value, "__module__", "") or "")
+    except Exception:  # an object whose attributes raise: not dhlab's
+        return ""
+
+
+@contextlib.contextmanager
+def absent_as_in_the_sandbox(modules, namespace, packages=SOLVER_PACKAGES):
+    """Inside the block the ``packages`` (``"ik"``) that the sandbox's allow-list ``modules`` leaves
+    out cannot be imported, as while grading: ``robot.ik(...)`` and ``import dhlab.ik`` raise
+    ``No module named 'dhlab.ik'``, and names the notebook imported from them are gone from
+    ``namespace``. Everything is put back afterwards (the same module objects).
+
+    >>> import dhlab
+    >>> arm = dhlab.load_robot("planar_2r")
+    >>> with absent_as_in_the_sandbox(("robot",), {}):
+    ...     try:
+    ...         arm.ik(position=[1.0, 1.0, 0.0])
+    ...     except ModuleNotFoundError as e:
+    ...         print(e)
+    No module named 'dhlab.ik'
+    >>> len(arm.ik(position=[1.0, 1.0, 0.0]))
+    2
+    """
+    import dhlab
+
+    prefixes = [f"dhlab.{p}" for p in packages if p not in modules]
+    finder = _Absent(prefixes)
+    saved = {k: m for k, m in sys.modules.items() if any(k == p or k.startswith(p + ".") for p in prefixes)}
+    attrs = {p: getattr(dhlab, p) for p in packages if p not in modules and hasattr(dhlab, p)}
+    popped = {
+        k: v
+        for k, v in namespace.items()
+        if any(v is m for m in saved.values()) or _defined_in(v).startswith(tuple(prefixes))
+    }
+    try:
+        for k in saved:
+            del sys.modules[k]
+        for p in attrs:
+            delattr(dhlab, p)
+        for k in popped:
+            del namespace[k]
+        sys.meta_path.insert(0, finder)
+        yield
+    finally:
+        if finder in sys.meta_path:
+            sys.meta_path.remove(finder)
+        sys.modules.update(saved)
+        for p, m in attrs.items():
+            setattr(dhlab, p, m)
         namespace.update(popped)
 
 
