@@ -121,3 +121,14 @@ def test_f11_an_object_array_of_plain_floats_is_still_a_pose(puma):
     as_objects = np.array(T.tolist(), dtype=object)
     assert len(puma.ik(as_objects, limits=False)) == len(puma.ik(T, limits=False)) == 8
     assert puma.ik_batch(as_objects[None], limits=False).count.tolist() == [8]
+
+
+def test_a_planar_arms_xy_position_is_refused_with_the_z_0_fix():
+    """Reader 4 item 9: planar_2r.ik(position=[1.0, 0.5]) said only "must have 3 numbers"."""
+    arm = dhlab.load_robot("planar_2r")
+    with pytest.raises(ValueError, match=r"for a planar arm pass \[x, y, 0\]"):
+        arm.ik(position=[1.0, 0.5])
+    sols = arm.ik(position=[1.0, 0.5, 0.0])  # the fix the message names works
+    assert len(sols) == 2
+    for s in sols:
+        assert np.allclose(arm.fk(s.q)[:2, 3], [1.0, 0.5], atol=1e-9)

@@ -121,6 +121,28 @@ def _why(T):
     return "rotation part is a reflection (x cross y = -z)"
 
 
+def _position_3(position, coords):
+    """``position`` unchanged, or a ValueError for an (x, y) pair that tells the z = 0 fix.
+
+    Every position is 3D, a planar arm's too (its plane is z = 0 of the base frame), so a
+    2-vector is refused rather than guessed; the message says what to pass.
+
+    >>> _position_3([1.0, 0.5], "cartesian")
+    Traceback (most recent call last):
+    ...
+    ValueError: position must have 3 numbers (x, y, z), got 2: for a planar arm pass [x, y, 0] (its plane is z = 0)
+    """
+    try:
+        pair = coords == "cartesian" and np.shape(position) == (2,)
+    except ValueError:  # a ragged list: check_vector names it
+        pair = False
+    if pair:
+        raise ValueError(
+            "position must have 3 numbers (x, y, z), got 2: for a planar arm pass [x, y, 0] (its plane is z = 0)"
+        )
+    return position
+
+
 def parse_target(target=None, position=None, orientation=None, rpy=None, zyz=None, quat=None, coords="cartesian"):
     """Return ``(T, orientation_given)``: a (4, 4) pose and whether its rotation was asked for.
 
@@ -151,7 +173,7 @@ def parse_target(target=None, position=None, orientation=None, rpy=None, zyz=Non
         return check_length(check_transform(T, name="target")), True
     if coords not in COORDS:
         raise ValueError(f"coords must be one of {', '.join(COORDS)}, got {coords!r}")
-    p = check_vector(position, 3, "position")
+    p = check_vector(_position_3(position, coords), 3, "position")
     if coords == "cylindrical":
         p = cartesian_from_cylindrical(p)
     elif coords == "spherical":
