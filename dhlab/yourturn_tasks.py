@@ -188,7 +188,9 @@ def _predict_the_class():
 def _quintic_by_hand(q0, v0, q1, v1, T):
     from .trajectory import quintic_coefficients
 
-    return {"coeffs": (quintic_coefficients(q0, q1, T, v0, v1), {})}
+    coeffs = quintic_coefficients(q0, q1, T, v0, v1)
+    degrees = {"the coefficients in degrees (q0, q1, v0, v1 are in rad and rad/s: keep them so)": np.degrees(coeffs)}
+    return {"coeffs": (coeffs, {"others": degrees})}
 
 
 # --- 12 ---
@@ -208,7 +210,9 @@ def _physics_steps_by_hand(t):
 def _joint_rates_by_hand(q, v):
     arm = load_robot("planar_2r")
     J = arm.jacobian(q)[:2]
-    return {"qdot": (np.asarray(v, dtype=float), {"apply": lambda qd: J @ qd})}
+    v = np.asarray(v, dtype=float)
+    degrees = {"the joint rates in degrees per second (dhlab works in rad/s)": np.degrees(v)}  # J q' is linear
+    return {"qdot": (v, {"apply": lambda qd: J @ qd, "others": degrees})}
 
 
 @task("13: the determinant stretched and bent")
