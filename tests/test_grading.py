@@ -505,3 +505,46 @@ def test_cli_without_feedback_says_how_to_see_the_failing_cases(tmp_path, capsys
     assert "run with --feedback to see the failing cases" in out, out
     main(["grade", str(wrong), "--seed", "1", "--feedback"])
     assert FEEDBACK_HINT not in capsys.readouterr().out  # the cases are already shown
+
+
+def _recorded_degrees_warnings(run):
+    import warnings
+
+    with warnings.catch_warnings(record=True) as seen:
+        warnings.simplefilter("always")
+        result = run()
+    return result, [w for w in seen if issubclass(w.category, dhlab.DegreesWarning)]
+
+
+@pytest.mark.parametrize(("exercise", "task"), [("ex07", "puma_wrist"), ("ex12", "ik_offset_arm")])
+def test_answers_in_degrees_are_named_per_case_without_a_flood_of_warnings(exercise, task):
+    """Reader 4 other 1: the grader's FK on answers in degrees printed 18-26 DegreesWarning lines."""
+    name = {"ex07": "ex07_spherical_wrist", "ex12": "ex12_offset_elbow"}[exercise]
+    ns = {}
+    exec("\n".join(solution_cells(name)), ns)
+    good = ns[task]
+    ns[task] = lambda *args: [list(np.degrees(q)) for q in good(*args)]
+    report, warned = _recorded_degrees_warnings(lambda: check(exercise, ns))
+    assert warned == []
+    assert "look like degrees" in feedback(report, task)
+
+
+def test_one_zyz_angle_in_degrees_is_named():
+    """Reader 4 other 2: only psi in degrees said "psi is off by 1.55" with no degrees hint."""
+    ns = {}
+    exec("\n".join(solution_cells("ex07_spherical_wrist")), ns)
+    good = ns["zyz_angles"]
+    ns["zyz_angles"] = lambda R: [[phi, theta, np.degrees(psi)] for phi, theta, psi in good(R)]
+    assert "psi looks like degrees" in feedback(check("ex07", ns), "zyz_angles")
+
+
+def test_ex12_names_the_stretched_arms_elbow_singular_and_only_there():
+    """Reader 4 other 19: at the stretched case the expected solution was labelled "elbow down"."""
+    from dhlab.grading.exercises import ex12_offset_elbow as ex12
+
+    for case in ex12.EXERCISE.cases()["ik_offset_arm"]:
+        elbows = {ex12.arm_branch(q)[1] for q in case.expected}
+        if "stretched" in case.label:
+            assert elbows == {"up = down (stretched, singular)"}
+        elif len(case.expected) == 4:
+            assert elbows == {"up", "down"}

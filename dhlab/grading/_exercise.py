@@ -31,6 +31,9 @@ __all__ = [
     "unique_solutions",
     "compare_label",
     "looks_like_degrees",
+    "degrees_entries",
+    "degrees_hint",
+    "DEGREES_HINT",
     "wrap",
     "where_off",
     "joint_names",
@@ -355,20 +358,69 @@ def looks_like_degrees(got, expected, revolute, tol=1e-6) -> bool:
     >>> looks_like_degrees([[1.0, 0.5]], [[math.pi / 2, 0.5]], [True, False])
     False
     """
+    return bool(degrees_entries(got, expected, revolute, tol))
+
+
+def degrees_entries(got, expected, revolute, tol=1e-6) -> list:
+    """Indices of the entries that are in degrees, for the first vector of ``got`` that is an
+    ``expected`` one with those entries in degrees; ``[]`` when none is.
+
+    Every revolute entry converted, or only those beyond 2 pi (one angle in degrees, the
+    others in radians): the first conversion that gives an expected vector counts.
+
+    >>> degrees_entries([[0.1, 0.2, 85.9]], [[0.1, 0.2, 1.5]], [True] * 3, tol=1e-3)
+    [2]
+    >>> degrees_entries([[5.73, 11.46]], [[0.1, 0.2]], [True, True], tol=1e-3)
+    [0, 1]
+    >>> degrees_entries([[0.1, 7.0]], [[0.1, 0.2]], [True, True])
+    []
+    """
     revolute = np.asarray(revolute, dtype=bool)
     if not revolute.any():
-        return False
+        return []
     for g in got:
         g = np.asarray(g, dtype=float)
-        if np.max(np.abs(g[revolute]), initial=0.0) <= 2 * math.pi:
+        big = revolute & (np.abs(g) > 2 * math.pi)
+        if not big.any():
             continue
-        back = np.where(revolute, np.radians(g), g)
-        if any(_distance(back, e, revolute) <= max(tol, 1e-4) for e in expected):
-            return True
-    return False
+        for which in (revolute, big):
+            back = np.where(which, np.radians(g), g)
+            if any(_distance(back, e, revolute) <= max(tol, 1e-4) for e in expected):
+                return [int(i) for i in np.flatnonzero(which)]
+    return []
 
 
 DEGREES_HINT = "your angles look like degrees: return radians (np.radians(...))"
+
+
+def degrees_hint(got, expected, revolute, tol, names) -> str:
+    """:data:`DEGREES_HINT`, naming the entries when only some are in degrees; '' when none is.
+
+    >>> degrees_hint([[0.1, 0.2, 85.9]], [[0.1, 0.2, 1.5]], [True] * 3, 1e-3, ["phi", "theta", "psi"])
+    'psi looks like degrees: return radians (np.radians(...))'
+    """
+    idx = degrees_entries(got, expected, revolute, tol)
+    if not idx:
+        return ""
+    if len(idx) == int(np.sum(revolute)):
+        return DEGREES_HINT
+    which = ", ".join(names[i] for i in idx)
+    return f"{which} {'looks' if len(idx) == 1 else 'look'} like degrees: return radians (np.radians(...))"
+
+
+def quiet_residual(residual, q, case):
+    """``residual(q, case)`` without :class:`dhlab.DegreesWarning` lines on stderr.
+
+    The residual runs FK on the student's answer; angles in degrees would warn once per case
+    (a flood in the grader's log). The feedback names them instead (:func:`degrees_hint`).
+    """
+    import warnings
+
+    from ..units import DegreesWarning
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DegreesWarning)
+        return residual(q, case)
 
 
 def compare_solution_set(revolute, tol=1e-6, name=None, residual=None, family=None, labels=None):
@@ -401,12 +453,15 @@ def compare_solution_set(revolute, tol=1e-6, name=None, residual=None, family=No
         if not E:
             return None if not G else f"there is no solution here, but {len(G)} came back: return []"
         if family is not None and family(case) and residual is not None:
-            off = [(g, residual(g, case)) for g in G]
+            off = [(g, quiet_residual(residual, g, case)) for g in G]
             bad = [(g, r) for g, r in off if r]
             if not G:
                 return f"a singular pose with a family of solutions, but nothing came back: return one member, e.g. q = {label(E[0])}"
             if bad:
-                return f"{len(bad)} returned vector(s) are not solutions, e.g. q = {fmt(bad[0][0])}: {bad[0][1]}"
+                hint = degrees_hint([g for g, _ in bad], E, revolute, tol, names)
+                return f"{len(bad)} returned vector(s) are not solutions, e.g. q = {fmt(bad[0][0])}: {bad[0][1]}" + (
+                    f"; {hint}" if hint else ""
+                )
             if len(G) < len(E):
                 return (
                     f"{len(E)} distinct solutions expected here (one per branch), {len(G)} came back, e.g. "
@@ -427,10 +482,11 @@ def compare_solution_set(revolute, tol=1e-6, name=None, residual=None, family=No
             parts.append(text)
         if extra:
             text = f"{len(extra)} returned vector(s) are not solutions, e.g. q = {fmt(extra[0])}"
-            why = residual(extra[0], case) if residual is not None else None
+            why = quiet_residual(residual, extra[0], case) if residual is not None else None
             parts.append(text + (f": {why}" if why else ""))
-            if looks_like_degrees(extra, E, revolute, tol):
-                parts.append(DEGREES_HINT)
+            hint = degrees_hint(extra, E, revolute, tol, names)
+            if hint:
+                parts.append(hint)
         return "; ".join(parts) + f" (accepted: each joint within {tol:g}, angles modulo 2 pi)"
 
     return compare

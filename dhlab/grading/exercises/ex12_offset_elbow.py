@@ -34,6 +34,7 @@ ROBOT = "puma560"
 #: |m| below this (m^2 below its square) is the shoulder singularity m = 0: sqrt of the rounding
 #: of px^2 + py^2 - D^2 at exactly D from axis 1 is ~2e-9, far below it, far above rounding.
 SHOULDER_SINGULAR = 1e-7
+STRETCHED = 1e-7  # |w x e| / (|w| |e|) below this: the elbow on the shoulder-wrist line (one elbow solution)
 
 
 def _dims():
@@ -110,6 +111,13 @@ def arm_branch(q):
 
     >>> sorted(arm_branch(q) for q in ik_offset_arm(wrist_centre([0.1, 0.2, -0.3])))
     [('left', 'down'), ('left', 'up'), ('right', 'down'), ('right', 'up')]
+
+    Arm stretched (elbow on the line from axis 2 to the wrist centre, within :data:`STRETCHED`
+    of the lengths), elbow up and down are one solution:
+
+    >>> d1, a2, a3, D, d4 = _dims()
+    >>> arm_branch([0.1, 0.2, -math.atan2(d4, a3)])[1]
+    'up = down (stretched, singular)'
     """
     F = load_robot(ROBOT).frames(np.r_[np.asarray(q, dtype=float), 0.0, 0.0, 0.0])
     x1 = F[1][:3, 0]
@@ -118,7 +126,10 @@ def arm_branch(q):
     side = x1 * (1.0 if m >= 0 else -1.0)  # horizontal direction towards the wrist centre
     w = (float(np.dot(wc - shoulder_pt, side)), float(wc[2] - shoulder_pt[2]))
     e = (float(np.dot(elbow - shoulder_pt, side)), float(elbow[2] - shoulder_pt[2]))
-    return ("right" if m >= 0 else "left"), ("up" if w[0] * e[1] - w[1] * e[0] > 0 else "down")
+    cross = w[0] * e[1] - w[1] * e[0]
+    if abs(cross) <= STRETCHED * math.hypot(*w) * math.hypot(*e):  # the elbow on the line: one solution
+        return ("right" if m >= 0 else "left"), "up = down (stretched, singular)"
+    return ("right" if m >= 0 else "left"), ("up" if cross > 0 else "down")
 
 
 def lands(q, case):
