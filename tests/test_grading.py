@@ -548,3 +548,11 @@ def test_ex12_names_the_stretched_arms_elbow_singular_and_only_there():
             assert elbows == {"up = down (stretched, singular)"}
         elif len(case.expected) == 4:
             assert elbows == {"up", "down"}
+
+
+def test_grade_help_says_exit_status_1_is_a_grading_problem_not_a_low_score(capsys):
+    """Reader 4 other 3: "1 when a grade has problems" read as "1 for a bad grade"."""
+    with pytest.raises(SystemExit):
+        main(["grade", "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    assert "1 when grading hit a problem" in text and "not a low score" in text

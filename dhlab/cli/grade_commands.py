@@ -5,8 +5,9 @@ grades one notebook or a folder of submissions; ``dhlab autograder exNN -o autog
 builds a Gradescope autograder; ``dhlab release exercises/ -o release/`` writes the student
 notebooks without solution cells.
 
-Exit status: 0 when every notebook was graded without problems, 1 when a grade has problems
-(an unreadable file, a cell that raised, a run that was not isolated ...), 2 on bad usage.
+Exit status: 0 when every notebook was graded without problems, 1 when grading hit a problem
+(an unreadable file, a cell that raised, a run that was not isolated ...; never for a low
+score alone), 2 on bad usage.
 """
 
 from __future__ import annotations
@@ -36,7 +37,9 @@ def register(subparsers):
         "grade",
         help="grade an exercise notebook, or every notebook in a folder",
         description="Grade exercise notebooks, each in its own bubblewrap sandbox: a score table per task and "
-        "the total. Exit status 0 when all is well, 1 when a grade has problems, 2 on bad usage.",
+        "the total. Exit status 0 when every notebook was graded without problems (whatever the scores), "
+        "1 when grading hit a problem (an unreadable file, a cell that raised, a run not isolated; "
+        "not a low score), 2 on bad usage.",
     )
     p.add_argument("path", help="a .ipynb notebook, or a folder of submissions (searched recursively)")
     p.add_argument(
@@ -141,8 +144,8 @@ def run(args) -> int:
     Returns
     -------
     int
-        0 when every notebook was graded without problems, 1 when a grade has problems, 2 for a
-        path or exercise that does not exist.
+        0 when every notebook was graded without problems (whatever the scores), 1 when grading
+        hit a problem (never for a low score alone), 2 for a path or exercise that does not exist.
 
     Examples
     --------
