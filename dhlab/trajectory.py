@@ -366,13 +366,11 @@ class Trajectory:
         labels = [f"q{i}" for i in range(1, self.n + 1)]
         if self.robot is not None:
             labels = [f"q{i} ({'m' if p else 'rad'})" for i, p in enumerate(self.robot.is_prismatic, 1)]
-        for ax, data, name in zip(axes, (self.q, self.qd, self.qdd), ("position", "velocity", "acceleration")):
+        units = self._plot_units()
+        for ax, data, name, unit in zip(axes, (self.q, self.qd, self.qdd), ("position", "velocity", "acceleration"), units):
             for j in range(self.n):
                 ax.plot(self.t, data[:, j], label=labels[j])
-            ax.set_ylabel(
-                name
-                + {"position": "\n(rad | m)", "velocity": "\n(rad/s | m/s)", "acceleration": "\n(rad/s² | m/s²)"}[name]
-            )
+            ax.set_ylabel(f"{name}\n({unit})")
             ax.grid(True, alpha=0.3)
         axes[0].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize="small")
         axes[-1].set_xlabel("t (s)")
@@ -381,6 +379,23 @@ class Trajectory:
         if path is not None:
             fig.savefig(path, dpi=100)
         return fig
+
+    def _plot_units(self):
+        """The units of :meth:`plot`'s three axes: those of the joint types present (rad when
+        all are revolute, m when all are prismatic, both when mixed or unknown).
+
+        >>> Trajectory([0.0], [[0.0, 0.1]], [[0, 0]], [[0, 0]], joint_types="RR")._plot_units()
+        ('rad', 'rad/s', 'rad/s²')
+        >>> Trajectory([0.0], [[0.0, 0.1]], [[0, 0]], [[0, 0]], joint_types="RP")._plot_units()
+        ('rad | m', 'rad/s | m/s', 'rad/s² | m/s²')
+        """
+        types = set(self.joint_types or "RP")
+        rev, pri = ("rad", "rad/s", "rad/s²"), ("m", "m/s", "m/s²")
+        if types == {"R"}:
+            return rev
+        if types == {"P"}:
+            return pri
+        return tuple(f"{r} | {p}" for r, p in zip(rev, pri))
 
     def plot_path(self, path=None):
         """The 3D end-effector path with its start and end marked; returns the matplotlib Figure.

@@ -235,3 +235,24 @@ def test_cubic_and_quintic_coefficients_solve_their_boundary_condition_systems()
     )
     M4 = np.array([[1, 0, 0, 0], [0, 1, 0, 0], [1, T, T**2, T**3], [0, 1, 2 * T, 3 * T**2]])
     np.testing.assert_allclose(cubic_coefficients(q0, q1, T, v0, v1), np.linalg.solve(M4, [q0, v0, q1, v1]), atol=1e-12)
+
+
+def test_plot_axis_units_are_those_of_the_joints_present():
+    """Reader 4 other 11-15: an all-revolute arm's plot said "position (rad | m)"."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    revolute = joint_trajectory([0, 0], [1, 1], duration=1.0, dt=0.1, robot=dhlab.load_robot("planar_2r"))
+    fig = revolute.plot()
+    assert [ax.get_ylabel() for ax in fig.axes[:3]] == [
+        "position\n(rad)",
+        "velocity\n(rad/s)",
+        "acceleration\n(rad/s²)",
+    ]
+    plt.close(fig)
+    mixed = joint_trajectory([0, 0, 0, 0], [1, 1, 0.1, 1], duration=1.0, dt=0.1, robot=dhlab.load_robot("scara"))
+    fig = mixed.plot()
+    assert fig.axes[0].get_ylabel() == "position\n(rad | m)"
+    plt.close(fig)
