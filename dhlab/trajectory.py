@@ -367,7 +367,9 @@ class Trajectory:
         if self.robot is not None:
             labels = [f"q{i} ({'m' if p else 'rad'})" for i, p in enumerate(self.robot.is_prismatic, 1)]
         units = self._plot_units()
-        for ax, data, name, unit in zip(axes, (self.q, self.qd, self.qdd), ("position", "velocity", "acceleration"), units):
+        for ax, data, name, unit in zip(
+            axes, (self.q, self.qd, self.qdd), ("position", "velocity", "acceleration"), units
+        ):
             for j in range(self.n):
                 ax.plot(self.t, data[:, j], label=labels[j])
             ax.set_ylabel(f"{name}\n({unit})")

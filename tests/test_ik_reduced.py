@@ -84,7 +84,11 @@ def test_scara_cobra_tv6_and_yaw_only():
     # a tilted orientation cannot be reached by a SCARA: clear message
     p = cobra.fk(q)[:3, 3]
     tilted = cobra.ik(position=p, rpy=[0.3, 0.0, 0.1])
-    assert len(tilted) == 0 and "not reachable" in tilted.reason and "rotation about the base z axis (yaw)" in tilted.reason
+    assert (
+        len(tilted) == 0
+        and "not reachable" in tilted.reason
+        and "rotation about the base z axis (yaw)" in tilted.reason
+    )
     # the reachable orientation is accepted
     ok = cobra.ik(position=p, orientation=cobra.fk(q)[:3, :3])
     assert len(ok) == 2
