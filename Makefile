@@ -16,7 +16,7 @@ DEV_STAMP := $(VENV)/.installed
 PIP_QUIET := { grep -v 'is ignored: it is neither' || true; }
 ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
 
-.PHONY: lab test bench accuracy notebooks mutation browser-deps sandbox-deps clean-venv
+.PHONY: lab test bench accuracy notebooks mutation mutation-sample browser-deps sandbox-deps clean-venv
 
 # The runtime and JupyterLab: what a student following the course needs.
 $(LAB_STAMP): pyproject.toml
@@ -78,6 +78,15 @@ notebooks: $(LAB_STAMP)
 # `.venv/bin/mutmut results` lists the survivors afterwards.
 mutation: $(DEV_STAMP)
 	$(BIN)/mutmut run --max-children 2
+
+# A seeded random sample of the mutants of each module of dhlab/ik/ and dhlab/grading/, on a
+# copy of the tree under artifacts/mutation-sample/ (tools/mutation_sample.py): focused tests,
+# fail-fast, a CPU limit per mutant; prints the worst-case time first, then a table per module
+# with the score and its 95 % Wilson interval, and the package's stratified score.
+MUTATION_PER_MODULE ?= 40
+mutation-sample: $(DEV_STAMP)
+	nice -n 19 $(BIN)/python tools/mutation_sample.py ik --per-module $(MUTATION_PER_MODULE)
+	nice -n 19 $(BIN)/python tools/mutation_sample.py grading --per-module $(MUTATION_PER_MODULE)
 
 clean-venv:
 	rm -rf $(VENV)

@@ -186,7 +186,7 @@ def _bwrap_command(view: Path, notebook: Path | None, limits: Limits) -> list:
 
 
 def _environment(limits: Limits) -> dict:
-    return {
+    env = {
         "HOME": SANDBOX_HOME,
         "TMPDIR": "/tmp",
         "PATH": "/usr/local/bin:/usr/bin:/bin",
@@ -199,6 +199,11 @@ def _environment(limits: Limits) -> dict:
         "PYTHONIOENCODING": "utf-8",
         "PYTHONHASHSEED": "0",
     }
+    # mutation testing (tools/mutation_sample.py, mutmut) names the mutant under test here; the
+    # child's copy of _child.py reads it, so a mutant of the child is exercised in the sandbox too
+    if os.environ.get("MUTANT_UNDER_TEST"):
+        env["MUTANT_UNDER_TEST"] = os.environ["MUTANT_UNDER_TEST"]
+    return env
 
 
 # ---------------------------------------------------------------------- cgroups (root)
