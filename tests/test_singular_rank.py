@@ -14,6 +14,7 @@ from singular_poses import CASES, set_joint
 from support import joint_distance, random_q
 
 import dhlab
+import dhlab.jacobian  # imported here, not by another test's side effect
 
 SIGMA_ZERO = 1e-9  # smallest singular value at a singular pose (J entries are ~1 m)
 STEP = 1e-3  # a step away from the singular pose (rad)

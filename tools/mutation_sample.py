@@ -59,20 +59,7 @@ PACKAGES = {
     "ik": {
         "mutate": ["dhlab/ik/*"],
         "tests": [
-            "tests/test_ik_accuracy.py",
-            "tests/test_ik_api.py",
-            "tests/test_ik_arms.py",
-            "tests/test_ik_contract.py",
-            "tests/test_ik_geo_cases.py",
-            "tests/test_ik_ignored_part.py",
-            "tests/test_ik_oracle.py",
-            "tests/test_ik_reduced.py",
-            "tests/test_ik_small_arms.py",
-            "tests/test_ik_speed_paths.py",
-            "tests/test_ik_spherical_wrist_general.py",
-            "tests/test_ik_target_checks.py",
-            "tests/test_ik_three_parallel.py",
-            "tests/test_ik_survivors.py",
+            "tests/test_ik_*.py",
             "tests/test_singular_ik.py",
             "tests/test_singular_rank.py",
             "tests/test_subproblems.py",
@@ -83,10 +70,12 @@ PACKAGES = {
         "mutate": ["dhlab/grading/*"],
         "tests": [
             "tests/test_grading.py",
-            "tests/test_grading_child.py",
-            "tests/test_grading_survivors.py",
+            "tests/test_grading_*.py",
             "tests/grading/",
         ],
+        # the sandbox's child imports dhlab through the editable install's .pth, not the
+        # parent's sys.path: a copy of the venv (hard links) whose .pth names the mutants
+        "own_venv": True,
     },
 }
 # Tests that fail on the unmutated code are left out (mutmut needs a green clean run); the
@@ -145,9 +134,23 @@ def copy_tree(dest: Path) -> None:
             shutil.copy2(src, dest / rel)
 
 
+def sync_tests(tree: Path, cfg: str) -> None:
+    """The current tests/ and config into the copy (mutmut re-collects stats of changed tests)."""
+    for dest in (tree / "tests", tree / "mutants" / "tests"):
+        shutil.copytree(ROOT / "tests", dest, dirs_exist_ok=True)
+    write_config(tree, cfg)
+    text = (tree / "pyproject.toml").read_text()
+    (tree / "pyproject.toml").write_text(
+        text.replace("mutate_only_covered_lines = true", "mutate_only_covered_lines = false")
+    )
+    shutil.copy2(tree / "pyproject.toml", tree / "mutants" / "pyproject.toml")
+
+
 def mutmut_table(package: str, max_children: int, multiplier: float, constant: float) -> str:
     spec = PACKAGES[package]
-    tests = [t for t in spec["tests"] if (ROOT / t.rstrip("/")).exists()]
+    tests = sorted(
+        {str(p.relative_to(ROOT)) + ("/" if p.is_dir() else "") for t in spec["tests"] for p in ROOT.glob(t)}
+    )
     selection = tests + [a for d in DESELECT for a in ("--deselect", d)] + ["-p", "no:cacheprovider"]
     xdist = ["-n", str(max_children)] if max_children > 1 else []
     lines = [
@@ -216,13 +219,27 @@ json.dump(out, open("status.json", "w"), indent=0)
 """
 
 
+PYTHON = [sys.executable]
+
+
 def py(tree: Path, code: str, *args: str) -> None:
-    subprocess.run([sys.executable, "-c", code, *args], cwd=tree, check=True)
+    subprocess.run([*PYTHON, "-c", code, *args], cwd=tree, check=True)
 
 
 def mutmut(tree: Path, *args: str, **kw) -> subprocess.CompletedProcess:
-    exe = Path(sys.executable).with_name("mutmut")
-    return subprocess.run([str(exe), *args], cwd=tree, **kw)
+    return subprocess.run([*PYTHON, "-m", "mutmut", *args], cwd=tree, **kw)
+
+
+def own_venv(work: Path, tree: Path) -> str:
+    """A hard-linked copy of this venv whose editable dhlab points at the copy's mutants."""
+    venv = work / "venv"
+    if not venv.exists():
+        subprocess.run(["cp", "-al", sys.prefix, str(venv)], check=True)
+    site = venv / "lib" / f"python{sys.version_info.major}.{sys.version_info.minor}" / "site-packages"
+    for pth in site.glob("__editable__.dhlab*.pth"):
+        pth.unlink()  # a hard link: never write through it
+        pth.write_text(f"{tree / 'mutants'}\n")
+    return str(venv / "bin" / "python")
 
 
 def draw(mutants: dict, per_module: int, seed: int) -> dict:
@@ -302,22 +319,25 @@ def main(argv=None) -> int:
     tree = work / "tree"
     cfg = mutmut_table(args.package, args.max_children, args.timeout_multiplier, args.timeout_constant)
     t0 = time.monotonic()
+    if PACKAGES[args.package].get("own_venv") and (work / "venv").exists():
+        PYTHON[:] = [own_venv(work, tree)]
     if args.rerun_survivors:
-        shutil.copytree(ROOT / "tests", tree / "tests", dirs_exist_ok=True)
-        shutil.copytree(ROOT / "tests", tree / "mutants" / "tests", dirs_exist_ok=True)
-        write_config(tree, cfg)
-        shutil.copy2(tree / "pyproject.toml", tree / "mutants" / "pyproject.toml")
+        sync_tests(tree, cfg)
         sample = json.loads((work / "sample.json").read_text())
         status = json.loads((tree / "status.json").read_text())
         names = [n for ns in sample.values() for n in ns if status.get(n) in ("survived", "no tests")]
         print(f"re-running {len(names)} sampled survivors with the current tests/", flush=True)
     elif not args.report_only:
-        if not (args.reuse and (tree / "mutants.json").exists()):
+        if args.reuse and (tree / "mutants.json").exists():
+            sync_tests(tree, cfg)
+        else:
             if work.exists():
                 shutil.rmtree(work)
             tree.mkdir(parents=True)
             copy_tree(tree)
             write_config(tree, cfg)
+            if PACKAGES[args.package].get("own_venv"):
+                PYTHON[:] = [own_venv(work, tree)]
             print(f"[{minutes(time.monotonic() - t0)}] generating mutants and stats in {tree}", flush=True)
             py(tree, _GENERATE, str(args.max_children))
         mutants = json.loads((tree / "mutants.json").read_text())
@@ -343,8 +363,11 @@ def main(argv=None) -> int:
             .replace("mutate_only_covered_lines = true", "mutate_only_covered_lines = false")
         )
         (tree / "pyproject.toml").write_text(text)
-        mutmut(tree, "run", "--max-children", str(args.max_children), *names)
+        done = mutmut(tree, "run", "--max-children", str(args.max_children), *names)
         print(f"[{minutes(time.monotonic() - t0)}] mutmut done", flush=True)
+        if done.returncode:
+            print(f"mutmut failed (exit {done.returncode}): see its output above; no table", file=sys.stderr)
+            return done.returncode
 
     py(tree, _RESULTS)
     mutants = json.loads((tree / "mutants.json").read_text())

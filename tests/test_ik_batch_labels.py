@@ -1,0 +1,52 @@
+"""``ik_batch`` slot by slot, for every class: each valid slot solves its target (judged by FK
+in tests/oracle.py, never by dhlab's ``.error``), is one of ``ik``'s solutions, and carries
+the branch label ``ik`` gives that solution.
+
+The batch solvers build their labels apart from the scalar ones (a list of dicts per class),
+so a wrong label in a batch path passed every test that compared values alone (mutation
+testing, docs/testing.md). A gantry with offsets in every DH parameter is added: the gantry of
+the robot files has its slides meet at the base, where a wrong base offset cancels.
+"""
+
+import numpy as np
+import pytest
+from helpers_ik import class_examples
+from oracle import residual
+from support import joint_distance, random_q
+
+import dhlab
+
+ROBOTS = class_examples()
+ROBOTS["gantry-PPPR with offsets"] = dhlab.Robot.from_dh(
+    [0.1, 0.2, 0.05, 0.03],
+    [-np.pi / 2, -np.pi / 2, 0.0, 0.0],
+    [0.3, 0.1, 0.2, 0.04],
+    [0.0, -np.pi / 2, 0.0, 0.2],
+    types="PPPR",
+    limits=[[0.0, 1.0], [0.0, 1.0], [0.0, 1.0], [-3.0, 3.0]],
+    name="gantry with offsets",
+)
+
+
+@pytest.mark.parametrize("name", sorted(ROBOTS))
+def test_every_valid_batch_slot_solves_its_target_and_has_the_label_ik_gives_it(name):
+    robot = ROBOTS[name]
+    rng = np.random.default_rng(1515)
+    T = robot.fk(random_q(robot, rng, 30))
+    batch = robot.ik_batch(T, limits=False)
+    assert batch.valid.any(axis=1).all(), f"{name}: a pose from FK has no batch solution"
+    for i in range(len(T)):
+        sols = robot.ik(T[i], limits=False)
+        for k in np.flatnonzero(batch.valid[i]):
+            q = batch.q[i, k]
+            err, _ = residual(robot, q, T[i])
+            assert err < 1e-9, f"{name}: slot {k} ({batch.branches[k]}) misses pose {i} by {err:.3g}"
+            gaps = [joint_distance(s.q, q, robot.is_prismatic) for s in sols]
+            s = sols[int(np.argmin(gaps))]
+            assert min(gaps) < 1e-9, f"{name}: slot {k} of pose {i} is none of ik's solutions"
+            assert batch.branches[k] == s.branch, (name, i, k)
+
+
+def test_the_gantry_with_offsets_is_a_gantry():
+    robot = ROBOTS["gantry-PPPR with offsets"]
+    assert robot.geometry.name == "gantry-PPPR", robot.geometry.reasons
