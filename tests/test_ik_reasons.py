@@ -1,0 +1,105 @@
+"""The words a student reads: why a target is out of reach, what a singular solution's note
+says, why classify rejects a table, with the numbers (and their units) computed here.
+
+Mutation testing (docs/testing.md) found these texts unchecked: a test that looks for one
+word in a message passes when the message is garbled around it, so these compare the start
+of each message, or parse its numbers and compare them with the geometry.
+"""
+
+import math
+import re
+
+import numpy as np
+
+import dhlab
+from dhlab import transforms as tf
+
+PI = math.pi
+
+
+def polar(a1):
+    """A polar RP arm whose slide is offset by a1 from axis 1 (A = a1 + a2 cos(theta2) = a1)."""
+    return dhlab.Robot.from_dh(
+        [a1, 0.0], [-PI / 2, 0.0], [0.2, 0.0], [0.0, 0.0], types="RP", limits=[[-PI, PI], [-1.0, 1.0]]
+    )
+
+
+def test_a_point_too_close_to_the_axis_of_an_offset_polar_arm_says_by_how_much_in_metres():
+    arm = polar(0.1)
+    sols = arm.ik(tf.pose([0.0, 0.04, 0.3]), limits=False)
+    assert len(sols) == 0
+    m = re.fullmatch(
+        r"out of reach: the point is (\S+) m too close to axis 1 \(the arm's offset "
+        r"A = a1 \+ a2 cos\(theta2\) = (\S+) m keeps it at least \|A\| from the axis\)",
+        sols.reason,
+    )
+    assert m, sols.reason
+    assert abs(float(m.group(1)) - (0.1 - 0.04)) < 1e-12 and float(m.group(2)) == 0.1
+
+
+def test_a_polar_arm_with_the_slide_at_zero_has_one_solution_whose_note_says_so():
+    arm = polar(0.1)
+    sols = arm.ik(arm.fk([0.7, 0.0]), limits=False)
+    assert len(sols) == 1 and sols[0].branch == {"reach": "forward"}
+    assert sols[0].singular == "the slide is at d2 = 0: forward and backward coincide"
+    assert np.linalg.norm(arm.fk(sols[0].q)[:2, 3] - arm.fk([0.7, 0.0])[:2, 3]) < 1e-12
+
+
+def test_classify_says_why_an_rp_arm_with_parallel_axes_is_not_polar():
+    arm = dhlab.Robot.from_dh(
+        [0.1, 0.0], [0.0, 0.0], [0.2, 0.0], [0.0, 0.0], types="RP", limits=[[-PI, PI], [-1.0, 1.0]]
+    )
+    assert "not polar-RP: axes 1 and 2 are not perpendicular (alpha_1 = 0°, need ±90° for a polar arm)" in (
+        dhlab.classify(arm).reasons
+    )
+
+
+def test_a_pan_tilt_head_looking_along_the_pan_axis_says_up_or_down():
+    head = dhlab.load_robot("pan_tilt_rr")
+    for where, R in (("up", tf.roty(-PI / 2)), ("down", tf.roty(PI / 2))):
+        T = tf.pose([0.0, 0.0, 0.3]) @ np.block([[R, np.zeros((3, 1))], [np.zeros((1, 3)), np.ones((1, 1))]])
+        sols = head.ik(T, limits=False)
+        assert T[2, 0] == (1.0 if where == "up" else -1.0)
+        assert len(sols) == 1
+        assert sols[0].singular == f"the line of sight points along the pan axis ({where}): theta1 is free (0 chosen)"
+
+
+def test_a_prp_target_on_the_cylinder_of_the_offset_slide_says_the_branches_coincide():
+    arm = dhlab.Robot.from_dh(
+        a=[0, 0.1, 0],
+        alpha=[0, -PI / 2, 0],
+        d=[0.5, 0, 0],
+        theta=[0, 0, 0],
+        types="PRP",
+        limits=[[0, 0.5], [-PI, PI], [0, 0.6]],
+    )
+    p = arm.fk([0.28031326622587116, -2.410763772196594, 0.0])[:3, 3]
+    sols = arm.ik(position=p, limits=False)
+    assert [s.singular for s in sols] == [
+        "the point is on the cylinder the offset slide sweeps: d3 = 0, both reach branches coincide"
+    ]
+
+
+def _six(types, a, alpha, d):
+    limits = [[0.0, 1.0] if t == "P" else [-PI, PI] for t in types]
+    return dhlab.Robot.from_dh(a, alpha, d, [0.0] * 6, types=types, limits=limits)
+
+
+def test_a_general_6r_is_told_which_offset_keeps_its_wrist_from_meeting_in_a_point():
+    arm = _six(
+        "RRRRRR", [0.1, 0.4, 0.3, 0.0, 0.0, 0.0], [0.3, -1.2, 0.7, 1.1, -0.9, 0.5], [0.2, 0.03, -0.05, 0.1, 0.05, 0.08]
+    )
+    assert arm.geometry.name == "none"
+    last = dhlab.classify(arm).reasons[-1]
+    assert last.startswith("Pieper's condition fails: no three consecutive axes meet in a point or are parallel")
+    assert last.endswith("; nearest: axes 4, 5, 6 would meet in a point with d_5 = 0 (is 0.05 m)")
+
+
+def test_an_unsolved_six_joint_arm_with_three_parallel_axes_is_told_pieper_holds():
+    arm = _six(
+        "RRRRRP", [0.1, 0.4, 0.3, 0.05, 0.07, 0.0], [0.0, 0.0, 0.7, 1.1, -0.9, 0.5], [0.2, 0.03, -0.05, 0.1, 0.05, 0.08]
+    )
+    assert (
+        "axes 1, 2, 3 are parallel (Pieper's condition): a closed form exists, but it is not one of dhlab's "
+        "textbook classes" in dhlab.classify(arm).reasons
+    )
