@@ -5,7 +5,8 @@ the branch label ``ik`` gives that solution.
 The batch solvers build their labels apart from the scalar ones (a list of dicts per class),
 so a wrong label in a batch path passed every test that compared values alone (mutation
 testing, docs/testing.md). A gantry with offsets in every DH parameter is added: the gantry of
-the robot files has its slides meet at the base, where a wrong base offset cancels.
+the robot files has its slides meet at the base, where a wrong base offset cancels. And on
+targets a class cannot reach exactly (tilted), the batch best-fits them as ``ik`` does.
 """
 
 import numpy as np
@@ -50,3 +51,29 @@ def test_every_valid_batch_slot_solves_its_target_and_has_the_label_ik_gives_it(
 def test_the_gantry_with_offsets_is_a_gantry():
     robot = ROBOTS["gantry-PPPR with offsets"]
     assert robot.geometry.name == "gantry-PPPR", robot.geometry.reasons
+
+
+def _tilted(T, rng, angle=0.05):
+    """T turned by ``angle`` about a random axis through its origin: a target the classes that
+    control less than the pose cannot reach exactly (they best-fit the rest)."""
+    out = np.array(T, dtype=float)
+    for k in range(len(out)):
+        u = rng.normal(size=3)
+        u /= np.linalg.norm(u)
+        K = np.array([[0, -u[2], u[1]], [u[2], 0, -u[0]], [-u[1], u[0], 0]])
+        out[k, :3, :3] = out[k, :3, :3] @ (np.eye(3) + np.sin(angle) * K + (1 - np.cos(angle)) * K @ K)
+    return out
+
+
+@pytest.mark.parametrize("name", sorted(ROBOTS))
+def test_the_batch_best_fits_a_tilted_target_as_ik_does(name):
+    robot = ROBOTS[name]
+    rng = np.random.default_rng(1516)
+    T = _tilted(robot.fk(random_q(robot, rng, 30)), rng)
+    batch = robot.ik_batch(T, limits=False)
+    for i in range(len(T)):
+        sols = robot.ik(T[i], limits=False)
+        assert batch.count[i] == len(sols), (name, i)
+        for s in sols:
+            gaps = [joint_distance(s.q, q, robot.is_prismatic) for q in batch.q[i][batch.valid[i]]]
+            assert min(gaps) < 1e-9, (name, i, s)
