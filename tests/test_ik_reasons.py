@@ -10,6 +10,7 @@ import math
 import re
 
 import numpy as np
+from oracle import residual
 
 import dhlab
 from dhlab import transforms as tf
@@ -103,3 +104,36 @@ def test_an_unsolved_six_joint_arm_with_three_parallel_axes_is_told_pieper_holds
         "axes 1, 2, 3 are parallel (Pieper's condition): a closed form exists, but it is not one of dhlab's "
         "textbook classes" in dhlab.classify(arm).reasons
     )
+
+
+def _pose(R, p):
+    T = np.eye(4)
+    T[:3, :3], T[:3, 3] = R, p
+    return T
+
+
+def test_a_pitch_arm_with_its_end_point_on_axis_1_takes_theta1_from_the_approach():
+    arm = dhlab.load_robot("openmanipulator_x")
+    T = arm.base @ _pose(tf.rotz(0.4) @ tf.roty(-1.0), [0.0, 0.0, 0.15])
+    sols = arm.ik(T, limits=False)
+    assert len(sols) == 4
+    for s in sols:
+        assert residual(arm, s.q, T)[0] < 1e-9
+        assert abs(math.remainder(s.q[0] - 0.4, PI)) < 1e-12
+        assert s.singular == (
+            "the end point is on axis 1: theta1 moves neither it nor the pitch; "
+            "theta1 taken from the target's approach direction"
+        )
+
+
+def test_a_pitch_arm_with_its_end_point_and_approach_on_axis_1_has_theta1_free():
+    arm = dhlab.load_robot("openmanipulator_x")
+    T = arm.base @ _pose(tf.roty(-PI / 2), [0.0, 0.0, 0.25])
+    sols = arm.ik(T, limits=False)
+    assert len(sols) == 4
+    for s in sols:
+        assert residual(arm, s.q, T)[0] < 1e-9
+        assert s.singular == (
+            "the end point is on axis 1: theta1 moves neither it nor the pitch; "
+            "the approach is vertical too: theta1 is free (0 chosen)"
+        )
