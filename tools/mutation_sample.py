@@ -86,6 +86,11 @@ DESELECT = [
 ]
 
 
+# --rerun-survivors runs these again: the survivors (after new tests), and the timeouts (with
+# the limit of this run: a timeout counts as killed, so it is checked once more)
+RERUN = ("survived", "no tests", "timeout")
+
+
 def wilson(k: int, n: int, z: float = Z95) -> tuple[float, float]:
     """The Wilson score interval of ``k`` successes in ``n`` trials (``n`` may be fractional)."""
     if n <= 0:
@@ -307,9 +312,14 @@ def main(argv=None) -> int:
     ap.add_argument("--per-module", type=int, default=40, help="mutants drawn per module (all if fewer)")
     ap.add_argument("--seed", type=int, default=15)
     ap.add_argument("--max-children", type=int, default=2)
-    ap.add_argument("--timeout-multiplier", type=float, default=2.0, help="mutmut's, CPU limit = 2 m (t + c)")
-    ap.add_argument("--timeout-constant", type=float, default=5.0)
-    ap.add_argument("--rerun-survivors", action="store_true", help="copy tests/ again, rerun the sampled survivors")
+    # mutmut stops a mutant after m (t + c) s of wall clock (and 2 m (t + c) s of CPU), t its
+    # tests' time in the stats run: generous, since the machine is shared (a test that took 0.5 s
+    # in the stats run took 10 s at a load of 15, and a timeout counts as killed)
+    ap.add_argument("--timeout-multiplier", type=float, default=10.0, help="mutmut's m: wall limit m (t + c)")
+    ap.add_argument("--timeout-constant", type=float, default=10.0, help="mutmut's c, seconds")
+    ap.add_argument(
+        "--rerun-survivors", action="store_true", help="copy tests/ again, rerun the sampled survivors and timeouts"
+    )
     ap.add_argument("--report-only", action="store_true", help="print the table of the last run")
     ap.add_argument("--dry-run", action="store_true", help="generate, draw and print the ETA; run nothing")
     ap.add_argument("--reuse", action="store_true", help="reuse the mutants and stats of the last generation")
@@ -325,8 +335,8 @@ def main(argv=None) -> int:
         sync_tests(tree, cfg)
         sample = json.loads((work / "sample.json").read_text())
         status = json.loads((tree / "status.json").read_text())
-        names = [n for ns in sample.values() for n in ns if status.get(n) in ("survived", "no tests")]
-        print(f"re-running {len(names)} sampled survivors with the current tests/", flush=True)
+        names = [n for ns in sample.values() for n in ns if status.get(n) in RERUN]
+        print(f"re-running {len(names)} sampled survivors and timeouts with the current tests/", flush=True)
     elif not args.report_only:
         if args.reuse and (tree / "mutants.json").exists():
             sync_tests(tree, cfg)
