@@ -137,3 +137,40 @@ def test_a_pitch_arm_with_its_end_point_and_approach_on_axis_1_has_theta1_free()
             "the end point is on axis 1: theta1 moves neither it nor the pitch; "
             "the approach is vertical too: theta1 is free (0 chosen)"
         )
+
+
+def test_a_wrist_rrr_at_its_singularity_names_its_own_joints():
+    wrist = dhlab.load_robot("wrist_rrr")
+    (s,) = wrist.ik(wrist.fk([0.7, 0.0, -0.2]), limits=False)
+    assert s.singular == (
+        "wrist singular (theta2 = 0): theta1 and theta3 are free, only theta1 + theta3 = 0.5 rad is fixed; "
+        "theta1 = 0 chosen"
+    )
+
+
+def test_classify_gives_the_offsets_that_keep_three_axes_from_meeting_in_metres():
+    arm = dhlab.Robot.from_dh(
+        [0.1, 0, 0], [-PI / 2, PI / 2, 0], [0, 0, 0.1], [0, 0, 0], types="RRR", limits=[[-3, 3]] * 3
+    )
+    assert (
+        "not wrist-RRR: axes 1, 2, 3 do not meet in one point (a_1 = 0.1 m, a_2 = 0 m, d_2 = 0 m; a spherical "
+        "wrist needs all three 0, and no two axes parallel)"
+    ) in dhlab.classify(arm).reasons
+
+
+def test_classify_gives_the_twist_of_each_parallel_pair_of_a_three_parallel_arm():
+    arm = _six(
+        "RRRRRR",
+        [0.1, 0.4, 0.35, 0.05, 0.07, 0.02],
+        [0.7, 0.0, 0.0, -1.1, 0.9, 0.3],
+        [0.2, 0.03, -0.05, 0.1, 0.12, 0.08],
+    )
+    reasons = dhlab.classify(arm).reasons
+    assert arm.geometry.name == "three-parallel-6R"
+    for text in (
+        "axes 2 and 3 are parallel (alpha_2 = 0°)",
+        "axes 2 and 3 are 0.4 m apart (a_2)",
+        "axes 3 and 4 are parallel (alpha_3 = 0°)",
+        "axes 1 and 2 are not parallel (alpha_1 = 40.107°)",
+    ):
+        assert text in reasons
