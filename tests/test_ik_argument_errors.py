@@ -39,3 +39,8 @@ def test_ik_names_the_orientations_given_together(kwargs, names):
     arm = dhlab.load_robot("puma560")
     with pytest.raises(ValueError, match=re.escape(f"give at most one orientation, got {names}")):
         arm.ik(position=[0.3, 0.1, 0.2], **kwargs)
+
+
+def test_subproblem_2_names_a_short_p2():
+    with pytest.raises(ValueError, match=re.escape("p2 must be 3 finite numbers, got [1.0]")):
+        sp.sp2(X, [1.0], Z, Y)

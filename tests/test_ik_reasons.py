@@ -174,3 +174,27 @@ def test_classify_gives_the_twist_of_each_parallel_pair_of_a_three_parallel_arm(
         "axes 1 and 2 are not parallel (alpha_1 = 40.107°)",
     ):
         assert text in reasons
+
+
+def test_a_5r_pitch_arm_with_a_vertical_roll_axis_on_axis_1_turns_theta1_and_theta5_together():
+    arm = dhlab.load_robot("youbot_arm")
+    T = arm.base @ _pose(tf.rotx(PI), [0.0, 0.0, 0.15])
+    sols = arm.ik(T, limits=False)
+    assert len(sols) >= 2
+    for s in sols:
+        assert residual(arm, s.q, T)[0] < 1e-9
+        assert s.singular == (
+            "the end point is on axis 1: theta1 moves neither it nor the pitch; the approach is vertical too: "
+            "theta1 and theta5 turn together (theta1 = 0 chosen)"
+        )
+
+
+def test_a_spherical_rrp_target_at_the_origin_of_frame_2_is_one_right_shoulder_solution():
+    arm = dhlab.load_robot("spherical_rrp")
+    p = arm.frames([0.3, 0.2, 0.0])[2][:3, 3]
+    (s,) = arm.ik(position=p, limits=False)
+    assert np.linalg.norm(arm.fk(s.q)[:3, 3] - p) < 1e-12
+    assert s.branch == {"shoulder": "right", "d3": "positive"}
+    assert s.singular.endswith(
+        "; the point is at the origin of frame 2 (d3 + offset = 0): theta2 is free; theta2 = 0 chosen"
+    )
