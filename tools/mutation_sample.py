@@ -72,6 +72,8 @@ PACKAGES = {
             "tests/test_grading.py",
             "tests/test_grading_*.py",
             "tests/grading/",
+            "tests/test_exercises.py",  # the exercises' graders (dhlab/grading/exercises/)
+            "tests/test_exercise_*.py",
         ],
         # the sandbox's child imports dhlab through the editable install's .pth, not the
         # parent's sys.path: a copy of the venv (hard links) whose .pth names the mutants
