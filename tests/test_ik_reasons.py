@@ -198,3 +198,23 @@ def test_a_spherical_rrp_target_at_the_origin_of_frame_2_is_one_right_shoulder_s
     assert s.singular.endswith(
         "; the point is at the origin of frame 2 (d3 + offset = 0): theta2 is free; theta2 = 0 chosen"
     )
+
+
+ELBOW_NOTE = "elbow singular: the arm is fully stretched or folded, elbow up and down coincide"
+
+
+def test_a_stretched_elbow_3r_says_so_and_nothing_else():
+    arm = dhlab.load_robot("elbow_3r")
+    p = arm.fk([0.3, 0.4, 0.0])[:3, 3]
+    sols = arm.ik(position=p, limits=False)
+    assert len(sols) == 2 and [s.singular for s in sols] == [ELBOW_NOTE, ELBOW_NOTE]
+    assert all(np.linalg.norm(arm.fk(s.q)[:3, 3] - p) < 1e-9 for s in sols)
+
+
+def test_a_stretched_elbow_3r_on_axis_1_gives_both_notes():
+    arm = dhlab.load_robot("elbow_3r")
+    p = arm.fk([0.3, PI / 2, 0.0])[:3, 3]
+    (s,) = arm.ik(position=p, limits=False)
+    assert np.linalg.norm(arm.fk(s.q)[:3, 3] - p) < 1e-9
+    assert s.singular.startswith("the point is on axis 1: theta1 is free; theta1 = ")
+    assert s.singular.endswith(" rad chosen; " + ELBOW_NOTE)
