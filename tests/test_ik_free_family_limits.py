@@ -70,3 +70,22 @@ def test_a_representative_inside_the_limits_after_a_turn_is_kept_as_it_is():
     assert residual(arm, s.q, T)[0] < 1e-9
     assert s.q[3] == 0.0 and abs(math.remainder(s.q[5] + 1.1, TWO_PI)) < 1e-9
     assert s.singular.endswith("theta4 = 0 chosen") and "free family" not in s.singular
+
+
+def test_the_curved_wrist_family_of_a_ur5_is_moved_to_the_edge_of_the_limits_of_theta6():
+    ur = dhlab.load_robot("ur5")
+    lim = np.array(ur.limits, dtype=float)
+    lim[5] = [1.0, 2.0]  # the representative theta6 = 2.8037 is outside
+    arm = dhlab.Robot.from_dh(
+        ur.a, ur.alpha, ur.d, ur.theta, types="RRRRRR", limits=lim.tolist(), base=ur.base, tool=ur.tool
+    )
+    T = arm.fk([0.2, -1.0, 1.2, 0.3, 0.0, 0.4])
+    family = [s for s in arm.ik(T, limits=True) if s.singular]
+    assert len(family) == 2
+    for s in family:
+        assert residual(arm, s.q, T)[0] < 1e-9
+        assert abs(s.q[5] - 2.0) < 1e-9
+        assert s.singular == (
+            "wrist singular (sin theta5 = 0): axes 2, 3, 4 and 6 are parallel, theta6 is free (theta2..theta4 "
+            "follow it); free family: the member inside the joint limits nearest the representative (q6 = 2) chosen"
+        )
