@@ -90,7 +90,8 @@ DESELECT = [
 
 # --rerun-survivors runs these again: the survivors (after new tests), and the timeouts (with
 # the limit of this run: a timeout counts as killed, so it is checked once more)
-RERUN = ("survived", "no tests", "timeout")
+# (and those a stopped first run did not reach)
+RERUN = ("survived", "no tests", "timeout", "not checked")
 
 
 def wilson(k: int, n: int, z: float = Z95) -> tuple[float, float]:
@@ -336,7 +337,10 @@ def main(argv=None) -> int:
     if args.rerun_survivors:
         sync_tests(tree, cfg)
         sample = json.loads((work / "sample.json").read_text())
+        py(tree, _RESULTS)  # the first run's results (also when it was stopped), kept beside the new ones
         status = json.loads((tree / "status.json").read_text())
+        if not (work / "status-first.json").exists():
+            shutil.copy2(tree / "status.json", work / "status-first.json")
         names = [n for ns in sample.values() for n in ns if status.get(n) in RERUN]
         print(f"re-running {len(names)} sampled survivors and timeouts with the current tests/", flush=True)
     elif not args.report_only:
