@@ -269,6 +269,8 @@ def table(mutants: dict, sample: dict, status: dict) -> tuple[list[dict], str]:
     for path in sorted(mutants):
         names = sample.get(path, [])
         st = [status.get(n, "not checked") for n in names]
+        unrun = st.count("not checked")  # a stopped run: left out of the score, and said so
+        st = [x for x in st if x != "not checked"]
         killed, timeout = st.count("killed"), st.count("timeout")
         survived, none = st.count("survived"), st.count("no tests")
         other = len(st) - killed - timeout - survived - none
@@ -283,11 +285,15 @@ def table(mutants: dict, sample: dict, status: dict) -> tuple[list[dict], str]:
                 survived=survived,
                 no_tests=none,
                 other=other,
+                unrun=unrun,
                 score=score,
             )
         )
     head = "| module | mutants | sampled | killed | timeout | survived | no tests | other | score | 95 % interval |"
     lines = [head, "|---|---|---|---|---|---|---|---|---|---|"]
+    if any(r["unrun"] for r in rows):
+        lines.insert(0, "not run (left out): " + ", ".join(f"`{r['module']}` {r['unrun']}" for r in rows if r["unrun"]))
+        lines.insert(1, "")
     for r in rows:
         if not r["mutants"]:
             continue
@@ -390,6 +396,9 @@ def main(argv=None) -> int:
     sample = json.loads((work / "sample.json").read_text())
     status = json.loads((tree / "status.json").read_text())
     rows, md = table(mutants, sample, status)
+    if (work / "status-first.json").exists():
+        _, first = table(mutants, sample, json.loads((work / "status-first.json").read_text()))
+        md = f"first run (the tests before --rerun-survivors):\n\n{first}\n\nnow:\n\n{md}"
     survivors = [n for ns in sample.values() for n in ns if status.get(n) in ("survived", "no tests")]
     with open(work / "survivors.diff", "w") as f:
         for n in survivors:
