@@ -7,6 +7,7 @@ import dataclasses
 
 import numpy as np
 
+import dhlab
 from dhlab.ik.geometry import is_frozen
 from dhlab.ik.wrist import wrist_center
 
@@ -55,3 +56,18 @@ def test_the_wrist_centre_steps_back_along_the_frame_axes_by_the_tool_terms():
     np.testing.assert_allclose(wrist_center(T, a6, d6, alpha6), want, atol=1e-15)
     Ti = np.eye(4, dtype=int)  # integer input is read as float
     assert wrist_center(Ti, 0.5).tolist() == [-0.5, 0.0, 0.0]
+
+
+def test_the_geometry_of_a_table_no_class_solves_still_has_the_robots_limits():
+    limits = [[-1.0, 1.0], [-2.0, 2.0], [0.0, 0.5], [-3.0, 3.0], [-1.5, 1.5], [0.0, 0.4]]
+    arm = dhlab.Robot.from_dh(
+        [0.1, 0.4, 0.3, 0.05, 0.07, 0.0],
+        [0.0, 0.0, 0.7, 1.1, -0.9, 0.5],
+        [0.2, 0.03, -0.05, 0.1, 0.05, 0.08],
+        [0.0] * 6,
+        types="RRPRRP",
+        limits=limits,
+    )
+    g = dhlab.classify(arm)
+    assert g.name == "none" and g.module is None
+    assert g.limits == tuple(tuple(r) for r in limits)
