@@ -395,9 +395,15 @@ def main(argv=None) -> int:
     mutants = json.loads((tree / "mutants.json").read_text())
     sample = json.loads((work / "sample.json").read_text())
     status = json.loads((tree / "status.json").read_text())
+    if (work / "status-first.json").exists():
+        # a changed test selection makes mutmut forget every result: the re-run's stand where it
+        # ran a mutant, the first run's elsewhere
+        before = json.loads((work / "status-first.json").read_text())
+        status = {**before, **{k: v for k, v in status.items() if v != "not checked"}}
+        (tree / "status.json").write_text(json.dumps(status, indent=0))
     rows, md = table(mutants, sample, status)
     if (work / "status-first.json").exists():
-        _, first = table(mutants, sample, json.loads((work / "status-first.json").read_text()))
+        _, first = table(mutants, sample, before)
         md = f"first run (the tests before --rerun-survivors):\n\n{first}\n\nnow:\n\n{md}"
     survivors = [n for ns in sample.values() for n in ns if status.get(n) in ("survived", "no tests")]
     with open(work / "survivors.diff", "w") as f:
