@@ -218,3 +218,15 @@ def test_a_stretched_elbow_3r_on_axis_1_gives_both_notes():
     assert np.linalg.norm(arm.fk(s.q)[:3, 3] - p) < 1e-9
     assert s.singular.startswith("the point is on axis 1: theta1 is free; theta1 = ")
     assert s.singular.endswith(" rad chosen; " + ELBOW_NOTE)
+
+
+def test_a_spherical_rrp_target_just_off_the_shoulder_cylinder_is_flagged_close():
+    arm = dhlab.load_robot("spherical_rrp")
+    p = [0.154 * (1 + 3e-15), 0.0, 0.6]  # |d2| = 0.154: left and right differ by ~1e-8 rad
+    sols = arm.ik(position=p, limits=False)
+    assert len(sols) == 4
+    for s in sols:
+        assert np.linalg.norm(arm.fk(s.q)[:3, 3] - p) < 1e-9
+        assert s.singular == (
+            "shoulder nearly singular: the point is close to distance |d2| from axis 1, left and right are close"
+        )
