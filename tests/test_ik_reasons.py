@@ -230,3 +230,32 @@ def test_a_spherical_rrp_target_just_off_the_shoulder_cylinder_is_flagged_close(
         assert s.singular == (
             "shoulder nearly singular: the point is close to distance |d2| from axis 1, left and right are close"
         )
+
+
+def test_classify_reads_the_puma_as_an_elbow_arm_with_a_spherical_wrist_in_its_own_numbers():
+    reasons = dhlab.classify(dhlab.load_robot("puma560")).reasons
+    assert reasons == [
+        "axes 1 and 2 are perpendicular (alpha_1 = 90°)",
+        "axes 2 and 3 are parallel (alpha_2 = 0°)",
+        "the upper arm has length a_2 = 0.4318 m",
+        "axes 3 and 4 are perpendicular (alpha_3 = -90°)",
+        f"the forearm has length sqrt(a_3^2 + d_4^2) = {math.hypot(0.0203, 0.4318):.6g} m",
+        "axes 4, 5, 6 meet in a point (a_4 = 0 m)",
+        "axes 4, 5, 6 meet in a point (a_5 = 0 m)",
+        "axes 4, 5, 6 meet in a point (d_5 = 0 m)",
+        "axes 4 and 5 are perpendicular (alpha_4 = 90°)",
+        "axes 5 and 6 are perpendicular (alpha_5 = -90°)",
+    ]
+
+
+def test_a_pitch_arm_target_out_of_reach_gives_the_shortfall_of_both_shoulders():
+    arm = dhlab.load_robot("openmanipulator_x")
+    sols = arm.ik(tf.pose([2.0, 0.0, 0.1]), limits=False)
+    assert len(sols) == 0
+    part = r"out of reach by (\S+) m: the point is (\S+) m from axis 2, the arm reaches (\S+) m"
+    m = re.fullmatch(
+        rf"out of reach: the wrist point on axis 4 cannot be placed \(front: {part}; back: {part}\)", sols.reason
+    )
+    assert m, sols.reason
+    short, dist, reach = (float(x) for x in m.groups()[:3])
+    assert abs(short - (dist - reach)) < 1e-5 and dist > reach > 0
