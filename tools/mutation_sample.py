@@ -297,6 +297,9 @@ def table(mutants: dict, sample: dict, status: dict) -> tuple[list[dict], str]:
     for r in rows:
         if not r["mutants"]:
             continue
+        if not r["sampled"]:
+            lines.append(f"| `{r['module']}` | {r['mutants']} | 0 | | | | | | not run | |")
+            continue
         lo, hi = wilson(r["killed"] + r["timeout"], r["sampled"])
         lines.append(
             f"| `{r['module']}` | {r['mutants']} | {r['sampled']} | {r['killed']} | {r['timeout']} | "
