@@ -83,7 +83,7 @@ mutation: $(DEV_STAMP)
 # copy of the tree under artifacts/mutation-sample/ (tools/mutation_sample.py): focused tests,
 # fail-fast, a CPU limit per mutant; prints the worst-case time first, then a table per module
 # with the score and its 95 % Wilson interval, and the package's stratified score.
-MUTATION_PER_MODULE ?= 40
+MUTATION_PER_MODULE ?= 30
 mutation-sample: $(DEV_STAMP)
 	nice -n 19 $(BIN)/python tools/mutation_sample.py ik --per-module $(MUTATION_PER_MODULE)
 	nice -n 19 $(BIN)/python tools/mutation_sample.py grading --per-module $(MUTATION_PER_MODULE)

@@ -23,8 +23,8 @@ the sampled survivors again (after new tests were written). The tables go to
 
 Usage::
 
-    nice -n 19 .venv/bin/python tools/mutation_sample.py ik --per-module 40
-    nice -n 19 .venv/bin/python tools/mutation_sample.py grading --per-module 60
+    nice -n 19 .venv/bin/python tools/mutation_sample.py ik --per-module 30
+    nice -n 19 .venv/bin/python tools/mutation_sample.py grading --per-module 20
     nice -n 19 .venv/bin/python tools/mutation_sample.py ik --rerun-survivors
 
 The interval (Wilson 1927, "Probable inference, the law of succession, and statistical
@@ -321,7 +321,7 @@ def table(mutants: dict, sample: dict, status: dict) -> tuple[list[dict], str]:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("package", choices=sorted(PACKAGES))
-    ap.add_argument("--per-module", type=int, default=40, help="mutants drawn per module (all if fewer)")
+    ap.add_argument("--per-module", type=int, default=30, help="mutants drawn per module (all if fewer)")
     ap.add_argument("--seed", type=int, default=15)
     ap.add_argument("--max-children", type=int, default=2)
     # mutmut stops a mutant after m (t + c) s of wall clock (and 2 m (t + c) s of CPU), t its
