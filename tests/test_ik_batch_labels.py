@@ -9,6 +9,8 @@ the robot files has its slides meet at the base, where a wrong base offset cance
 targets a class cannot reach exactly (tilted), the batch best-fits them as ``ik`` does.
 """
 
+import functools
+
 import numpy as np
 import pytest
 from helpers_ik import class_examples
@@ -16,22 +18,32 @@ from oracle import residual
 from support import joint_distance, random_q
 
 import dhlab
+from dhlab.ik.classify import registry
 
-ROBOTS = class_examples()
-ROBOTS["gantry-PPPR with offsets"] = dhlab.Robot.from_dh(
-    [0.1, 0.2, 0.05, 0.03],
-    [-np.pi / 2, -np.pi / 2, 0.0, 0.0],
-    [0.3, 0.1, 0.2, 0.04],
-    [0.0, -np.pi / 2, 0.0, 0.2],
-    types="PPPR",
-    limits=[[0.0, 1.0], [0.0, 1.0], [0.0, 1.0], [-3.0, 3.0]],
-    name="gantry with offsets",
-)
+OFFSET_GANTRY = "gantry-PPPR with offsets"
+# the names at collection, the robots when a test runs: a broken classify fails the tests
+# (which mutation testing counts as a kill), not their collection
+NAMES = sorted([cls.NAME for cls in registry()] + [OFFSET_GANTRY])
 
 
-@pytest.mark.parametrize("name", sorted(ROBOTS))
+@functools.cache
+def robots():
+    out = class_examples()
+    out[OFFSET_GANTRY] = dhlab.Robot.from_dh(
+        [0.1, 0.2, 0.05, 0.03],
+        [-np.pi / 2, -np.pi / 2, 0.0, 0.0],
+        [0.3, 0.1, 0.2, 0.04],
+        [0.0, -np.pi / 2, 0.0, 0.2],
+        types="PPPR",
+        limits=[[0.0, 1.0], [0.0, 1.0], [0.0, 1.0], [-3.0, 3.0]],
+        name="gantry with offsets",
+    )
+    return out
+
+
+@pytest.mark.parametrize("name", NAMES)
 def test_every_valid_batch_slot_solves_its_target_and_has_the_label_ik_gives_it(name):
-    robot = ROBOTS[name]
+    robot = robots()[name]
     rng = np.random.default_rng(1515)
     T = robot.fk(random_q(robot, rng, 30))
     batch = robot.ik_batch(T, limits=False)
@@ -49,7 +61,7 @@ def test_every_valid_batch_slot_solves_its_target_and_has_the_label_ik_gives_it(
 
 
 def test_the_gantry_with_offsets_is_a_gantry():
-    robot = ROBOTS["gantry-PPPR with offsets"]
+    robot = robots()[OFFSET_GANTRY]
     assert robot.geometry.name == "gantry-PPPR", robot.geometry.reasons
 
 
@@ -65,9 +77,9 @@ def _tilted(T, rng, angle=0.05):
     return out
 
 
-@pytest.mark.parametrize("name", sorted(ROBOTS))
+@pytest.mark.parametrize("name", NAMES)
 def test_the_batch_best_fits_a_tilted_target_as_ik_does(name):
-    robot = ROBOTS[name]
+    robot = robots()[name]
     rng = np.random.default_rng(1516)
     T = _tilted(robot.fk(random_q(robot, rng, 30)), rng)
     batch = robot.ik_batch(T, limits=False)
