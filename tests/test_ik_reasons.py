@@ -259,3 +259,11 @@ def test_a_pitch_arm_target_out_of_reach_gives_the_shortfall_of_both_shoulders()
     assert m, sols.reason
     short, dist, reach = (float(x) for x in m.groups()[:3])
     assert abs(short - (dist - reach)) < 1e-5 and dist > reach > 0
+
+
+def test_a_regular_pitch_arm_solution_has_no_singular_note():
+    arm = dhlab.load_robot("openmanipulator_x")
+    T = arm.fk([0.3, -0.4, 0.6, 0.2])
+    sols = arm.ik(T, limits=False)
+    assert len(sols) == 4 and all(s.singular is None for s in sols)
+    assert all(residual(arm, s.q, T)[0] < 1e-9 for s in sols)
