@@ -83,8 +83,7 @@ PACKAGES = {
 # Tests that fail on the unmutated code are left out (mutmut needs a green clean run); the
 # report names them. Fill in from `pytest` on the tree being measured.
 DESELECT = [
-    # fails on main as of 2026-12-21 (batch and scalar differ by 1e-11 > 1e-12); speedsmall's file
-    "tests/test_ik_three_parallel.py::test_ik_batch_equals_ik_in_counts_and_values[sp6]",
+    # (none: the sp6 batch/scalar test that failed on 2337480 passes since the real quartic)
 ]
 
 
