@@ -14,9 +14,9 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "tools"))
 import doc_examples  # noqa: E402
 
-#: The only public definitions without an example: the full two-robot PyBullet experiment (tens
-#: of seconds; its pieces ``trajectories`` and ``report`` have examples).
-EXEMPT = {"dhlab/examples/seed_experiment.py": {"run", "main"}}
+#: Public definitions allowed without an example (none now: seed_experiment's run and main have
+#: short runs as examples); a name added here must still be missing one (checked below).
+EXEMPT = {}
 
 MODULES = sorted(doc_examples.survey([ROOT / "dhlab"]))
 
@@ -35,9 +35,9 @@ def test_every_public_function_has_an_example(module):
     assert not missing, f"{module}: public definitions without a doctest example: {missing}"
 
 
-@pytest.mark.parametrize("module", sorted(EXEMPT))
-def test_the_exemptions_are_still_needed(module):
-    assert EXEMPT[module] <= _missing(module), f"{module}: drop the names that now have an example from EXEMPT"
+def test_the_exemptions_are_still_needed():
+    for module, names in EXEMPT.items():
+        assert names <= _missing(module), f"{module}: drop the names that now have an example from EXEMPT"
 
 
 def test_the_survey_sees_a_missing_example_and_skips_private_names(tmp_path):

@@ -59,7 +59,14 @@ def trajectories(name, duration=2.0, dt=DT):
 
 
 def run(out=None, duration=2.0, dt=DT):
-    """Run every experiment; returns a list of result rows (dicts) and writes CSVs to ``out``."""
+    """Run every experiment; returns a list of result rows (dicts) and writes CSVs to ``out``.
+
+    A short run (0.1 s of each trajectory; the report uses ``duration=2.0``):
+
+    >>> rows = run(duration=0.1)
+    >>> len(rows), max(r["kinematic_m"] for r in rows) <= KINEMATIC_GOAL
+    (4, True)
+    """
     rows = []
     out = Path(out) if out is not None else None
     if out is not None:
@@ -136,13 +143,20 @@ def main(argv=None):
     -------
     int
         0 when the kinematic goal is met, 1 otherwise.
+
+    >>> import contextlib, io, tempfile
+    >>> with tempfile.TemporaryDirectory() as out, contextlib.redirect_stdout(io.StringIO()) as text:
+    ...     status = main(["--out", out, "--duration", "0.1"])
+    >>> status, "kinematic goal <= 1e-06 m: met" in text.getvalue()
+    (0, True)
     """
     parser = argparse.ArgumentParser(
         prog="python -m dhlab.examples.seed_experiment", description=__doc__.split("\n\n")[0]
     )
     parser.add_argument("--out", default="seed_experiment_out", help="directory for the CSV files")
+    parser.add_argument("--duration", type=float, default=2.0, help="seconds of each trajectory (default 2)")
     args = parser.parse_args(argv)
-    rows = run(args.out)
+    rows = run(args.out, duration=args.duration)
     print(report(rows))
     return 0 if max(r["kinematic_m"] for r in rows) <= KINEMATIC_GOAL else 1
 
