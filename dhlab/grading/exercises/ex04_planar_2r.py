@@ -26,6 +26,7 @@ from .._exercise import (
     compare_optional_solution,
     compare_scalar,
     compare_solution_set,
+    looks_like_degrees,
     unique_solutions,
     wrap,
 )
@@ -141,10 +142,9 @@ def typed_in_degrees(q, x, y) -> bool:
     (True, False)
     """
     q = np.asarray(q, dtype=float).reshape(-1)
-    if q.size != 2 or not np.all(np.isfinite(q)) or np.max(np.abs(q)) <= 2 * math.pi:
+    if q.size != 2 or not np.all(np.isfinite(q)):
         return False
-    back = np.radians(q)
-    return any(float(np.hypot(*wrap(back - np.asarray(s)))) <= DEGREES_TYPED for s in ik_2r(x, y))
+    return looks_like_degrees([q], ik_2r(x, y), [True, True], DEGREES_TYPED)
 
 
 def _targets(rng):
