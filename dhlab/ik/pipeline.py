@@ -141,15 +141,20 @@ def _to_q(values, table, limits, near):
         if rev:
             if near is not None:
                 v += TWO_PI * round((near[i] - v) / TWO_PI)
-            if limits and (shifts or near is not None):
-                if v < lo:
-                    v += TWO_PI * math.ceil((lo - v) / TWO_PI - 1e-12)
-                elif v > hi:
-                    v -= TWO_PI * math.ceil((v - hi) / TWO_PI - 1e-12)
+            if limits and (shifts or near is not None) and not lo <= v <= hi:
+                v = _shift_into(v, lo, hi)
         if limits and (v < lo - 1e-12 or v > hi + 1e-12):
             return None, i
         q[i] = v
     return q, -1
+
+
+def _shift_into(v, lo, hi):
+    """The angle v (outside [lo, hi]) moved by whole turns to the first value at or past the
+    nearer limit: :math:`v + 2\\pi \\lceil (lo - v)/2\\pi - 10^{-12} \\rceil` below, the mirror above."""
+    if v < lo:
+        return v + TWO_PI * math.ceil((lo - v) / TWO_PI - 1e-12)
+    return v - TWO_PI * math.ceil((v - hi) / TWO_PI - 1e-12)
 
 
 def _remove_duplicates(rows):
@@ -294,10 +299,8 @@ def _solve_fast(robot, fast, target, rows):
             window = fast.shift[i]
             if window is not None:  # _to_q's 2 pi shift
                 lo_i, hi_i = window
-                if v < lo_i:
-                    v += TWO_PI * math.ceil((lo_i - v) / TWO_PI - 1e-12)
-                elif v > hi_i:
-                    v -= TWO_PI * math.ceil((v - hi_i) / TWO_PI - 1e-12)
+                if not lo_i <= v <= hi_i:
+                    v = _shift_into(v, lo_i, hi_i)
                 if lo <= v <= hi:
                     if type(q) is not list:
                         q = list(q)
