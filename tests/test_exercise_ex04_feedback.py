@@ -3,12 +3,12 @@ elbow, degrees are named on every case where they apply (whichever elbow), and t
 solutions are named straight/folded as robot.ik names them. ex11 names its roots forward and
 backward as the PRP solver does."""
 
-import json
 import math
 import re
 from pathlib import Path
 
 import numpy as np
+from helpers_exercises import solution_namespace
 
 import dhlab
 from dhlab.grading import check
@@ -16,15 +16,6 @@ from dhlab.grading.exercises import ex04_planar_2r as ex04
 from dhlab.grading.exercises import ex11_prp as ex11
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-def solution_namespace(name):
-    nb = json.loads((ROOT / "exercises" / "solutions" / f"{name}.ipynb").read_text())
-    ns = {}
-    for c in nb["cells"]:
-        if c["cell_type"] == "code" and "check" not in c["metadata"].get("tags", []):
-            exec("".join(c["source"]), ns)
-    return ns
 
 
 def _feedback(result, task):

@@ -2,11 +2,11 @@
 (residuals computed here from FK), full marks for the solution, specific feedback for a wrong
 answer, 0 without error for the untouched notebook."""
 
-import json
 import math
 from pathlib import Path
 
 import numpy as np
+from helpers_exercises import solution_namespace as _solution_namespace
 
 import dhlab
 from dhlab.grading import EXERCISES, check, grade_notebook
@@ -22,12 +22,7 @@ def robot():
 
 
 def solution_namespace():
-    nb = json.loads((ROOT / "exercises" / "solutions" / "ex11_prp.ipynb").read_text())
-    ns = {}
-    for c in nb["cells"]:
-        if c["cell_type"] == "code" and "check" not in c["metadata"].get("tags", []):
-            exec("".join(c["source"]), ns)
-    return ns
+    return _solution_namespace("ex11_prp")
 
 
 def test_reference_fk_is_dhlab_fk():

@@ -2,22 +2,14 @@
 lands from the target, and the right answer gets full marks. In-process
 (``dhlab.grading.check``), so mutation testing sees the grader run (docs/testing.md)."""
 
-import json
 import re
 from pathlib import Path
+
+from helpers_exercises import solution_namespace
 
 from dhlab.grading import check
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-def solution_namespace(name):
-    nb = json.loads((ROOT / "exercises" / "solutions" / f"{name}.ipynb").read_text())
-    ns = {}
-    for c in nb["cells"]:
-        if c["cell_type"] == "code" and "check" not in c["metadata"].get("tags", []):
-            exec("".join(c["source"]), ns)
-    return ns
 
 
 def feedback(report, task):
